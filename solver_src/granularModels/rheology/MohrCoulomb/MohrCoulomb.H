@@ -1,0 +1,56 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::granularRheologies::MohrCoulomb
+
+Description
+    Mohr-Coulomb viscous-plastic solid (Djebbar, Beale & Sayed 2000, Eqs 9-10):
+        eta   = P sin(phi)/Delta,
+        Delta = max(sqrt(2)|dev(symm(grad U))|, d0).
+    Above the threshold rate d0 the shear stress is P sin(phi), independent
+    of the rate (plastic); below it the material is a stiff viscous solid.
+    Negative P (numerical undershoot) is clipped to zero.
+
+    MohrCoulombCoeffs { phi 30; d0 1e-5; }    // phi in degrees, d0 in 1/s
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularRheologies_MohrCoulomb_H
+#define granularRheologies_MohrCoulomb_H
+
+#include "granularRheology.H"
+
+namespace Foam
+{
+namespace granularRheologies
+{
+
+class MohrCoulomb
+:
+    public granularRheology
+{
+    //- Angle of internal friction [rad]
+    scalar phi_;
+
+    //- Threshold deformation rate [1/s]
+    dimensionedScalar d0_;
+
+public:
+
+    TypeName("MohrCoulomb");
+
+    MohrCoulomb
+    (
+        const dictionary& dict,
+        const volVectorField& U,
+        const volScalarField& P,
+        const dimensionedScalar& rho
+    );
+
+    virtual tmp<volScalarField> eta() const;
+
+    virtual void describe(Ostream& os) const;
+};
+
+} // End namespace granularRheologies
+} // End namespace Foam
+
+#endif

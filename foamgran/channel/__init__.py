@@ -1,0 +1,1 @@
+"""The paper's case 1: single-phase granular flow in a vertical channel."""

@@ -1,0 +1,143 @@
+"""Command line: a thin layer over the library (DESIGN section 4)."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import traceback
+from pathlib import Path
+
+from .errors import RunError, UserError
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but usage errors are one line and exit code 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        raise UserError(f"{self.prog}: {message}; see `{self.prog} --help`")
+
+
+def _parser() -> argparse.ArgumentParser:
+    ap = _Parser(prog="foamgran", description="Dense granular flow (chips, alone or in liquor) on OpenFOAM.")
+    sub = ap.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    setup = sub.add_parser("setup", help="create a case folder")
+    kinds = setup.add_subparsers(dest="kind", required=True, parser_class=_Parser)
+    ch = kinds.add_parser("channel", help="paper case 1: vertical channel")
+    ch.add_argument("case", metavar="CASE", type=Path)
+    ch.add_argument("--width", metavar="M", help="channel width D (default 2)")
+    ch.add_argument("--height", metavar="M", help="channel height H (default 12)")
+    ch.add_argument("--phi", metavar="DEG", help="angle of internal friction (default 30)")
+    ch.add_argument("--phi-wall", metavar="DEG", help="wall friction angle, <= phi (default phi)")
+    ch.add_argument("--cells", metavar="NXxNY", help="grid, cells across x along (default 48x144)")
+    ch.add_argument("--outflow-velocity", metavar="M_S", help="bulk velocity at the bottom (default 0.001)")
+    ch.add_argument("--d0", metavar="PER_S", help="Mohr-Coulomb threshold rate (default 1e-5)")
+    ch.add_argument("--force", action="store_true", help="replace an existing case")
+
+    ve = kinds.add_parser("vessel", help="paper cases 2/3: two-phase digester vessel")
+    ve.add_argument("case", metavar="CASE", type=Path)
+    ve.add_argument("--preset", default="paper-case3", help="paper-case2 | paper-case3 (default paper-case3)")
+    ve.add_argument("--phi", metavar="DEG", help="angle of internal friction (Mohr-Coulomb preset)")
+    ve.add_argument("--phi-wall", metavar="DEG", help="wall friction angle, <= phi (default phi)")
+    ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
+    ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
+    ve.add_argument("--force", action="store_true", help="replace an existing case")
+
+    run = sub.add_parser("run", help="run a case's solver")
+    run.add_argument("case", metavar="CASE", type=Path)
+    run.add_argument("--np", metavar="N", default="1", help="MPI ranks (default 1)")
+    run.add_argument("--quiet", action="store_true", help="no progress display")
+
+    post = sub.add_parser("post", help="write CASE/post/summary.json and figures")
+    post.add_argument("case", metavar="CASE", type=Path)
+
+    b = sub.add_parser("build", help="build the solvers (only when solver_src changed)")
+    b.add_argument("--force", action="store_true", help="rebuild even if up to date")
+    sub.add_parser("doctor", help="list what is found and what is missing")
+    return ap
+
+
+def _cmd_setup(a: argparse.Namespace) -> int:
+    if a.kind == "channel":
+        from .channel.setup import setup_channel
+        from .channel.spec import channel_spec_from_args
+
+        spec = channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0)
+        case = setup_channel(a.case, spec, force=a.force)
+    else:
+        from .vessel.setup import setup_vessel
+
+        case = setup_vessel(a.case, preset=a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid,
+                            config=a.config, force=a.force)
+    print(f"foamgran: case written to {case}; next: foamgran run {case}")
+    return 0
+
+
+def _cmd_run(a: argparse.Namespace) -> int:
+    from .runner import run_case
+
+    try:
+        np_ = int(a.np)
+    except ValueError:
+        raise UserError(f"--np: '{a.np}' is not an integer; give the number of MPI ranks, e.g. --np 2") from None
+    res = run_case(a.case, np=np_, show_progress=not a.quiet)
+    print(f"foamgran: {res.message}")
+    if res.status in ("diverged", "failed"):
+        raise RunError(res.message)
+    return 0 if res.converged else 1
+
+
+def _cmd_post(a: argparse.Namespace) -> int:
+    from .post.dispatch import post_case
+
+    s = post_case(a.case)
+    print(f"foamgran: wrote {a.case / 'post' / 'summary.json'} ({'converged' if s['converged'] else 'NOT converged'}), "
+          f"figures: {', '.join(s.get('figures', []))}")
+    return 0
+
+
+def _cmd_build(a: argparse.Namespace) -> int:
+    from . import toolchain
+
+    b = toolchain.ensure_built(force=a.force)
+    print(f"foamgran: solvers up to date in {b.root}")
+    return 0
+
+
+def _cmd_doctor(a: argparse.Namespace) -> int:
+    from . import toolchain
+
+    bad = 0
+    for c in toolchain.doctor():
+        mark = "ok  " if c.ok else "MISSING"
+        print(f"{mark:8s} {c.name}: {c.detail}" + ("" if c.ok else f"\n         fix: {c.fix}"))
+        bad += not c.ok
+    return 0 if bad == 0 else 1
+
+
+COMMANDS = {"setup": _cmd_setup, "run": _cmd_run, "post": _cmd_post, "build": _cmd_build, "doctor": _cmd_doctor}
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        a = _parser().parse_args(argv)
+        return COMMANDS[a.command](a)
+    except UserError as e:
+        print(f"foamgran: error: {e}", file=sys.stderr)
+        return 2
+    except RunError as e:
+        print(f"foamgran: run failed: {e}", file=sys.stderr)
+        return 3
+    except KeyboardInterrupt:
+        print("foamgran: interrupted; logs and the last written results are kept", file=sys.stderr)
+        return 130
+    except Exception as e:  # an internal error still gets one line
+        if os.environ.get("FOAMGRAN_DEBUG"):
+            traceback.print_exc()
+        print(f"foamgran: internal error: {type(e).__name__}: {e} (set FOAMGRAN_DEBUG=1 for details)", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

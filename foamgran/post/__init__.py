@@ -1,0 +1,1 @@
+"""Post-processing: summary.json, figures, VTK export."""

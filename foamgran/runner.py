@@ -1,0 +1,199 @@
+"""`foamgran run`: run a case's solver with live progress and honest status.
+
+The solver prints `Time = N` per iteration, `Convergence: ...` lines, and
+ends with one of the markers CONVERGED / NOT CONVERGED / DIVERGED. The log
+is kept in the case (log.<solver>) whatever happens, and so is the last
+written time directory; run.json records the outcome.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from . import toolchain
+from .casefiles import read_meta, run_utility
+from .errors import UserError
+
+RUN_META = "run.json"
+_TIME = re.compile(r"^Time = (\S+)")
+_CONV = re.compile(r"^Convergence: (.*)")
+_CONVERGED = re.compile(r"^CONVERGED in (\d+) iterations")
+_DIVERGED = re.compile(r"^DIVERGED: (.*)")
+_FATAL = re.compile(r"FOAM FATAL")
+
+
+@dataclass
+class RunResult:
+    status: str  # converged | not_converged | diverged | failed | interrupted
+    converged: bool
+    iterations: int
+    wall_time_s: float
+    solver: str
+    np: int
+    log: str
+    message: str
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+class Progress:
+    """One status line, redrawn in place on a terminal, every few seconds otherwise."""
+
+    def __init__(self, label: str, cap: int, stream=sys.stderr) -> None:
+        self.label, self.cap, self.stream = label, cap, stream
+        self.tty = stream.isatty()
+        self.t0 = time.monotonic()
+        self.last = 0.0
+
+    def update(self, it: int, conv: str, force: bool = False) -> None:
+        now = time.monotonic()
+        if not force and now - self.last < (0.5 if self.tty else 10.0):
+            return
+        self.last = now
+        el = now - self.t0
+        per = 1e3 * el / it if it else 0.0
+        line = f"[{self.label}] iteration {it}/{self.cap}  {conv}  {per:.1f} ms/iter  {el:.1f} s"
+        if self.tty:
+            self.stream.write("\r" + line[:150].ljust(150))
+        else:
+            self.stream.write(line + "\n")
+        self.stream.flush()
+
+    def done(self) -> None:
+        if self.tty:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
+def _max_iterations(case: Path) -> int:
+    m = re.search(r"^endTime\s+(\d+)", (case / "system" / "controlDict").read_text(), re.M)
+    return int(m.group(1)) if m else 0
+
+
+def _latest_time(case: Path) -> str | None:
+    times = [p.name for p in case.iterdir() if p.is_dir() and re.fullmatch(r"\d+(\.\d+)?", p.name) and p.name != "0"]
+    return max(times, key=float) if times else None
+
+
+def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None) -> tuple[int, str, str]:
+    """Follow the log while the solver runs; returns (iterations, marker, detail)."""
+    it, conv, marker, detail = 0, "", "", ""
+    with open(logf, errors="replace") as fh:
+        while True:
+            line = fh.readline()
+            if not line:
+                if proc.poll() is not None:
+                    rest = fh.read()
+                    if not rest:
+                        break
+                    lines = rest.splitlines()
+                else:
+                    time.sleep(0.05)
+                    continue
+            else:
+                lines = [line]
+            for ln in lines:
+                if m := _TIME.match(ln):
+                    try:
+                        it = int(float(m.group(1)))
+                    except ValueError:
+                        pass
+                elif m := _CONV.match(ln):
+                    conv = m.group(1).split(" (")[0]
+                    if progress:
+                        progress.update(it, conv)
+                elif m := _CONVERGED.match(ln):
+                    marker, it = "converged", int(m.group(1))
+                elif m := _DIVERGED.match(ln):
+                    marker, detail = "diverged", m.group(1).strip()
+                elif ln.startswith("NOT CONVERGED"):
+                    marker, detail = "not_converged", ln.strip()
+                elif _FATAL.search(ln) and not marker:
+                    marker = "failed"
+                elif marker == "failed" and not detail and ln.strip():
+                    detail = ln.strip()
+    if progress:
+        progress.update(it, conv, force=True)
+        progress.done()
+    return it, marker, detail
+
+
+def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
+    """Run the case's solver (serial or MPI) and record run.json."""
+    case = case.resolve()
+    if not case.is_dir():
+        raise UserError(f"CASE: {case} does not exist; create it with `foamgran setup`")
+    meta = read_meta(case)
+    if np < 1:
+        raise UserError(f"--np: {np} must be >= 1; give the number of MPI ranks")
+    toolchain.require_runtime()
+    build = toolchain.require_build()
+    env = toolchain.run_env(build)
+    solver = meta["solver"]
+    if not build.solver(solver).is_file():
+        raise UserError(f"solver {solver} is missing from {build.appbin}; run `foamgran build`")
+    cmd = [str(build.solver(solver))]
+    if np > 1:
+        if shutil.which("mpirun") is None:
+            raise UserError("--np: mpirun not found; apt-get install openmpi-bin, or run with --np 1")
+        _write_decompose_dict(case, np)
+        run_utility(["decomposePar", "-force"], case, env, "log.decomposePar")
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np), *cmd, "-parallel"]
+    logf = case / f"log.{solver}"
+    progress = Progress(f"{case.name} {solver}", _max_iterations(case)) if show_progress else None
+    t0 = time.monotonic()
+    with open(logf, "w") as out:
+        proc = subprocess.Popen(cmd, cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT,
+                                start_new_session=True)
+    try:
+        it, marker, detail = _watch(proc, logf, progress)
+        rc = proc.wait()
+    except KeyboardInterrupt:
+        proc.send_signal(signal.SIGTERM)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+        if progress:
+            progress.done()
+        res = RunResult("interrupted", False, 0, time.monotonic() - t0, solver, np, logf.name,
+                        f"interrupted; log and last written time {_latest_time(case)} kept")
+        (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
+        raise
+    wall = time.monotonic() - t0
+    if np > 1 and marker in ("converged", "not_converged"):
+        run_utility(["reconstructPar", "-latestTime"], case, env, "log.reconstructPar")
+    if marker == "converged" and rc == 0:
+        status, msg = "converged", f"converged in {it} iterations ({wall:.1f} s)"
+    elif marker == "not_converged":
+        status, msg = "not_converged", f"not converged after {it} iterations; last iteration written"
+    elif marker == "diverged" or rc == 3:
+        status, msg = "diverged", f"diverged ({detail}); log {logf.name} and last good time {_latest_time(case)} kept"
+    else:
+        status, msg = "failed", f"solver failed (exit {rc}: {detail or 'see log'}); log {logf.name} kept"
+    res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg)
+    (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
+    return res
+
+
+def _write_decompose_dict(case: Path, np: int) -> None:
+    (case / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        f"numberOfSubdomains {np};\nmethod scotch;\n"
+    )
+
+
+def read_run(case: Path) -> dict:
+    f = case / RUN_META
+    if not f.is_file():
+        raise UserError(f"CASE: {case} has not been run ({RUN_META} missing); run `foamgran run {case}` first")
+    return json.loads(f.read_text())

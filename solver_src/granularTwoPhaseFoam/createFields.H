@@ -1,0 +1,188 @@
+// Phase properties and closures: constant/twoPhaseProperties
+IOdictionary twoPhaseProperties
+(
+    IOobject("twoPhaseProperties", runTime.constant(), mesh,
+             IOobject::MUST_READ, IOobject::NO_WRITE)
+);
+
+const dictionary& solidDict = twoPhaseProperties.subDict("solid");
+const dictionary& liquidDict = twoPhaseProperties.subDict("liquid");
+
+const dimensionedScalar rhoS("rho", dimDensity, solidDict);
+const dimensionedScalar rhoF("rho", dimDensity, liquidDict);
+const dimensionedScalar muF("mu", dimDynamicViscosity, liquidDict);
+
+// Upper bound of the solid fraction (r_f >= 1 - alphaMax keeps 1/r_f finite)
+const scalar alphaMax(solidDict.getOrDefault<scalar>("alphaMax", 0.8));
+
+Info<< "Reading field alpha.solid\n" << endl;
+volScalarField alphaS
+(
+    IOobject("alpha.solid", runTime.timeName(), mesh,
+             IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+volScalarField alphaF
+(
+    IOobject("alpha.liquid", runTime.timeName(), mesh,
+             IOobject::NO_READ, IOobject::AUTO_WRITE),
+    1 - alphaS
+);
+
+Info<< "Reading field U.solid\n" << endl;
+volVectorField Us
+(
+    IOobject("U.solid", runTime.timeName(), mesh,
+             IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field U.liquid\n" << endl;
+volVectorField Uf
+(
+    IOobject("U.liquid", runTime.timeName(), mesh,
+             IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+// Phase velocity fluxes U_k.Sf (not multiplied by the volume fraction)
+surfaceScalarField phiS
+(
+    IOobject("phi.solid", runTime.timeName(), mesh,
+             IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    fvc::flux(Us)
+);
+
+surfaceScalarField phiF
+(
+    IOobject("phi.liquid", runTime.timeName(), mesh,
+             IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    fvc::flux(Uf)
+);
+
+// The solved pore pressure is p less the liquid's hydrostatic part,
+// p_rgh = p - rho_f g.(x - hRef); hRef defaults to the origin (put it on
+// the outlet so that p = 0 there means p_rgh = 0)
+Info<< "Reading field p_rgh\n" << endl;
+volScalarField p_rgh
+(
+    IOobject("p_rgh", runTime.timeName(), mesh,
+             IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+const dimensionedVector hRef
+(
+    "hRef", dimLength,
+    twoPhaseProperties.getOrDefault<vector>("hRef", Zero)
+);
+const volScalarField gh("gh", g & (mesh.C() - hRef));
+
+volScalarField p
+(
+    IOobject("p", runTime.timeName(), mesh,
+             IOobject::NO_READ, IOobject::AUTO_WRITE),
+    p_rgh + rhoF*gh
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p_rgh, simple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p_rgh.name());
+
+// Equation of state P(r_s)
+autoPtr<solidPressureModel> eos(solidPressureModel::New(solidDict));
+eos->describe(Info);
+
+// Solid pressure [Pa]: algebraic from alpha.solid. Its boundary types come
+// from 0/P: a fixedValue patch imposes P there (the load of the column
+// above an inlet), every other patch follows the EOS of alpha.solid.
+Info<< "Reading field P\n" << endl;
+volScalarField P
+(
+    IOobject("P", runTime.timeName(), mesh,
+             IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+// An imposed P must be consistent with the EOS at that boundary: the
+// inflow solid fraction there is set to the EOS inverse r_s(P)
+forAll(P.boundaryField(), patchi)
+{
+    const fvPatchScalarField& Pp = P.boundaryField()[patchi];
+    if (!Pp.fixesValue()) continue;
+
+    fvPatchScalarField& ap = alphaS.boundaryFieldRef()[patchi];
+    if (!ap.fixesValue())
+    {
+        FatalErrorInFunction
+            << "patch " << Pp.patch().name() << ": P is imposed but"
+            << " alpha.solid is not fixed there" << exit(FatalError);
+    }
+    const scalar alphaOld = gAverage(ap);
+    forAll(ap, facei)
+    {
+        if (Pp[facei] <= 0)
+        {
+            FatalErrorInFunction
+                << "patch " << Pp.patch().name() << ": imposed P must be"
+                << " > 0 (got " << Pp[facei] << ")" << exit(FatalError);
+        }
+        ap[facei] = eos->alphaS(Pp[facei]);
+    }
+    Info<< "Imposed solid pressure on " << Pp.patch().name() << ": P = "
+        << gAverage(Pp) << " Pa; inflow alpha.solid set from "
+        << alphaOld << " to the EOS inverse " << gAverage(ap) << nl << endl;
+}
+
+alphaS.correctBoundaryConditions();
+alphaF = 1 - alphaS;
+
+// Fill P from the EOS (internal and non-imposed boundary values)
+#include "updateP.H"
+
+// Solid normal stress carried by the bed, Pi = r_s P (paper Eq. 15 uses
+// div(r_s sigma)); its gradient is the phase-pressure force
+volScalarField Pi
+(
+    IOobject("Pi.solid", runTime.timeName(), mesh),
+    alphaS*P
+);
+
+// Solid rheology (eta from the solid P and U.solid)
+autoPtr<granularRheology> rheology
+(
+    granularRheology::New(solidDict, Us, P, rhoS)
+);
+rheology->describe(Info);
+
+// Solid shear viscosity [Pa s]; its wall patches may carry the friction
+// law (granularFrictionWall with "U U.solid;")
+Info<< "Reading field eta.solid\n" << endl;
+volScalarField eta
+(
+    IOobject("eta.solid", runTime.timeName(), mesh,
+             IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+eta = rheology->eta();
+eta.correctBoundaryConditions();
+
+// Interphase drag
+autoPtr<interphaseDrag> drag(interphaseDrag::New(twoPhaseProperties, rhoF, muF));
+drag->describe(Info);
+
+volScalarField K
+(
+    IOobject("K", runTime.timeName(), mesh,
+             IOobject::NO_READ, IOobject::AUTO_WRITE),
+    drag->K(alphaS, Uf, Us)
+);
+
+// Divergence guard: a velocity this many times the largest boundary speed
+// means the iteration has blown up
+const scalar divergenceFactor
+(
+    simple.dict().getOrDefault<scalar>("divergenceFactor", 1e3)
+);

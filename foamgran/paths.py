@@ -9,7 +9,8 @@ from pathlib import Path
 # solver_src/ live beside the package folder.
 REPO_ROOT = Path(__file__).resolve().parent.parent
 TEMPLATES_DIR = REPO_ROOT / "templates"
-SOLVER_SRC_DIR = REPO_ROOT / "solver_src"
+# FOAMGRAN_SOLVER_SRC builds another copy of the C++ sources (e.g. a branch)
+SOLVER_SRC_DIR = Path(os.environ.get("FOAMGRAN_SOLVER_SRC", REPO_ROOT / "solver_src"))
 
 
 def cache_dir() -> Path:

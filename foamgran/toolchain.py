@@ -253,7 +253,7 @@ def ensure_built(force: bool = False, log=print) -> Build:
     )
     missing = [s for s in SOLVERS if not (tmp / "bin" / s).is_file()]
     if r.returncode != 0 or missing or not (tmp / "lib" / "libfoamgranModels.so").is_file():
-        errs = [ln for ln in (tmp / "build.log").read_text(errors="replace").splitlines() if "error" in ln]
+        errs = [ln for ln in (tmp / "build.log").read_text(errors="replace").splitlines() if "error:" in ln]
         raise UserError(
             f"build: wmake failed ({errs[0].strip()[:200] if errs else 'see log'}); "
             f"full log in {tmp / 'build.log'}"

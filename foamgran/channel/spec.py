@@ -30,7 +30,9 @@ class ChannelSpec:
     tol_U: float = 1e-6  # max|dU|/U_outflow per iteration
     relax_P: float = 0.3
     relax_U: float = 0.7
-    relax_eta: float = 0.5
+    # eta = P sin(phi)/Delta is a stiff Picard fixed point: at 0.5 some grids
+    # (8x48, 16x48) oscillate forever; 0.1 converged on every grid tried
+    relax_eta: float = 0.1
     kind: str = field(default="channel", init=False)
 
     def to_dict(self) -> dict:

@@ -1,0 +1,142 @@
+"""`foamgran setup vessel`: case file + preset + grid -> a meshed case, atomically.
+
+Everything (config, preset, angles, grid against the ports) is validated before a
+file is written; the case is built in a hidden sibling folder and renamed into
+place (foamgran.casefiles.create_case).
+
+Presets (DESIGN 3.4):
+  paper-case2  viscous chips (nu_s = 1e-3 m^2/s); inlet solid pressure from the EOS,
+               whatever the file says;
+  paper-case3  Mohr-Coulomb chips, phi = 45 deg unless --phi; inlet solid pressure
+               as in the file (default file: Table 1's 5000 Pa).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from .. import toolchain
+from ..casefiles import create_case, render_tree, run_utility
+from ..errors import UserError
+from ..params import parse_float, require_angle
+from ..paths import TEMPLATES_DIR
+from .config import DEFAULT_CONFIG, load_vessel_config, with_inlet_solid_pressure
+from .mesh import vessel_mesh_context
+from .model import VesselConfig
+from .solver_values import solver_template_values
+
+SOLVER = "granularTwoPhaseFoam"
+DEFAULT_GRID = (36, 82)
+NU_S = 1e-3  # case 2 solid kinematic viscosity [m^2/s] (paper)
+D0 = 1e-5  # Mohr-Coulomb threshold rate [1/s], as for the channel
+CONFIG_COPY = "vessel.toml"  # the case file, kept in the case for the record
+
+
+@dataclass(frozen=True)
+class Preset:
+    rheology: str  # solver_src rheology name
+    phi: float  # default angle of internal friction [deg]
+    eos_inlet: bool  # True: inlet P from the EOS, overriding the file
+
+
+PRESETS = {
+    "paper-case2": Preset(rheology="viscous", phi=45.0, eos_inlet=True),
+    "paper-case3": Preset(rheology="MohrCoulomb", phi=45.0, eos_inlet=False),
+}
+
+
+@dataclass(frozen=True)
+class VesselSpec:
+    preset: str
+    rheology: str
+    phi: float  # deg (used by Mohr-Coulomb)
+    phi_wall: float  # deg
+    nu_s: float  # m^2/s (used by viscous)
+    d0: float  # 1/s
+    nr: int
+    nz: int
+    config: VesselConfig
+    config_file: Path  # where the vessel was read from
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["config_file"] = str(self.config_file)
+        return d
+
+
+def parse_grid(text: str | None) -> tuple[int, int]:
+    """'36x82' -> (36, 82); None = the default grid."""
+    if text is None:
+        return DEFAULT_GRID
+    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", str(text))
+    if not m:
+        raise UserError(f"--grid: '{text}' is not of the form NRxNZ; give radial x axial cells, e.g. --grid 36x82")
+    return int(m.group(1)), int(m.group(2))
+
+
+def vessel_spec_from_args(
+    preset: str = "paper-case3",
+    phi: str | float | None = None,
+    phi_wall: str | float | None = None,
+    grid: str | None = None,
+    config: Path | None = None,
+) -> VesselSpec:
+    """Validated spec from CLI values (None = default); UserError names the flag or field."""
+    if preset not in PRESETS:
+        raise UserError(f"--preset: '{preset}' is not a preset; use one of: {', '.join(PRESETS)}")
+    p = PRESETS[preset]
+    if p.rheology != "MohrCoulomb" and (phi is not None or phi_wall is not None):
+        flag = "--phi" if phi is not None else "--phi-wall"
+        raise UserError(f"{flag}: {preset} is viscous and has no friction angle; drop {flag} or use --preset paper-case3")
+    ph = p.phi if phi is None else parse_float("--phi", phi, "the internal friction angle in degrees, e.g. 45")
+    require_angle("--phi", ph)
+    pw = ph if phi_wall is None else parse_float("--phi-wall", phi_wall, "the wall friction angle in degrees")
+    require_angle("--phi-wall", pw)
+    if pw > ph:
+        raise UserError(f"--phi-wall: {pw:g} exceeds --phi {ph:g}; the wall friction angle must be <= phi (Eq. 18)")
+    nr, nz = parse_grid(grid)
+    cfg = load_vessel_config(config)
+    if p.eos_inlet:
+        cfg = with_inlet_solid_pressure(cfg, None)
+    vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
+    return VesselSpec(preset, p.rheology, ph, pw, NU_S, D0, nr, nz, cfg, config or DEFAULT_CONFIG)
+
+
+def template_context(spec: VesselSpec) -> dict[str, Any]:
+    """jinja2 variables for the whole of templates/vessel (without the build paths)."""
+    ctx = vessel_mesh_context(spec.config, spec.nr, spec.nz)
+    physics = {"rheology": spec.rheology, "phi": spec.phi, "phi_wall": spec.phi_wall, "nu_s": spec.nu_s, "d0": spec.d0}
+    return ctx | solver_template_values(spec.config, ctx) | physics
+
+
+def setup_vessel(
+    case: Path,
+    preset: str = "paper-case3",
+    phi: str | float | None = None,
+    phi_wall: str | float | None = None,
+    grid: str | None = None,
+    config: Path | None = None,
+    force: bool = False,
+) -> Path:
+    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config)
+    toolchain.require_runtime()
+    build = toolchain.require_build()
+    env = toolchain.run_env(build)
+    ctx = template_context(spec) | {"appbin": str(build.appbin), "libbin": str(build.libbin)}
+    config_text = spec.config_file.read_text()
+
+    def fill(tmp: Path) -> None:
+        render_tree(TEMPLATES_DIR / "vessel", tmp, ctx)
+        (tmp / CONFIG_COPY).write_text(config_text)
+        run_utility(["blockMesh"], tmp, env, "log.blockMesh")
+        run_utility(["topoSet"], tmp, env, "log.topoSet")
+
+    meta = {
+        "kind": "vessel",
+        "solver": SOLVER,
+        "parameters": spec.to_dict() | {"ports": ctx["ports"], "grid": ctx["mesh"]["grid"]},
+    }
+    return create_case(case, force, fill, meta)

@@ -1,0 +1,52 @@
+"""Shared fixtures: the solver build, and a helper to run the CLI in-process."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from foamgran.cli import main
+
+HAVE_OPENFOAM = shutil.which("blockMesh") is not None
+
+
+def cli(*args: str | Path, capsys=None) -> tuple[int, str, str]:
+    """Run `foamgran ARGS` in-process; returns (exit code, stdout, stderr)."""
+    rc = main([str(a) for a in args])
+    out, err = capsys.readouterr() if capsys else ("", "")
+    return rc, out, err
+
+
+@pytest.fixture(scope="session")
+def build():
+    if not HAVE_OPENFOAM:
+        pytest.skip("OpenFOAM (blockMesh) not installed: run ./scripts/bootstrap.sh")
+    from foamgran import toolchain
+
+    return toolchain.ensure_built()
+
+
+@pytest.fixture(scope="session")
+def channel_runs(build, tmp_path_factory):
+    """Run (once per session) channel cases keyed by their CLI flags."""
+    from foamgran.channel.setup import setup_channel
+    from foamgran.channel.spec import channel_spec_from_args
+    from foamgran.post.dispatch import post_case
+    from foamgran.runner import run_case
+
+    root = tmp_path_factory.mktemp("channel")
+    cache: dict[tuple, dict] = {}
+
+    def get(**flags) -> dict:
+        key = tuple(sorted(flags.items()))
+        if key not in cache:
+            name = "_".join(f"{k}{v}" for k, v in key) or "default"
+            case = root / name.replace(".", "p")
+            setup_channel(case, channel_spec_from_args(**flags))
+            run_case(case, show_progress=False)
+            cache[key] = post_case(case) | {"case_dir": str(case)}
+        return cache[key]
+
+    return get

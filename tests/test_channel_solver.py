@@ -1,0 +1,105 @@
+"""Real granularSimpleFoam runs on coarse meshes against the paper's statements.
+
+Grids keep the cell size near 0.125 m across and 0.25 m along the height,
+so widths 1, 2, 3 m use 8, 16, 24 cells across.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from foamgran.post.janssen import G
+
+RHO = 1132.4
+pytestmark = pytest.mark.solver
+
+
+def p_at(s: dict, depth: float) -> float:
+    cl = s["centerline"]
+    return float(np.interp(depth, cl["depth_m"], cl["P_Pa"]))
+
+
+def test_frictionless_is_hydrostatic_with_flat_profile(channel_runs):
+    s = channel_runs(phi="0", cells="16x48")
+    assert s["converged"] is True
+    # P at 10 m depth within 2% of rho g z = 111.1 kPa
+    assert p_at(s, 10.0) == pytest.approx(RHO * G * 10.0, rel=0.02)
+    # ~1.33e5 Pa at the bottom (last cell centre, 0.125 m above the exit)
+    cl = s["centerline"]
+    assert cl["P_Pa"][-1] == pytest.approx(RHO * G * cl["depth_m"][-1], rel=0.02)
+    assert cl["P_Pa"][-1] > 1.3e5
+    v = np.array(s["cross_section"]["v_m_s"])
+    assert len(v) == 16
+    assert v.min() / v.max() > 0.95
+
+
+@pytest.mark.parametrize("width, nx", [(1, 8), (2, 16), (3, 24)])
+def test_friction_rises_then_saturates(channel_runs, width, nx):
+    s = channel_runs(phi="30", width=str(width), cells=f"{nx}x48")
+    assert s["converged"] is True
+    sat = RHO * G * width / (2 * np.sin(np.radians(30)))
+    # near the top P grows (roughly hydrostatically), deep down it levels off
+    assert p_at(s, 1.0) < p_at(s, 3.0) < p_at(s, 9.0)
+    assert p_at(s, 11.0) - p_at(s, 9.0) < 0.06 * p_at(s, 9.0)
+    assert p_at(s, 9.0) < 0.5 * RHO * G * 9.0  # far below hydrostatic
+    assert p_at(s, 9.0) == pytest.approx(sat * (1 - np.exp(-2 * 0.5 * 9.0 / width)), rel=0.1)
+
+
+def test_saturated_pressure_proportional_to_width(channel_runs):
+    p = {w: p_at(channel_runs(phi="30", width=str(w), cells=f"{n}x48"), 11.0) for w, n in ((1, 8), (3, 24))}
+    ratio = p[3] / p[1]
+    assert 2.7 <= ratio <= 3.3, ratio
+
+
+def test_pressure_decreases_with_friction(channel_runs):
+    phis = [0, 10, 20, 30, 45]
+    runs = [channel_runs(phi=str(phi), cells="16x48") for phi in phis]
+    assert all(r["converged"] for r in runs)
+    p9 = [p_at(r, 9.0) for r in runs]
+    assert all(a > b for a, b in zip(p9, p9[1:])), p9
+
+
+def test_plug_flow_and_outflow(channel_runs):
+    s = channel_runs(phi="20", cells="16x48")
+    assert s["converged"] is True
+    x = np.array(s["cross_section"]["x_m"])
+    v = np.array(s["cross_section"]["v_m_s"])
+    core = np.abs(x - 1.0) <= 0.5
+    # the core moves as one block: spread below 1% across the middle half
+    assert v[core].min() / v[core].max() > 0.99
+    assert s["derived"]["outflow_bulk_velocity_m_s"] == pytest.approx(1e-3, rel=1e-3)
+    # the section carries the imposed flux as well (steady, incompressible)
+    assert np.mean(v) == pytest.approx(1e-3, rel=0.01)
+
+
+def test_summary_contract(channel_runs, tmp_path):
+    s = channel_runs(phi="20", cells="16x48")
+    on_disk = json.loads((__import__("pathlib").Path(s["case_dir"]) / "post" / "summary.json").read_text())
+    for key in ("kind", "converged", "iterations", "wall_time_s", "parameters", "centerline", "cross_section"):
+        assert key in on_disk
+    assert on_disk["kind"] == "channel"
+    cl, cs = on_disk["centerline"], on_disk["cross_section"]
+    assert len(cl["depth_m"]) == len(cl["P_Pa"]) == len(cl["v_m_s"]) == 48
+    assert np.all(np.diff(cl["depth_m"]) > 0) and 0 < cl["depth_m"][0] < cl["depth_m"][-1] < 12
+    assert cs["depth_m"] == pytest.approx(6.0)
+    assert np.all(np.diff(cs["x_m"]) > 0) and 0 < cs["x_m"][0] and cs["x_m"][-1] < 2
+    assert on_disk["parameters"]["phi"] == 20 and on_disk["parameters"]["phi_wall"] == 20
+    assert on_disk["iterations"] > 0 and on_disk["wall_time_s"] > 0
+
+
+def test_paraview_files_open(channel_runs):
+    import pyvista as pv
+    from pathlib import Path
+
+    case = Path(channel_runs(phi="20", cells="16x48")["case_dir"])
+    r = pv.OpenFOAMReader(str(case / "case.foam"))
+    r.set_active_time_value(r.time_values[-1])
+    m = r.read()["internalMesh"]
+    assert {"P", "U", "eta"} <= set(m.cell_data.keys())
+    vtm = sorted((case / "VTK").glob("*.vtm"))
+    assert vtm
+    blocks = pv.read(vtm[-1])
+    assert "P" in blocks["internal"].cell_data.keys()

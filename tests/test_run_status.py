@@ -1,0 +1,51 @@
+"""The run reports its outcome honestly and keeps its logs and last good time."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+
+from conftest import cli
+
+pytestmark = pytest.mark.solver
+
+
+def _edit(path, pattern, repl):
+    text = path.read_text()
+    new, n = re.subn(pattern, repl, text, flags=re.M)
+    assert n == 1, pattern
+    path.write_text(new)
+
+
+def test_iteration_cap_is_not_converged(build, tmp_path, capsys):
+    case = tmp_path / "c"
+    assert cli("setup", "channel", case, "--cells", "8x24", capsys=capsys)[0] == 0
+    _edit(case / "system" / "controlDict", r"^endTime\s+\d+;", "endTime         40;")
+    rc, out, _ = cli("run", case, "--quiet", capsys=capsys)
+    assert rc == 1 and "not converged" in out
+    run = json.loads((case / "run.json").read_text())
+    assert run["status"] == "not_converged" and run["converged"] is False
+    rc, _, _ = cli("post", case, capsys=capsys)
+    assert rc == 0
+    s = json.loads((case / "post" / "summary.json").read_text())
+    assert s["converged"] is False and s["iterations"] == 40
+
+
+def test_divergence_stops_and_keeps_last_good_time(build, tmp_path, capsys):
+    case = tmp_path / "c"
+    assert cli("setup", "channel", case, "--cells", "8x24", capsys=capsys)[0] == 0
+    # An aggressive pressure relaxation with no velocity relaxation blows up
+    # this stiff problem; write every iteration so a good time exists.
+    _edit(case / "system" / "fvSolution", r"^(\s*)P_rgh(\s+)0\.3;", r"\1P_rgh\g<2>1.9;")
+    _edit(case / "system" / "controlDict", r"^writeInterval\s+\d+;", "writeInterval   1;")
+    rc, _, err = cli("run", case, "--quiet", capsys=capsys)
+    assert rc == 3, err
+    assert "diverged" in err
+    run = json.loads((case / "run.json").read_text())
+    assert run["status"] == "diverged" and run["converged"] is False
+    assert (case / "log.granularSimpleFoam").read_text().count("DIVERGED") == 1
+    times = [p for p in case.iterdir() if p.name.isdigit() and p.name != "0"]
+    assert times, "the last good time directory is kept"
+    assert (case / "0" / "U").is_file()

@@ -41,15 +41,20 @@ def test_friction_rises_then_saturates(channel_runs, width, nx):
     s = channel_runs(phi="30", width=str(width), cells=f"{nx}x48")
     assert s["converged"] is True
     sat = RHO * G * width / (2 * np.sin(np.radians(30)))
-    # near the top P grows (roughly hydrostatically), deep down it levels off
+    # near the top P grows at a good part of the hydrostatic rate; at 8-9 m
+    # (clear of the exit distortion, which reaches ~D/2 up) it has levelled off
+    slope_top = (p_at(s, 1.25) - p_at(s, 0.25)) / 1.0
+    slope_deep = (p_at(s, 9.0) - p_at(s, 8.0)) / 1.0
+    assert slope_top > 0.3 * RHO * G
+    assert 0 <= slope_deep < 0.1 * RHO * G
     assert p_at(s, 1.0) < p_at(s, 3.0) < p_at(s, 9.0)
-    assert p_at(s, 11.0) - p_at(s, 9.0) < 0.06 * p_at(s, 9.0)
     assert p_at(s, 9.0) < 0.5 * RHO * G * 9.0  # far below hydrostatic
     assert p_at(s, 9.0) == pytest.approx(sat * (1 - np.exp(-2 * 0.5 * 9.0 / width)), rel=0.1)
 
 
 def test_saturated_pressure_proportional_to_width(channel_runs):
-    p = {w: p_at(channel_runs(phi="30", width=str(w), cells=f"{n}x48"), 11.0) for w, n in ((1, 8), (3, 24))}
+    # 9 m: saturated for D = 1 and 3 m (Janssen: 100% and 95%), above the exit
+    p = {w: p_at(channel_runs(phi="30", width=str(w), cells=f"{n}x48"), 9.0) for w, n in ((1, 8), (3, 24))}
     ratio = p[3] / p[1]
     assert 2.7 <= ratio <= 3.3, ratio
 

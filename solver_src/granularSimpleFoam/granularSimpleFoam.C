@@ -110,6 +110,8 @@ int main(int argc, char *argv[])
     {
         Info<< nl << "NOT CONVERGED: iteration limit "
             << runTime.timeName() << " reached" << nl << endl;
+        // keep the last iterate for inspection
+        runTime.writeNow();
     }
 
     Info<< "End\n" << endl;

@@ -32,7 +32,6 @@ def read_latest(case: Path) -> CellData:
         raise UserError(f"CASE: {case} has no results yet; run `foamgran run {case}` first")
     r.set_active_time_value(times[-1])
     r.cell_to_point_creation = False
-    r.reader.SetUse64BitFloats(True)  # the default float32 would round P
     r.enable_all_patch_arrays()
     data = r.read()
     internal = data["internalMesh"]

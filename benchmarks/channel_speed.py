@@ -1,0 +1,72 @@
+"""Channel speed benchmark: wall time and iterations to convergence, one core.
+
+    .venv/bin/python benchmarks/channel_speed.py [--repeat 3] [--grids 24x72,48x144,96x288]
+
+Each run is a fresh case (setup --force) of the paper's channel, phi = 30,
+D = 2 m, H = 12 m; the time is the solver's wall time measured by
+`foamgran run` (mesh generation excluded). Prints the median of the
+repeats and the spread, and the growth of iterations per grid doubling.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import tempfile
+from pathlib import Path
+
+from foamgran.channel.setup import setup_channel
+from foamgran.channel.spec import channel_spec_from_args
+from foamgran.runner import run_case
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--grids", default="24x72,48x144,96x288")
+    ap.add_argument("--phi", default="30")
+    ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE",
+                    help="numerics override, e.g. relax_eta=0.2")
+    ap.add_argument("--json", type=Path, help="also write the table here")
+    a = ap.parse_args()
+    numerics = {k: float(v) for k, v in (s.split("=", 1) for s in a.set)}
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="foamgran-bench-") as tmp:
+        for grid in a.grids.split(","):
+            times, iters, conv = [], [], []
+            for i in range(a.repeat):
+                case = Path(tmp) / f"c{grid}"
+                spec = channel_spec_from_args(phi=a.phi, cells=grid, **numerics)
+                setup_channel(case, spec, force=True)
+                r = run_case(case, show_progress=False)
+                times.append(r.wall_time_s)
+                iters.append(r.iterations)
+                conv.append(r.converged)
+                print(f"  {grid} run {i + 1}: {r.status}, {r.iterations} iterations, {r.wall_time_s:.2f} s",
+                      file=sys.stderr, flush=True)
+            rows.append({
+                "grid": grid, "cells": spec.nx * spec.ny, "converged": all(conv),
+                "iterations": int(statistics.median(iters)),
+                "wall_time_s_median": statistics.median(times),
+                "wall_time_s_min": min(times), "wall_time_s_max": max(times),
+                "ms_per_iteration": 1e3 * statistics.median(times) / max(1, statistics.median(iters)),
+            })
+    print(f"\nChannel phi = {a.phi}, D = 2 m, H = 12 m, serial; median of {a.repeat} runs")
+    print("| grid | cells | converged | iterations | wall time (s) median [min-max] | ms/iteration | iterations ratio |")
+    print("|---|---|---|---|---|---|---|")
+    prev = None
+    for r in rows:
+        ratio = f"{r['iterations'] / prev:.2f}" if prev else "-"
+        print(f"| {r['grid']} | {r['cells']} | {r['converged']} | {r['iterations']} | "
+              f"{r['wall_time_s_median']:.2f} [{r['wall_time_s_min']:.2f}-{r['wall_time_s_max']:.2f}] | "
+              f"{r['ms_per_iteration']:.2f} | {ratio} |")
+        prev = r["iterations"]
+    if a.json:
+        a.json.write_text(json.dumps(rows, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

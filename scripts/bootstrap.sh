@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Idempotent set-up on Debian 12: everything foamgran needs, nothing twice.
+#  1. Debian packages: openfoam (runtime, v1912), g++/make/dpkg-dev (build),
+#     python3-venv; a deb-src entry so `apt-get source openfoam` works.
+#  2. OpenFOAM's source package of the installed version (headers, wmake),
+#     unpacked under ~/.cache/foamgran/src (done by `foamgran build`).
+#  3. The virtual environment .venv with foamgran (editable) and its tests.
+#  4. `foamgran build`: our solvers, built once per solver_src version into
+#     ~/.local/share/foamgran/build/<hash>.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+
+need=()
+command -v blockMesh >/dev/null 2>&1 || need+=(openfoam)
+command -v g++ >/dev/null 2>&1 || need+=(g++)
+command -v make >/dev/null 2>&1 || need+=(make)
+command -v dpkg-source >/dev/null 2>&1 || need+=(dpkg-dev)
+command -v mpirun >/dev/null 2>&1 || need+=(openmpi-bin)
+python3 -c 'import ensurepip, venv' >/dev/null 2>&1 || need+=(python3-venv)
+
+# `apt-get source` needs a deb-src line for Debian's main archive
+if ! grep -RqsE '^(deb-src|Types:.*deb-src)' /etc/apt/sources.list /etc/apt/sources.list.d/; then
+    echo "bootstrap: adding a deb-src entry (/etc/apt/sources.list.d/foamgran-src.sources) for apt-get source openfoam"
+    $SUDO tee /etc/apt/sources.list.d/foamgran-src.sources >/dev/null <<'SRC'
+Types: deb-src
+URIs: http://deb.debian.org/debian
+Suites: bookworm bookworm-updates
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+SRC
+    fresh_src=1
+fi
+
+if [ ${#need[@]} -gt 0 ] || [ -n "${fresh_src:-}" ]; then
+    echo "bootstrap: apt-get update${need[*]:+; installing ${need[*]}}"
+    $SUDO apt-get update -qq
+    if [ ${#need[@]} -gt 0 ]; then
+        $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null
+    fi
+fi
+
+# Python environment: reinstall only when pyproject.toml changed
+stamp=.venv/.foamgran-installed
+if [ ! -x .venv/bin/python ]; then
+    python3 -m venv .venv
+fi
+if [ ! -f "$stamp" ] || ! cmp -s pyproject.toml "$stamp"; then
+    echo "bootstrap: installing foamgran and its Python packages into .venv"
+    .venv/bin/python -m pip install -q --upgrade pip >/dev/null
+    .venv/bin/python -m pip install -q -e '.[test]'
+    cp pyproject.toml "$stamp"
+fi
+
+# Headers + wmake from the source package, then our solvers (only if changed)
+.venv/bin/foamgran build

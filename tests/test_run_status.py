@@ -38,7 +38,7 @@ def test_divergence_stops_and_keeps_last_good_time(build, tmp_path, capsys):
     assert cli("setup", "channel", case, "--cells", "8x24", capsys=capsys)[0] == 0
     # An aggressive pressure relaxation with no velocity relaxation blows up
     # this stiff problem; write every iteration so a good time exists.
-    _edit(case / "system" / "fvSolution", r"^(\s*)P_rgh(\s+)0\.3;", r"\1P_rgh\g<2>1.9;")
+    _edit(case / "system" / "fvSolution", r"^(\s*)P_rgh(\s+)[0-9.]+;", r"\1P_rgh\g<2>1.9;")
     _edit(case / "system" / "controlDict", r"^writeInterval\s+\d+;", "writeInterval   1;")
     rc, _, err = cli("run", case, "--quiet", capsys=capsys)
     assert rc == 3, err

@@ -28,8 +28,8 @@ class ChannelSpec:
     max_iterations: int = 20000
     tol_P: float = 1e-6  # max|dP|/max|P| per iteration
     tol_U: float = 1e-6  # max|dU|/U_outflow per iteration
-    relax_P: float = 0.3
-    relax_U: float = 0.7
+    relax_P: float = 0.2
+    relax_U: float = 0.8
     # eta = P sin(phi)/Delta is a stiff Picard fixed point: at 0.5 some grids
     # (8x48, 16x48) oscillate forever; 0.1 converged on every grid tried
     relax_eta: float = 0.1

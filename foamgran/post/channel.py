@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 
 from .foamdata import CellData, column_average, read_latest  # noqa: E402
 from .janssen import G, janssen_pressure, janssen_saturation  # noqa: E402
-from .logs import convergence_history  # noqa: E402
+from .logs import CHANNEL_CONVERGENCE, convergence_history  # noqa: E402
 
 
 def channel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
@@ -122,10 +122,10 @@ def channel_figures(case: Path, s: dict, data: CellData) -> list[str]:
     return files
 
 
-def convergence_figure(case: Path, log: Path, title: str) -> str | None:
+def convergence_figure(case: Path, log: Path, title: str, line=CHANNEL_CONVERGENCE) -> str | None:
     if not log.is_file():
         return None
-    h = convergence_history(log)
+    h = convergence_history(log, line)
     fig, ax = plt.subplots(figsize=(5.5, 3.5))
     for name, vals in h.items():
         if len(vals):

@@ -8,12 +8,20 @@ import numpy as np
 from PyFoam.LogAnalysis.BoundingLogAnalyzer import BoundingLogAnalyzer
 from PyFoam.LogAnalysis.RegExpLineAnalyzer import RegExpLineAnalyzer
 
+# The `Convergence:` line of each solver; %f% is PyFoam's float pattern
+CHANNEL_CONVERGENCE = (r"^Convergence: dP = (%f%) dU = (%f%)", ("dP", "dU"))
+VESSEL_CONVERGENCE = (
+    r"^Convergence: dP = (%f%) dp = (%f%) dalpha = (%f%) dUs = (%f%) dUf = (%f%)"
+    r" imbalance solid = (%f%) liquid = (%f%)",
+    ("dP", "dp", "dalpha", "dUs", "dUf", "imbalance solid", "imbalance liquid"),
+)
 
-def convergence_history(log: Path, fields: tuple[str, ...] = ("dP", "dU")) -> dict[str, np.ndarray]:
+
+def convergence_history(log: Path, line: tuple[str, tuple[str, ...]] = CHANNEL_CONVERGENCE) -> dict[str, np.ndarray]:
     """Iteration series of linear-solver initial residuals and our change measures."""
+    pattern, titles = line
     an = BoundingLogAnalyzer(doTimelines=True, doFiles=False)
-    pattern = "^Convergence: " + " ".join(f"{f} = (%f%)" for f in fields)
-    an.addAnalyzer("conv", RegExpLineAnalyzer("conv", pattern, titles=list(fields), doTimelines=True, doFiles=False))
+    an.addAnalyzer("conv", RegExpLineAnalyzer("conv", pattern, titles=list(titles), doTimelines=True, doFiles=False))
     with open(log, errors="replace") as fh:
         an.analyze(fh)
     out: dict[str, np.ndarray] = {}
@@ -23,5 +31,5 @@ def convergence_history(log: Path, fields: tuple[str, ...] = ("dP", "dU")) -> di
             out[f"residual {name}"] = np.array(lin.getValues(name), dtype=float)
     conv = an.getAnalyzer("conv").lines
     for name in conv.getValueNames():
-        out[name] = np.array(conv.getValues(name), dtype=float)
+        out[name] = np.abs(np.array(conv.getValues(name), dtype=float))
     return out

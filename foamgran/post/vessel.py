@@ -1,0 +1,197 @@
+"""`foamgran post` for a vessel case: axial profiles, mass balance, port flows, figures.
+
+The axis of the wedge is y (top at y = height), the radius is x; cell
+centres of the 1-cell-thick wedge lie on the x-y plane. Mid-radius means
+r = half the local vessel radius, interpolated along each cell row.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from .channel import convergence_figure  # noqa: E402
+from .foamdata import CellData, read_latest  # noqa: E402
+from .logs import VESSEL_CONVERGENCE  # noqa: E402
+
+_PORT = re.compile(r"^Port (\S+): solid (\S+) liquid (\S+)")
+_SOURCES = re.compile(r"^Port sources: solid (\S+) liquid (\S+)")
+
+
+def local_radius(zones: list[dict], depth: np.ndarray) -> np.ndarray:
+    r = np.full(np.shape(depth), np.nan)
+    for z in zones:
+        sel = (depth >= z["depth_top"]) & (depth <= z["depth_bottom"])
+        r[sel] = z["radius"]
+    return r
+
+
+def rows(data: CellData) -> tuple[np.ndarray, list[np.ndarray]]:
+    """Unique cell-row heights and, per row, the cell indices sorted by radius."""
+    y = np.round(data.centres[:, 1], 9)
+    ys = np.unique(y)
+    idx = [np.where(y == yy)[0][np.argsort(data.centres[y == yy, 0])] for yy in ys]
+    return ys, idx
+
+
+def axial_profile(data: CellData, height: float, zones: list[dict]) -> dict:
+    ys, idx = rows(data)
+    depth = height - ys
+    R = local_radius(zones, depth)
+    out = {"r_m": [], "depth_m": [], "P_Pa": [], "p_Pa": [], "r_s": []}
+    for d, rr, ii in sorted(zip(depth, R, idx), key=lambda t: t[0]):
+        x = data.centres[ii, 0]
+        rm = 0.5 * rr
+        out["r_m"].append(float(rm))
+        out["depth_m"].append(float(d))
+        for key, field in (("P_Pa", "P"), ("p_Pa", "p"), ("r_s", "alpha.solid")):
+            out[key].append(float(np.interp(rm, x, data.fields[field][ii])))
+    return out
+
+
+def wall_profile(data: CellData, height: float) -> dict:
+    """Solid pressure in the outermost cell of each row: the load the shell sees."""
+    ys, idx = rows(data)
+    pairs = sorted(((height - yy, float(data.fields["P"][ii[-1]]), float(data.centres[ii[-1], 0]))
+                    for yy, ii in zip(ys, idx)))
+    return {"depth_m": [p[0] for p in pairs], "P_Pa": [p[1] for p in pairs], "r_m": [p[2] for p in pairs]}
+
+
+def log_port_flows(log: Path) -> dict:
+    """The solver's last 'Port ...' block (whole vessel, kg/s, positive out)."""
+    ports: dict[str, dict] = {}
+    sources = None
+    if log.is_file():
+        for ln in log.read_text(errors="replace").splitlines():
+            if ln.startswith("Port flows"):
+                ports = {}
+            elif m := _PORT.match(ln):
+                ports[m.group(1)] = {"solid_kg_s": float(m.group(2)), "liquid_kg_s": float(m.group(3))}
+            elif m := _SOURCES.match(ln):
+                sources = {"solid_kg_s": float(m.group(1)), "liquid_kg_s": float(m.group(2))}
+    if sources:
+        ports["sources"] = sources
+    return ports
+
+
+def mass_balance(ports: dict) -> dict:
+    out = {}
+    for phase in ("solid", "liquid"):
+        vals = [p[f"{phase}_kg_s"] for p in ports.values()]
+        inflow = -sum(v for v in vals if v < 0)
+        outflow = sum(v for v in vals if v > 0)
+        out[phase] = {"in_kg_s": inflow, "out_kg_s": outflow,
+                      "imbalance": (inflow - outflow) / inflow if inflow > 0 else None}
+    return out
+
+
+def vessel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
+    p = meta["parameters"]
+    cfg = p["config"]
+    ports = log_port_flows(case / run["log"])
+    return {
+        "kind": "vessel",
+        "converged": bool(run["converged"]),
+        "status": run["status"],
+        "iterations": int(run["iterations"]),
+        "wall_time_s": float(run["wall_time_s"]),
+        "parameters": p,
+        "time": data.time,
+        "axial": axial_profile(data, cfg["height"], cfg["zones"]),
+        "wall": wall_profile(data, cfg["height"]),
+        "mass_balance": mass_balance(ports) if ports else None,
+        "ports": ports,
+    }
+
+
+def _field_map(ax, data: CellData, values: np.ndarray, height: float, title: str, cmap: str, unit: str) -> None:
+    c = data.centres
+    tc = ax.tricontourf(c[:, 0], height - c[:, 1], values, levels=24, cmap=cmap)
+    plt.colorbar(tc, ax=ax, label=unit, shrink=0.8)
+    ax.set_ylim(height, 0)
+    ax.set_xlabel("r (m)")
+    ax.set_title(title, fontsize=9)
+
+
+def vessel_figures(case: Path, s: dict, data: CellData) -> list[str]:
+    out = case / "post"
+    cfg = s["parameters"]["config"]
+    H = cfg["height"]
+    label = f"{s['parameters']['preset']}, {s['parameters']['rheology']}" + (
+        f", $\\phi$ = {s['parameters']['phi']:g}°" if s["parameters"]["rheology"] == "MohrCoulomb" else "")
+    files = []
+    c = data.centres
+
+    # Fig. 6: velocity vectors of both phases
+    fig, axes = plt.subplots(1, 2, figsize=(6.5, 8), sharey=True)
+    ys, idx = rows(data)
+    keep_rows = set(range(0, len(ys), max(1, len(ys) // 40)))
+    sel = np.concatenate([ii[:: max(1, len(ii) // 8)] for k, ii in enumerate(idx) if k in keep_rows])
+    for ax, name, col in ((axes[0], "U.solid", "tab:brown"), (axes[1], "U.liquid", "tab:blue")):
+        U = data.fields[name][sel]
+        mag = np.hypot(U[:, 0], U[:, 1])
+        ref = np.percentile(mag, 90) or 1.0
+        ax.quiver(c[sel, 0], H - c[sel, 1], U[:, 0] / ref, -U[:, 1] / ref, color=col,
+                  scale_units="xy", angles="xy", scale=1 / 0.12, width=0.006)
+        ax.set_ylim(H, 0)
+        ax.set_xlim(0, max(z["radius"] for z in cfg["zones"]) * 1.05)
+        ax.set_xlabel("r (m)")
+        ax.set_title(f"{name} (arrow 0.12 m = {ref * 1e3:.2g} mm/s)", fontsize=8)
+    axes[0].set_ylabel("depth (m)")
+    fig.suptitle(f"Velocity vectors, {label}", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out / "fig06_velocity_vectors.png", dpi=110)
+    plt.close(fig)
+    files.append("fig06_velocity_vectors.png")
+
+    # Fig. 7: maps of P, r_s and p
+    fig, axes = plt.subplots(1, 3, figsize=(9, 8), sharey=True)
+    _field_map(axes[0], data, data.fields["P"], H, "solid pressure P", "viridis", "Pa")
+    _field_map(axes[1], data, data.fields["alpha.solid"], H, "solid fraction $r_s$", "cividis", "-")
+    _field_map(axes[2], data, data.fields["p"], H, "pore pressure p", "plasma", "Pa")
+    axes[0].set_ylabel("depth (m)")
+    fig.suptitle(label, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out / "fig07_fields.png", dpi=110)
+    plt.close(fig)
+    files.append("fig07_fields.png")
+
+    # Fig. 8: P along mid-radius (and at the wall)
+    a, w = s["axial"], s["wall"]
+    fig, ax = plt.subplots(figsize=(5, 5))
+    ax.plot(np.array(a["P_Pa"]) / 1e3, a["depth_m"], "-", lw=2, label="P at mid-radius")
+    ax.plot(np.array(w["P_Pa"]) / 1e3, w["depth_m"], ":", lw=1.5, label="P in the wall cells")
+    for z in cfg["zones"][1:]:
+        ax.axhline(z["depth_top"], color="0.7", lw=0.8)
+    ax.set_ylim(H, 0)
+    ax.set_xlabel("P (kPa)")
+    ax.set_ylabel("depth (m)")
+    ax.set_title(f"Solid pressure, {label}", fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "fig08_pressure_mid_radius.png", dpi=110)
+    plt.close(fig)
+    files.append("fig08_pressure_mid_radius.png")
+    return files
+
+
+def post_vessel(case: Path, meta: dict, run: dict, env: dict[str, str]) -> dict:
+    from .vtk import export_vtk
+
+    data = read_latest(case)
+    (case / "post").mkdir(exist_ok=True)
+    s = vessel_summary(case, meta, run, data)
+    figs = vessel_figures(case, s, data)
+    conv = convergence_figure(case, case / run["log"], f"Convergence, {case.name}", VESSEL_CONVERGENCE)
+    s["figures"] = figs + ([conv] if conv else [])
+    s["vtk"] = export_vtk(case, env, expect=("P", "p", "alpha.solid", "U.solid", "U.liquid"))
+    (case / "post" / "summary.json").write_text(json.dumps(s, indent=1) + "\n")
+    return s

@@ -52,6 +52,20 @@ def _parser() -> argparse.ArgumentParser:
     post = sub.add_parser("post", help="write CASE/post/summary.json and figures")
     post.add_argument("case", metavar="CASE", type=Path)
 
+    st = sub.add_parser("study", help="run a whole study (the paper's cases) and write a report")
+    st.add_argument("which", choices=["paper"], help="which study")
+    st.add_argument("outdir", metavar="OUTDIR", type=Path)
+    st.add_argument("--jobs", metavar="N", default="2", help="cases run at once (default 2)")
+    st.add_argument("--quick", action="store_true", help="the same set on coarse grids")
+
+    sw = sub.add_parser("sweep", help="run a case for every combination of parameter values")
+    sw.add_argument("kind", metavar="KIND", help="channel | vessel")
+    sw.add_argument("outdir", metavar="OUTDIR", type=Path)
+    sw.add_argument("--vary", action="append", default=[], metavar="NAME=V1,V2", help="a setup flag and its values")
+    sw.add_argument("--set", action="append", default=[], metavar="NAME=V", help="a setup flag held fixed")
+    sw.add_argument("--output", action="append", default=[], metavar="NAME", help="a column of the table")
+    sw.add_argument("--jobs", metavar="N", default="2", help="cases run at once (default 2)")
+
     b = sub.add_parser("build", help="build the solvers (only when solver_src changed)")
     b.add_argument("--force", action="store_true", help="rebuild even if up to date")
     sub.add_parser("doctor", help="list what is found and what is missing")
@@ -97,6 +111,34 @@ def _cmd_post(a: argparse.Namespace) -> int:
     return 0
 
 
+def _jobs(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise UserError(f"--jobs: '{text}' is not an integer; give the number of cases to run at once") from None
+    if n < 1:
+        raise UserError(f"--jobs: {n} must be >= 1; give the number of cases to run at once")
+    return n
+
+
+def _cmd_study(a: argparse.Namespace) -> int:
+    from .study.study import study_paper
+
+    s = study_paper(a.outdir, jobs=_jobs(a.jobs), quick=a.quick)
+    bad = [c["name"] for c in s["cases"] if not c["converged"]]
+    print(f"foamgran: wrote {a.outdir / 'report.html'} and {a.outdir / 'study.json'}; "
+          f"{len(s['cases']) - len(bad)}/{len(s['cases'])} cases converged" + (f" (not: {', '.join(bad)})" if bad else ""))
+    return 0 if not bad else 1
+
+
+def _cmd_sweep(a: argparse.Namespace) -> int:
+    from .study.study import sweep
+
+    rows = sweep(a.kind, a.outdir, a.vary, a.set, a.output, jobs=_jobs(a.jobs))
+    print(f"foamgran: wrote {a.outdir / 'sweep.csv'} and {a.outdir / 'sweep.json'} ({len(rows)} cases)")
+    return 0
+
+
 def _cmd_build(a: argparse.Namespace) -> int:
     from . import toolchain
 
@@ -116,7 +158,8 @@ def _cmd_doctor(a: argparse.Namespace) -> int:
     return 0 if bad == 0 else 1
 
 
-COMMANDS = {"setup": _cmd_setup, "run": _cmd_run, "post": _cmd_post, "build": _cmd_build, "doctor": _cmd_doctor}
+COMMANDS = {"setup": _cmd_setup, "run": _cmd_run, "post": _cmd_post, "study": _cmd_study, "sweep": _cmd_sweep,
+            "build": _cmd_build, "doctor": _cmd_doctor}
 
 
 def main(argv: list[str] | None = None) -> int:

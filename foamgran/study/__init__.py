@@ -1,0 +1,1 @@
+"""Studies: the paper's full set of cases, generic sweeps, grid convergence, the report."""

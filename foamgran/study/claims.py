@@ -1,0 +1,110 @@
+"""The paper's quantitative statements beside ours: value, difference, status.
+
+Each check states its own criterion; "differs" is reported as such, never
+loosened to pass. Missing cases give "not run".
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..post.janssen import G
+
+RHO = 1132.4
+
+
+def _interp(depth, values, at: float) -> float:
+    return float(np.interp(at, depth, values))
+
+
+def _row(statement, paper, ours, diff, ok, criterion) -> dict:
+    return {"statement": statement, "paper": paper, "ours": ours, "difference": diff,
+            "status": "not run" if ok is None else ("reproduced" if ok else "differs"), "criterion": criterion}
+
+
+def channel_claims(runs: dict[str, dict]) -> list[dict]:
+    rows = []
+    s0 = runs.get("channel_D2_phi0")
+    if s0:
+        r = s0["derived"]["profile_min_over_max"]
+        rows.append(_row("phi = 0: flat velocity profile (pure slip)", "flat", f"min/max = {r:.4f}", f"{1 - r:.2%}",
+                         r > 0.95, "min/max across > 0.95"))
+        cl = s0["centerline"]
+        pb = cl["P_Pa"][-1]
+        rows.append(_row("phi = 0: hydrostatic P, 1.3e5 Pa at 12 m", "1.3e5 Pa",
+                         f"{pb:.4g} Pa at {cl['depth_m'][-1]:.3g} m", f"{pb / 1.3e5 - 1:+.1%}",
+                         abs(_interp(cl["depth_m"], cl["P_Pa"], 10.0) / (RHO * G * 10) - 1) < 0.02,
+                         "P(10 m) within 2 % of rho g z"))
+    else:
+        rows.append(_row("phi = 0: hydrostatic P, flat profile", "1.3e5 Pa", "-", "-", None, "-"))
+    d1, d3 = runs.get("channel_D1_phi30"), runs.get("channel_D3_phi30")
+    if d1 and d3:
+        p1 = _interp(d1["centerline"]["depth_m"], d1["centerline"]["P_Pa"], 9.0)
+        p3 = _interp(d3["centerline"]["depth_m"], d3["centerline"]["P_Pa"], 9.0)
+        rows.append(_row("saturated P proportional to D (phi = 30)", "P(D=3)/P(D=1) = 3", f"{p3 / p1:.3f} (at 9 m)",
+                         f"{p3 / p1 / 3 - 1:+.1%}", abs(p3 / p1 / 3 - 1) <= 0.10, "ratio within 3 +/- 10 %"))
+    else:
+        rows.append(_row("saturated P proportional to D", "ratio 3", "-", "-", None, "-"))
+    phis = sorted((s["parameters"]["phi"], s) for k, s in runs.items() if k.startswith("channel_D2_phi"))
+    if len(phis) >= 2:
+        p9 = [_interp(s["centerline"]["depth_m"], s["centerline"]["P_Pa"], 9.0) for _, s in phis]
+        txt = ", ".join(f"{ph:g}: {p / 1e3:.1f}" for (ph, _), p in zip(phis, p9))
+        rows.append(_row("P decreases as phi grows (D = 2)", "monotone", f"P(9 m) kPa: {txt}", "-",
+                         all(a > b for a, b in zip(p9, p9[1:])), "strictly decreasing"))
+    s20 = runs.get("channel_D2_phi20")
+    if s20:
+        c = s20["derived"]["core_min_over_max"]
+        rows.append(_row("phi = 20: plug flow in the core", "plug", f"core spread {1 - c:.3%}", "-", 1 - c < 0.01,
+                         "middle-half spread < 1 %"))
+    return rows
+
+
+def _near(a: dict, depth: float, half: float = 0.5) -> float:
+    d = np.array(a["depth_m"])
+    sel = np.abs(d - depth) <= half
+    return float(np.min(np.array(a["P_Pa"])[sel])) if sel.any() else math.nan
+
+
+def vessel_claims(runs: dict[str, dict], grid: dict | None) -> list[dict]:
+    rows = []
+    c2, c3 = runs.get("vessel_case2"), runs.get("vessel_case3")
+    if c2:
+        a = c2["axial"]
+        top, bot = a["P_Pa"][0], a["P_Pa"][-1]
+        rows.append(_row("case 2: P at mid-radius rises ~linearly from ~0 to 1.8e4 Pa", "0 -> 1.8e4 Pa",
+                         f"{top:.3g} -> {bot:.3g} Pa", f"{bot / 1.8e4 - 1:+.0%} at the bottom",
+                         abs(bot / 1.8e4 - 1) < 0.5, "bottom value within 50 % (order of magnitude)"))
+        lo = min(_near(a, 3.0), _near(a, 5.0))
+        rows.append(_row("case 2: P drops toward 0 near inlets 1 and 2", "-> 0", f"min {lo:.3g} Pa near 3/5 m", "-",
+                         lo < 0.25 * max(a["P_Pa"]), "min near the inlets < 25 % of max P"))
+    else:
+        rows.append(_row("case 2 (viscous) profiles", "0 -> 1.8e4 Pa", "-", "-", None, "-"))
+    if c3:
+        a = c3["axial"]
+        top, bot, mean = a["P_Pa"][0], a["P_Pa"][-1], float(np.mean(a["P_Pa"]))
+        rows.append(_row("case 3: P nearly constant, 5e3 Pa top to 5.6e3 Pa bottom (~5.3e3 mean)", "5.3e3 Pa mean",
+                         f"{top:.3g} -> {bot:.3g} Pa, mean {mean:.3g}", f"{mean / 5.3e3 - 1:+.0%} (mean)",
+                         abs(mean / 5.3e3 - 1) < 0.2, "mean within 20 %"))
+        if c2:
+            rows.append(_row("case 3 P far below case 2's", "5.6e3 vs 1.8e4 at the bottom", f"{bot:.3g} vs {c2['axial']['P_Pa'][-1]:.3g} Pa",
+                             "-", bot < 0.5 * c2["axial"]["P_Pa"][-1], "case 3 bottom < half of case 2's"))
+        lo = min(_near(a, 3.0), _near(a, 5.0))
+        rows.append(_row("case 3: P drops near inlets 1 and 2 but not to 0", "> 0", f"min {lo:.3g} Pa", "-",
+                         lo > 0.05 * max(a["P_Pa"]), "min near the inlets > 5 % of max"))
+    phis = sorted((s["parameters"]["phi"], s) for k, s in runs.items()
+                  if k.startswith("vessel_case3_phi") or k == "vessel_case3")
+    if len(phis) >= 2:
+        means = [float(np.mean(s["axial"]["P_Pa"])) for _, s in phis]
+        txt = ", ".join(f"{ph:g}: {m / 1e3:.2f}" for (ph, _), m in zip(phis, means))
+        rows.append(_row("P decreases as phi grows (vessel)", "monotone", f"mean P kPa: {txt}", "-",
+                         all(x > y for x, y in zip(means, means[1:])), "strictly decreasing"))
+    if grid and grid.get("dp"):
+        d = grid["dp"]
+        ch = [abs(b / a - 1) for a, b in zip(d, d[1:])]
+        txt = ", ".join(f"{c:.1%}" for c in ch)
+        rows.append(_row("grid: inlet-outlet p difference changes ~30 %, ~3 %, ~0 % per refinement",
+                         "30 %, 3 %, ~0 %", txt, "-", len(ch) >= 3 and ch[-1] < 0.03,
+                         "last two grids within 3 %"))
+    return rows

@@ -1,0 +1,101 @@
+"""Run a list of cases concurrently, each a normal case folder; reuse finished ones.
+
+Each case is set up, run and post-processed by the CLI in a subprocess
+(`python -m foamgran ...`), so a study is exactly what a user would type and
+a crash of one case cannot take down the others. A case whose folder holds a
+post/summary.json written for the same parameters (study.key) is reused, so an
+interrupted study resumes where it stopped.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+from .plan import StudyCase
+
+KEY_FILE = "study.key"
+
+
+@dataclass
+class CaseOutcome:
+    case: StudyCase
+    folder: Path
+    status: str  # converged | not_converged | diverged | failed | setup_failed | reused
+    summary: dict | None
+    message: str
+
+
+def _cli(args: list[str], log) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "foamgran", *args], stdout=log, stderr=subprocess.STDOUT, text=True)
+
+
+def finished(folder: Path, case: StudyCase) -> dict | None:
+    s = folder / "post" / "summary.json"
+    k = folder / KEY_FILE
+    if s.is_file() and k.is_file() and k.read_text().strip() == case.key():
+        return json.loads(s.read_text())
+    return None
+
+
+def run_one(case: StudyCase, root: Path) -> CaseOutcome:
+    folder = root / case.name
+    done = finished(folder, case)
+    if done is not None:
+        return CaseOutcome(case, folder, "reused", done, "reused (same parameters)")
+    root.mkdir(parents=True, exist_ok=True)
+    logf = root / f"{case.name}.study.log"
+    with open(logf, "w") as log:
+        r = _cli([*case.setup_args()[:2], str(folder), *case.setup_args()[2:], "--force"], log)
+        if r.returncode != 0:
+            return CaseOutcome(case, folder, "setup_failed", None, f"setup failed, see {logf}")
+        (folder / KEY_FILE).write_text(case.key() + "\n")
+        r = _cli(["run", str(folder), "--quiet"], log)
+        if r.returncode not in (0, 1):
+            return CaseOutcome(case, folder, "failed", None, f"run exit {r.returncode}, see {logf}")
+        r = _cli(["post", str(folder)], log)
+        if r.returncode != 0:
+            return CaseOutcome(case, folder, "failed", None, f"post failed, see {logf}")
+    s = json.loads((folder / "post" / "summary.json").read_text())
+    return CaseOutcome(case, folder, s["status"], s, s["status"])
+
+
+def run_cases(cases: list[StudyCase], root: Path, jobs: int = 1, stream=sys.stderr) -> list[CaseOutcome]:
+    """Run up to `jobs` cases at once with a progress display; results in input order."""
+    running: set[str] = set()
+    done: list[str] = []
+    lock = threading.Lock()
+    t0 = time.monotonic()
+
+    def show() -> None:
+        with lock:
+            line = (f"[study] {len(done)}/{len(cases)} done, {time.monotonic() - t0:.0f} s; "
+                    f"running: {', '.join(sorted(running)) or '-'}")
+        if stream.isatty():
+            stream.write("\r" + line[:160].ljust(160))
+        else:
+            stream.write(line + "\n")
+        stream.flush()
+
+    def job(c: StudyCase) -> CaseOutcome:
+        with lock:
+            running.add(c.name)
+        show()
+        out = run_one(c, root)
+        with lock:
+            running.discard(c.name)
+            done.append(c.name)
+        show()
+        return out
+
+    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        results = list(pool.map(job, cases))
+    if stream.isatty():
+        stream.write("\n")
+    return results

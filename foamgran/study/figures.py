@@ -1,0 +1,136 @@
+"""Study-level figures named after the paper's (fig02 ... fig10)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from ..post.janssen import G, janssen_pressure  # noqa: E402
+
+
+def _save(fig, path: Path) -> str:
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path.name
+
+
+def fig03_profiles(out: Path, runs: dict[str, dict]) -> str | None:
+    sel = {k: s for k, s in runs.items() if k in ("channel_D2_phi0", "channel_D2_phi20")}
+    if not sel:
+        return None
+    fig, ax = plt.subplots(figsize=(5, 3.5))
+    for k, s in sel.items():
+        cs = s["cross_section"]
+        ax.plot(cs["x_m"], np.array(cs["v_m_s"]) * 1e3, "o-", ms=3,
+                label=f"$\\phi$ = {s['parameters']['phi']:g}°")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("v (mm/s, downward)")
+    ax.set_ylim(0, 1.2)
+    ax.set_title("Fig. 3: fully developed velocity, D = 2 m, mid-height", fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return _save(fig, out / "fig03_velocity_profiles.png")
+
+
+def _p_depth(ax, s: dict, label: str, janssen: bool = True) -> None:
+    cl = s["centerline"]
+    p = s["parameters"]
+    (line,) = ax.plot(np.array(cl["P_Pa"]) / 1e3, cl["depth_m"], lw=2, label=label)
+    if janssen and p["phi_wall"] > 0:
+        zz = np.linspace(0, p["height"], 100)
+        ax.plot(janssen_pressure(zz, p["width"], p["phi_wall"], p["rho"]) / 1e3, zz, ":", color=line.get_color(), lw=1)
+
+
+def fig04_width(out: Path, runs: dict[str, dict]) -> str | None:
+    keys = [k for k in ("channel_D1_phi30", "channel_D2_phi30", "channel_D3_phi30") if k in runs]
+    if not keys:
+        return None
+    fig, ax = plt.subplots(figsize=(5, 4.5))
+    for k in keys:
+        _p_depth(ax, runs[k], f"D = {runs[k]['parameters']['width']:g} m")
+    ax.set_ylim(12, 0)
+    ax.set_xlabel("P (kPa)")
+    ax.set_ylabel("depth (m)")
+    ax.set_title("Fig. 4: effect of width, $\\phi = \\phi_w$ = 30° (dotted: Janssen, K = 1)", fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return _save(fig, out / "fig04_pressure_width.png")
+
+
+def fig05_phi(out: Path, runs: dict[str, dict]) -> str | None:
+    keys = [k for k in runs if k.startswith("channel_D2_phi")]
+    if not keys:
+        return None
+    keys.sort(key=lambda k: runs[k]["parameters"]["phi"])
+    fig, ax = plt.subplots(figsize=(5, 4.5))
+    for k in keys:
+        _p_depth(ax, runs[k], f"$\\phi$ = {runs[k]['parameters']['phi']:g}°")
+    zz = np.linspace(0, 12, 50)
+    ax.plot(1132.4 * G * zz / 1e3, zz, "k--", lw=0.8, label="hydrostatic")
+    ax.set_ylim(12, 0)
+    ax.set_xlabel("P (kPa)")
+    ax.set_ylabel("depth (m)")
+    ax.set_title("Fig. 5: effect of $\\phi$, D = 2 m (dotted: Janssen, K = 1)", fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return _save(fig, out / "fig05_pressure_phi.png")
+
+
+def _mid(ax, s: dict, key: str, label: str) -> None:
+    a = s["axial"]
+    ax.plot(np.array(a[key]) / 1e3, a["depth_m"], lw=2, label=label)
+
+
+def fig08_cases(out: Path, runs: dict[str, dict]) -> str | None:
+    keys = [k for k in ("vessel_case2", "vessel_case3") if k in runs]
+    if not keys:
+        return None
+    fig, ax = plt.subplots(figsize=(5, 4.5))
+    for k in keys:
+        _mid(ax, runs[k], "P_Pa", f"{runs[k]['parameters']['preset']} ({runs[k]['parameters']['rheology']})")
+    ax.set_ylim(12, 0)
+    ax.set_xlabel("P (kPa)")
+    ax.set_ylabel("depth (m)")
+    ax.set_title("Fig. 8: solid pressure at mid-radius, viscous vs Mohr-Coulomb", fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return _save(fig, out / "fig08_pressure_cases.png")
+
+
+def fig09_phi(out: Path, runs: dict[str, dict]) -> str | None:
+    keys = [k for k in runs if k.startswith("vessel_case3_phi")] + (["vessel_case3"] if "vessel_case3" in runs else [])
+    if not keys:
+        return None
+    keys.sort(key=lambda k: runs[k]["parameters"]["phi"])
+    fig, ax = plt.subplots(figsize=(5, 4.5))
+    for k in keys:
+        _mid(ax, runs[k], "P_Pa", f"$\\phi$ = {runs[k]['parameters']['phi']:g}°")
+    ax.set_ylim(12, 0)
+    ax.set_xlabel("P (kPa)")
+    ax.set_ylabel("depth (m)")
+    ax.set_title("Fig. 9: effect of $\\phi$ on P at mid-radius (Mohr-Coulomb)", fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return _save(fig, out / "fig09_pressure_phi.png")
+
+
+def fig10_grid(out: Path, runs: dict[str, dict], grid_cases: list[tuple[str, tuple[int, int]]]) -> str | None:
+    keys = [(k, g) for k, g in grid_cases if k in runs]
+    if not keys:
+        return None
+    fig, ax = plt.subplots(figsize=(5, 4.5))
+    for k, (nr, nz) in keys:
+        _mid(ax, runs[k], "p_Pa", f"{nr}x{nz}")
+    ax.set_ylim(12, 0)
+    ax.set_xlabel("pore pressure p (kPa)")
+    ax.set_ylabel("depth (m)")
+    ax.set_title("Fig. 10: effect of grid size on p at mid-radius", fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    return _save(fig, out / "fig10_grid.png")

@@ -1,0 +1,86 @@
+"""Which cases a study runs: the paper's set (full or quick) and generic sweeps."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True)
+class StudyCase:
+    name: str  # folder name under OUTDIR/cases
+    kind: str  # "channel" | "vessel"
+    flags: dict[str, str] = field(default_factory=dict)  # CLI flags of `foamgran setup KIND`
+    group: str = ""  # which figure/statement it serves
+
+    def key(self) -> str:
+        """Identity of the case parameters: a finished case with the same key is reused."""
+        blob = json.dumps({"kind": self.kind, "flags": self.flags}, sort_keys=True)
+        return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+    def setup_args(self) -> list[str]:
+        args = ["setup", self.kind]
+        for k, v in sorted(self.flags.items()):
+            args += [f"--{k}", str(v)]
+        return args
+
+
+CHANNEL_PHIS = (0, 10, 20, 30, 45)
+CHANNEL_WIDTHS = (1, 2, 3)
+VESSEL_PHIS = (10, 20, 40)
+GRID_STUDY = ((18, 41), (36, 82), (54, 123), (72, 164))
+QUICK_GRID_STUDY = ((9, 21), (12, 27), (18, 41))
+
+
+def channel_cells(width: float, quick: bool) -> str:
+    """Cells of ~0.042 m x 0.083 m (full) or 0.125 m x 0.25 m (quick)."""
+    per_m = 8 if quick else 24
+    return f"{max(4, round(per_m * width))}x{48 if quick else 144}"
+
+
+def paper_plan(quick: bool = False, with_vessel: bool = True) -> list[StudyCase]:
+    cases: list[StudyCase] = []
+    for phi in CHANNEL_PHIS:
+        cases.append(StudyCase(f"channel_D2_phi{phi}", "channel",
+                               {"width": "2", "phi": str(phi), "cells": channel_cells(2, quick)}, "channel-phi"))
+    for w in CHANNEL_WIDTHS:
+        if w == 2:
+            continue  # the phi = 30 case of the sweep above
+        cases.append(StudyCase(f"channel_D{w}_phi30", "channel",
+                               {"width": str(w), "phi": "30", "cells": channel_cells(w, quick)}, "channel-width"))
+    if not with_vessel:
+        return cases
+    grid = "18x41" if quick else "72x164"
+    cases.append(StudyCase("vessel_case2", "vessel", {"preset": "paper-case2", "grid": grid}, "vessel-cases"))
+    cases.append(StudyCase("vessel_case3", "vessel", {"preset": "paper-case3", "grid": grid}, "vessel-cases"))
+    for phi in VESSEL_PHIS:
+        cases.append(StudyCase(f"vessel_case3_phi{phi}", "vessel",
+                               {"preset": "paper-case3", "phi": str(phi), "grid": grid}, "vessel-phi"))
+    for nr, nz in (QUICK_GRID_STUDY if quick else GRID_STUDY):
+        g = f"{nr}x{nz}"
+        if g == grid:
+            continue  # the case-3 run above is this grid
+        cases.append(StudyCase(f"vessel_case3_grid{g}", "vessel", {"preset": "paper-case3", "grid": g}, "vessel-grid"))
+    return cases
+
+
+def grid_study_cases(quick: bool) -> list[tuple[str, tuple[int, int]]]:
+    grid = "18x41" if quick else "72x164"
+    out = []
+    for nr, nz in (QUICK_GRID_STUDY if quick else GRID_STUDY):
+        g = f"{nr}x{nz}"
+        out.append(("vessel_case3" if g == grid else f"vessel_case3_grid{g}", (nr, nz)))
+    return out
+
+
+def sweep_plan(kind: str, vary: dict[str, list[str]], fixed: dict[str, str]) -> list[StudyCase]:
+    """Cartesian product of the varied flags, every other flag fixed."""
+    combos: list[dict[str, str]] = [dict(fixed)]
+    for name, values in vary.items():
+        combos = [c | {name: v} for c in combos for v in values]
+    cases = []
+    for c in combos:
+        label = "_".join(f"{k}{c[k]}" for k in vary).replace(".", "p").replace("/", "_")
+        cases.append(StudyCase(f"{kind}_{label}", kind, c, "sweep"))
+    return cases

@@ -19,6 +19,7 @@ class CellData:
     patches: dict[str, dict[str, np.ndarray]]  # patch -> field -> face values
     patch_centres: dict[str, np.ndarray]
     patch_areas: dict[str, np.ndarray]
+    volumes: np.ndarray
 
 
 def read_latest(case: Path) -> CellData:
@@ -46,7 +47,9 @@ def read_latest(case: Path) -> CellData:
             patches[name] = {k: np.asarray(blk.cell_data[k]) for k in blk.cell_data.keys()}
             pcentres[name] = np.asarray(blk.cell_centers().points)
             pareas[name] = np.asarray(blk.compute_cell_sizes(length=False, volume=False)["Area"])
-    return CellData(float(times[-1]), np.asarray(internal.cell_centers().points), fields, patches, pcentres, pareas)
+    vols = np.asarray(internal.compute_cell_sizes(length=False, area=False)["Volume"])
+    return CellData(float(times[-1]), np.asarray(internal.cell_centers().points), fields, patches, pcentres, pareas,
+                    vols)
 
 
 def column_average(centres: np.ndarray, values: np.ndarray, x0: float, axis: int = 0) -> tuple[np.ndarray, np.ndarray]:

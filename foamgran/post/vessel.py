@@ -92,10 +92,52 @@ def mass_balance(ports: dict) -> dict:
     return out
 
 
+# A cell whose solid moves slower than this fraction of the inflow speed is
+# a hang-up candidate (the column there barely moves compared with the plug)
+HANG_UP_FRACTION = 0.1
+
+
+def operator_view(data: CellData, meta: dict, ports: dict, wall: dict) -> dict:
+    """What the plant engineer asks: screens (plugging) and slow regions (hang-up)."""
+    p = meta["parameters"]
+    cfg, portinfo = p["config"], p.get("ports", {})
+    H = cfg["height"]
+    screens = {}
+    for name, info in portinfo.items():
+        if not name.startswith("screen"):
+            continue
+        flow = ports.get(name, {}).get("liquid_kg_s")
+        area = info.get("area_meshed_m2") or info.get("area_m2")
+        top, bot = info.get("depth_range_m", [None, None])
+        d = np.array(wall["depth_m"])
+        sel = (d >= top) & (d <= bot) if top is not None and bot is not None else np.zeros(len(d), bool)
+        screens[name] = {
+            "liquid_out_kg_s": flow,
+            "mean_liquid_velocity_m_s": flow / (cfg["rho_f"] * area) if flow is not None and area else None,
+            "solid_pressure_at_screen_Pa": float(np.mean(np.array(wall["P_Pa"])[sel])) if sel.any() else None,
+            "depth_m": [top, bot],
+        }
+    us = np.linalg.norm(data.fields["U.solid"], axis=1)
+    v_in = cfg["ports"]["inlet"]["velocity"]
+    slow = us < HANG_UP_FRACTION * v_in
+    vol = data.volumes
+    depths = H - data.centres[slow, 1]
+    return {
+        "screens": screens,
+        "hang_up": {
+            "criterion": f"|u_s| < {HANG_UP_FRACTION:g} x inflow speed {v_in:g} m/s",
+            "volume_fraction": float(vol[slow].sum() / vol.sum()),
+            "depth_range_m": [float(depths.min()), float(depths.max())] if slow.any() else None,
+            "radius_range_m": [float(data.centres[slow, 0].min()), float(data.centres[slow, 0].max())] if slow.any() else None,
+        },
+    }
+
+
 def vessel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
     p = meta["parameters"]
     cfg = p["config"]
     ports = log_port_flows(case / run["log"])
+    wall = wall_profile(data, cfg["height"])
     return {
         "kind": "vessel",
         "converged": bool(run["converged"]),
@@ -105,9 +147,10 @@ def vessel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
         "parameters": p,
         "time": data.time,
         "axial": axial_profile(data, cfg["height"], cfg["zones"]),
-        "wall": wall_profile(data, cfg["height"]),
+        "wall": wall,
         "mass_balance": mass_balance(ports) if ports else None,
         "ports": ports,
+        "operator": operator_view(data, meta, ports, wall),
     }
 
 

@@ -94,3 +94,43 @@ def test_run_and_post_on_missing_case(tmp_path):
     assert_one_line_error(foamgran("post", tmp_path / "nope"), "does not exist")
     (tmp_path / "plain").mkdir()
     assert_one_line_error(foamgran("run", tmp_path / "plain"), "not a foamgran case")
+
+
+@pytest.mark.parametrize(
+    "flags, needle",
+    [
+        (["--preset", "paper-case9"], "--preset"),
+        (["--preset", "paper-case2", "--phi", "30"], "--phi"),
+        (["--phi", "95"], "--phi"),
+        (["--phi", "30", "--phi-wall", "40"], "--phi-wall"),
+        (["--grid", "2x3"], "--grid"),
+        (["--grid", "36by82"], "--grid"),
+        (["--config", "/nonexistent/vessel.toml"], "--config"),
+    ],
+)
+def test_setup_vessel_bad_input(tmp_path, flags, needle):
+    case = tmp_path / "v"
+    r = foamgran("setup", "vessel", case, *flags)
+    assert_one_line_error(r, needle)
+    assert not case.exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_vessel_config_field_errors(tmp_path):
+    from foamgran.paths import REPO_ROOT
+
+    text = (REPO_ROOT / "foamgran" / "data" / "vessel_default.toml").read_text()
+    bad = tmp_path / "bad.toml"
+    bad.write_text(text.replace("radius = 0.195", "radius = -0.195"))
+    case = tmp_path / "v"
+    r = foamgran("setup", "vessel", case, "--config", bad)
+    assert_one_line_error(r, "radius")
+    assert not case.exists()
+
+
+def test_study_and_sweep_bad_input(tmp_path):
+    assert_one_line_error(foamgran("study", "paper", tmp_path / "s", "--jobs", "0"), "--jobs")
+    assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w"), "--vary")
+    assert_one_line_error(foamgran("sweep", "tank", tmp_path / "w", "--vary", "phi=1"), "KIND")
+    assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi"), "--vary")
+    assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=1", "--output", "bogus"), "--output")

@@ -14,6 +14,7 @@ Presets (DESIGN 3.4):
 from __future__ import annotations
 
 import re
+import sys
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -98,10 +99,15 @@ def vessel_spec_from_args(
     if pw > ph:
         raise UserError(f"--phi-wall: {pw:g} exceeds --phi {ph:g}; the wall friction angle must be <= phi (Eq. 18)")
     nr, nz = parse_grid(grid)
-    cfg = load_vessel_config(config)
+    # Warnings (e.g. side-flow imbalance) wait until the input is known good,
+    # so that bad input still gets exactly one line
+    warnings: list[str] = []
+    cfg = load_vessel_config(config, warn=warnings.append)
     if p.eos_inlet:
         cfg = with_inlet_solid_pressure(cfg, None)
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
+    for w in warnings:
+        print(w, file=sys.stderr)
     return VesselSpec(preset, p.rheology, ph, pw, NU_S, D0, nr, nz, cfg, config or DEFAULT_CONFIG)
 
 

@@ -1,0 +1,46 @@
+"""Toolchain checks that need no build: versions, source-tree detection, doctor."""
+
+from __future__ import annotations
+
+import pytest
+
+from foamgran import toolchain
+from foamgran.errors import UserError
+from conftest import HAVE_OPENFOAM
+
+
+def test_version_mapping():
+    assert toolchain.source_version_of("1912.200626-1+b1") == "1912.200626-1"
+    assert toolchain.source_version_of("1912.200626-1") == "1912.200626-1"
+    assert toolchain.upstream_of("1912.200626-1") == "1912.200626"
+
+
+@pytest.mark.skipif(not HAVE_OPENFOAM or toolchain.installed_debian_version() is None,
+                    reason="needs Debian's openfoam package")
+def test_mismatched_source_tree_is_refused(tmp_path, monkeypatch):
+    src = tmp_path / "openfoam-src"
+    (src / "debian").mkdir(parents=True)
+    (src / "debian" / "changelog").write_text("openfoam (2006.200710-1) unstable; urgency=medium\n")
+    monkeypatch.setenv("FOAMGRAN_OPENFOAM_SRC", str(src))
+    monkeypatch.delenv("FOAMGRAN_OPENFOAM_DIR", raising=False)
+    monkeypatch.delenv("WM_PROJECT_DIR", raising=False)
+    with pytest.raises(UserError) as e:
+        toolchain.find_toolchain(fetch=False)
+    assert "2006.200710-1" in str(e.value) and "installed" in str(e.value)
+
+
+def test_user_tree_detection(tmp_path, monkeypatch):
+    tree = tmp_path / "OpenFOAM-v1912"
+    (tree / "wmake").mkdir(parents=True)
+    (tree / "wmake" / "wmake").write_text("#!/bin/sh\n")
+    (tree / "src" / "OpenFOAM" / "Make").mkdir(parents=True)
+    monkeypatch.setenv("FOAMGRAN_OPENFOAM_DIR", str(tree))
+    assert toolchain.user_tree() == tree
+    tc = toolchain.find_toolchain(fetch=False)
+    assert tc.mode == "user-tree" and tc.source_dir == tree
+
+
+def test_doctor_names_fixes():
+    checks = toolchain.doctor()
+    assert any("blockMesh" in c.name for c in checks)
+    assert all(c.ok or c.fix for c in checks)

@@ -50,7 +50,7 @@ def run_utility(cmd: list[str], cwd: Path, env: dict[str, str], log_name: str) -
         r = subprocess.run(cmd, cwd=cwd, env=env, stdout=log, stderr=subprocess.STDOUT)
     if r.returncode != 0:
         tail = (cwd / log_name).read_text(errors="replace").strip().splitlines()[-3:]
-        raise UserError(f"{cmd[0]} failed in setup: {' '.join(t.strip() for t in tail)[:300]}")
+        raise UserError(f"{cmd[0]} failed: {' '.join(t.strip() for t in tail)[:300]}; log in {cwd / log_name}")
 
 
 def create_case(case: Path, force: bool, fill: Callable[[Path], None], meta: dict) -> Path:

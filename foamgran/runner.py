@@ -9,6 +9,7 @@ written time directory; run.json records the outcome.
 from __future__ import annotations
 
 import json
+import os
 import re
 import shutil
 import signal
@@ -147,7 +148,7 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
             raise UserError("--np: mpirun not found; apt-get install openmpi-bin, or run with --np 1")
         _write_decompose_dict(case, np)
         run_utility(["decomposePar", "-force"], case, env, "log.decomposePar")
-        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np), *cmd, "-parallel"]
+        cmd = ["mpirun", *(["--allow-run-as-root"] if os.geteuid() == 0 else []), "--oversubscribe", "-np", str(np), *cmd, "-parallel"]
     logf = case / f"log.{solver}"
     progress = Progress(f"{case.name} {solver}", _max_iterations(case)) if show_progress else None
     t0 = time.monotonic()
@@ -186,9 +187,12 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
 
 
 def _write_decompose_dict(case: Path, np: int) -> None:
+    # Debian's v1912 ships only a dummy scotch; both our geometries are tall
+    # (y up), so slabs along y keep the subdomain interfaces short.
     (case / "system" / "decomposeParDict").write_text(
         "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
-        f"numberOfSubdomains {np};\nmethod scotch;\n"
+        f"numberOfSubdomains {np};\nmethod simple;\n"
+        f"coeffs {{ n (1 {np} 1); delta 0.001; }}\n"
     )
 
 

@@ -49,3 +49,23 @@ def test_divergence_stops_and_keeps_last_good_time(build, tmp_path, capsys):
     times = [p for p in case.iterdir() if p.name.isdigit() and p.name != "0"]
     assert times, "the last good time directory is kept"
     assert (case / "0" / "U").is_file()
+
+
+def test_parallel_matches_serial(build, tmp_path, capsys):
+    import numpy as np
+
+    from foamgran.post.foamdata import read_latest
+
+    res = {}
+    for np_ in (1, 2):
+        case = tmp_path / f"np{np_}"
+        assert cli("setup", "channel", case, "--cells", "16x48", capsys=capsys)[0] == 0
+        rc, out, err = cli("run", case, "--np", str(np_), "--quiet", capsys=capsys)
+        assert rc == 0, (out, err)
+        res[np_] = read_latest(case)
+    assert (tmp_path / "np2" / "processor1").is_dir()
+    for f in ("P",):
+        a, b = res[1].fields[f], res[2].fields[f]
+        assert np.max(np.abs(a - b)) / np.max(np.abs(a)) < 1e-3
+    ua, ub = res[1].fields["U"], res[2].fields["U"]
+    assert np.max(np.abs(ua - ub)) < 1e-3 * 1e-3

@@ -80,9 +80,9 @@ def _max_iterations(case: Path) -> int:
     return int(m.group(1)) if m else 0
 
 
-def _latest_time(case: Path) -> str | None:
+def _latest_time(case: Path) -> str:
     times = [p.name for p in case.iterdir() if p.is_dir() and re.fullmatch(r"\d+(\.\d+)?", p.name) and p.name != "0"]
-    return max(times, key=float) if times else None
+    return max(times, key=float) if times else "0 (no iteration was written)"
 
 
 def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None) -> tuple[int, str, str]:

@@ -9,6 +9,7 @@ wmake/) and it is used instead.
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
 import os
 import re
@@ -24,7 +25,14 @@ DEBIAN_RUNTIME_DIR = Path("/usr/share/openfoam")
 DEBIAN_PACKAGE = "openfoam"
 # Source directories whose headers our code includes
 LNINCLUDE_DIRS = ("OpenFOAM", "OSspecific/POSIX", "finiteVolume", "meshTools")
-SOLVERS = ("granularSimpleFoam",)
+
+
+def solver_names(src: Path) -> list[str]:
+    """Applications in a solver_src tree: folders whose Make/files build an EXE."""
+    return sorted(
+        d.name for d in src.iterdir()
+        if (d / "Make" / "files").is_file() and "EXE" in (d / "Make" / "files").read_text()
+    )
 
 FIX_INSTALL = "run ./scripts/bootstrap.sh (or: apt-get install openfoam)"
 FIX_SOURCE = (
@@ -233,25 +241,36 @@ def current_build() -> Build | None:
 
 
 def ensure_built(force: bool = False, log=print) -> Build:
-    """Build solver_src with wmake unless this exact source is already built."""
+    """Build solver_src with wmake unless this exact source is already built.
+
+    A lock file serialises concurrent callers (the cases of a study start
+    together); whoever waits finds the finished build.
+    """
     tc = find_toolchain(fetch=True)
     b = _build_for(solver_digest(tc.version))
     if (b.root / "STAMP").is_file() and not force:
         return b
+    b.root.parent.mkdir(parents=True, exist_ok=True)
+    with open(b.root.with_name(b.root.name + ".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if (b.root / "STAMP").is_file() and not force:
+            return b
+        return _build(tc, b, log)
+
+
+def _build(tc: Toolchain, b: Build, log) -> Build:
     log(f"foamgran: building solvers ({tc.mode} toolchain, {tc.version}) into {b.root}")
     tmp = b.root.with_name(b.root.name + ".tmp")
     shutil.rmtree(tmp, ignore_errors=True)
     shutil.copytree(SOLVER_SRC_DIR, tmp / "src")
     env = debian_build_env(tc.source_dir) if tc.mode == "debian" else dict(os.environ)
-    # wmake writes the final paths into nothing but the binaries, so build in
-    # tmp and point the outputs at the final location only after renaming.
+    # Build in tmp and rename only when complete: a failed build never looks
+    # finished. (No rpath: the library is found through LD_LIBRARY_PATH.)
     env["FOAM_USER_LIBBIN"] = str(tmp / "lib")
     env["FOAM_USER_APPBIN"] = str(tmp / "bin")
-    r = subprocess.run(
-        ["sh", "./Allwmake"], cwd=tmp / "src", env=env,
-        stdout=open(tmp / "build.log", "w"), stderr=subprocess.STDOUT,
-    )
-    missing = [s for s in SOLVERS if not (tmp / "bin" / s).is_file()]
+    with open(tmp / "build.log", "w") as blog:
+        r = subprocess.run(["sh", "./Allwmake"], cwd=tmp / "src", env=env, stdout=blog, stderr=subprocess.STDOUT)
+    missing = [s for s in solver_names(tmp / "src") if not (tmp / "bin" / s).is_file()]
     if r.returncode != 0 or missing or not (tmp / "lib" / "libfoamgranModels.so").is_file():
         errs = [ln for ln in (tmp / "build.log").read_text(errors="replace").splitlines() if "error:" in ln]
         raise UserError(

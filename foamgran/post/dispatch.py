@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 from .. import toolchain
@@ -16,6 +17,8 @@ def post_case(case: Path) -> dict:
         raise UserError(f"CASE: {case} does not exist; create it with `foamgran setup`")
     meta = read_meta(case)
     run = read_run(case)
+    if not _has_results(case):
+        return _summary_without_results(case, meta, run)
     toolchain.require_runtime()
     build = toolchain.current_build()
     env = toolchain.run_env(build) if build else toolchain.run_env(toolchain.require_build())
@@ -28,3 +31,31 @@ def post_case(case: Path) -> dict:
 
         return post_vessel(case, meta, run, env)
     raise UserError(f"CASE: unknown kind {meta['kind']!r} in foamgran.json")
+
+
+def _has_results(case: Path) -> bool:
+    for p in case.iterdir():
+        try:
+            if p.is_dir() and float(p.name) > 0:
+                return True
+        except ValueError:
+            continue
+    return False
+
+
+def _summary_without_results(case: Path, meta: dict, run: dict) -> dict:
+    """A run that stopped before writing any iteration still gets an honest summary."""
+    s = {
+        "kind": meta["kind"],
+        "converged": False,
+        "status": run["status"],
+        "iterations": int(run["iterations"]),
+        "wall_time_s": float(run["wall_time_s"]),
+        "parameters": meta["parameters"],
+        "time": None,
+        "message": f"{run['message']}; no iteration was written, so there are no profiles",
+        "figures": [],
+    }
+    (case / "post").mkdir(exist_ok=True)
+    (case / "post" / "summary.json").write_text(json.dumps(s, indent=1) + "\n")
+    return s

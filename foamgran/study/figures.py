@@ -134,3 +134,35 @@ def fig10_grid(out: Path, runs: dict[str, dict], grid_cases: list[tuple[str, tup
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
     return _save(fig, out / "fig10_grid.png")
+
+
+def fig_wall_load(out: Path, runs: dict[str, dict]) -> str | None:
+    """Operator: solid pressure on the shell (outermost cells) along the height."""
+    keys = sorted(k for k, s in runs.items() if s.get("kind") == "vessel" and s.get("wall") and "_grid" not in k)
+    if not keys:
+        return None
+    fig, ax = plt.subplots(figsize=(5, 4.5))
+    for k in keys:
+        w = runs[k]["wall"]
+        ax.plot(np.array(w["P_Pa"]) / 1e3, w["depth_m"], lw=1.5, label=k.replace("vessel_", ""))
+    ax.set_ylim(12, 0)
+    ax.set_xlabel("P on the wall (kPa)")
+    ax.set_ylabel("depth (m)")
+    ax.set_title("Load on the shell: solid pressure in the wall cells", fontsize=9)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    return _save(fig, out / "operator_wall_load.png")
+
+
+def fig_hang_up(out: Path, runs: dict[str, dict]) -> str | None:
+    """Operator: volume fraction of slow-moving chips per vessel case."""
+    keys = sorted(k for k, s in runs.items() if s.get("kind") == "vessel" and s.get("operator") and "_grid" not in k)
+    if not keys:
+        return None
+    vals = [100 * runs[k]["operator"]["hang_up"]["volume_fraction"] for k in keys]
+    fig, ax = plt.subplots(figsize=(5, 3))
+    ax.barh([k.replace("vessel_", "") for k in keys], vals)
+    ax.set_xlabel("vessel volume where |u_s| < 10 % of the inflow speed (%)")
+    ax.set_title("Hang-up risk", fontsize=9)
+    ax.grid(alpha=0.3, axis="x")
+    return _save(fig, out / "operator_hang_up.png")

@@ -90,6 +90,10 @@ def write_report(outdir: Path, runs: dict[str, dict], outcomes: list, grid_cases
     n = figures.fig10_grid(figdir, runs, grid_cases)
     if n:
         figs.append(figdir / n)
+    for fn in (figures.fig_wall_load, figures.fig_hang_up):
+        n = fn(figdir, runs)
+        if n:
+            figs.append(figdir / n)
 
     grid = grid_study(runs, grid_cases)
     claims = channel_claims(runs) + vessel_claims(runs, grid)

@@ -226,12 +226,37 @@ def vessel_figures(case: Path, s: dict, data: CellData) -> list[str]:
     return files
 
 
+_LIQUOR = re.compile(r"^Liquor path: (\S+) -> (\S+) fraction (\S+) flow (\S+)")
+_CLOSURE = re.compile(r"^Liquor closure: (\S+) inflow (\S+) outflow (\S+)")
+
+
+def liquor_path(case: Path, env: dict[str, str]) -> dict | None:
+    """Run the liquorPath utility (tracer per inlet) and tabulate where each inlet's liquor leaves."""
+    import subprocess
+
+    log = case / "log.liquorPath"
+    with open(log, "w") as fh:
+        r = subprocess.run(["liquorPath"], cwd=case, env=env, stdout=fh, stderr=subprocess.STDOUT)
+    if r.returncode != 0:
+        return None
+    out: dict = {}
+    for ln in log.read_text(errors="replace").splitlines():
+        if m := _LIQUOR.match(ln):
+            out.setdefault(m.group(1), {"to": {}})["to"][m.group(2)] = {
+                "fraction": float(m.group(3)), "flow_m3_s": float(m.group(4))}
+        elif m := _CLOSURE.match(ln):
+            d = out.setdefault(m.group(1), {"to": {}})
+            d["inflow_m3_s"], d["outflow_m3_s"] = float(m.group(2)), float(m.group(3))
+    return out
+
+
 def post_vessel(case: Path, meta: dict, run: dict, env: dict[str, str]) -> dict:
     from .vtk import export_vtk
 
     data = read_latest(case)
     (case / "post").mkdir(exist_ok=True)
     s = vessel_summary(case, meta, run, data)
+    s["liquor_path"] = liquor_path(case, env)
     figs = vessel_figures(case, s, data)
     conv = convergence_figure(case, case / run["log"], f"Convergence, {case.name}", VESSEL_CONVERGENCE)
     s["figures"] = figs + ([conv] if conv else [])

@@ -55,6 +55,8 @@ def operator_numbers(runs: dict[str, dict]) -> dict:
             "screens": s.get("operator", {}).get("screens"),
             "hang_up": s.get("operator", {}).get("hang_up"),
             "ports": s.get("ports"),
+            "liquor_path": {i: {o: round(v["fraction"], 4) for o, v in d.get("to", {}).items()}
+                            for i, d in (s.get("liquor_path") or {}).items()},
         }
     return out
 

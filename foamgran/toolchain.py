@@ -28,11 +28,9 @@ LNINCLUDE_DIRS = ("OpenFOAM", "OSspecific/POSIX", "finiteVolume", "meshTools")
 
 
 def solver_names(src: Path) -> list[str]:
-    """Applications in a solver_src tree: folders whose Make/files build an EXE."""
-    return sorted(
-        d.name for d in src.iterdir()
-        if (d / "Make" / "files").is_file() and "EXE" in (d / "Make" / "files").read_text()
-    )
+    """Applications that solver_src/Allwmake builds (`wmake <folder>` lines)."""
+    names = re.findall(r"^\s*wmake\s+(?!libso)(\S+)\s*$", (src / "Allwmake").read_text(), re.M)
+    return sorted(n for n in names if (src / n / "Make" / "files").is_file())
 
 FIX_INSTALL = "run ./scripts/bootstrap.sh (or: apt-get install openfoam)"
 FIX_SOURCE = (

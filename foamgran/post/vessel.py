@@ -56,12 +56,18 @@ def axial_profile(data: CellData, height: float, zones: list[dict]) -> dict:
     return out
 
 
-def wall_profile(data: CellData, height: float) -> dict:
-    """Solid pressure in the outermost cell of each row: the load the shell sees."""
+def column_profile(data: CellData, height: float, outermost: bool) -> dict:
+    """Solid pressure in the outermost (the load the shell sees) or innermost
+    (on the axis, where inlets 1 and 2 discharge) cell of each row."""
     ys, idx = rows(data)
-    pairs = sorted(((height - yy, float(data.fields["P"][ii[-1]]), float(data.centres[ii[-1], 0]))
+    k = -1 if outermost else 0
+    pairs = sorted(((height - yy, float(data.fields["P"][ii[k]]), float(data.centres[ii[k], 0]))
                     for yy, ii in zip(ys, idx)))
     return {"depth_m": [p[0] for p in pairs], "P_Pa": [p[1] for p in pairs], "r_m": [p[2] for p in pairs]}
+
+
+def wall_profile(data: CellData, height: float) -> dict:
+    return column_profile(data, height, outermost=True)
 
 
 def log_port_flows(log: Path) -> dict:
@@ -148,6 +154,7 @@ def vessel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
         "time": data.time,
         "axial": axial_profile(data, cfg["height"], cfg["zones"]),
         "wall": wall,
+        "axis": column_profile(data, cfg["height"], outermost=False),
         "mass_balance": mass_balance(ports) if ports else None,
         "ports": ports,
         "operator": operator_view(data, meta, ports, wall),

@@ -61,10 +61,16 @@ def channel_claims(runs: dict[str, dict]) -> list[dict]:
     return rows
 
 
-def _near(a: dict, depth: float, half: float = 0.5) -> float:
-    d = np.array(a["depth_m"])
-    sel = np.abs(d - depth) <= half
-    return float(np.min(np.array(a["P_Pa"])[sel])) if sel.any() else math.nan
+def _inlet_drop(s: dict, depth: float) -> float:
+    """P on the axis just below an axis inlet over P at mid-radius there (1 = no drop)."""
+    ax, mid = s["axis"], s["axial"]
+    d = np.array(ax["depth_m"])
+    sel = (d >= depth) & (d <= depth + 0.5)
+    if not sel.any():
+        return math.nan
+    i = np.where(sel)[0][np.argmin(np.array(ax["P_Pa"])[sel])]
+    ref = _interp(mid["depth_m"], mid["P_Pa"], float(d[i]))
+    return float(ax["P_Pa"][i] / ref) if ref > 0 else math.nan
 
 
 def vessel_claims(runs: dict[str, dict], grid: dict | None) -> list[dict]:
@@ -76,9 +82,10 @@ def vessel_claims(runs: dict[str, dict], grid: dict | None) -> list[dict]:
         rows.append(_row("case 2: P at mid-radius rises ~linearly from ~0 to 1.8e4 Pa", "0 -> 1.8e4 Pa",
                          f"{top:.3g} -> {bot:.3g} Pa", f"{bot / 1.8e4 - 1:+.0%} at the bottom",
                          abs(bot / 1.8e4 - 1) < 0.5, "bottom value within 50 % (order of magnitude)"))
-        lo = min(_near(a, 3.0), _near(a, 5.0))
-        rows.append(_row("case 2: P drops toward 0 near inlets 1 and 2", "-> 0", f"min {lo:.3g} Pa near 3/5 m", "-",
-                         lo < 0.25 * max(a["P_Pa"]), "min near the inlets < 25 % of max P"))
+        r1, r2 = _inlet_drop(c2, 3.0), _inlet_drop(c2, 5.0)
+        rows.append(_row("case 2: P drops toward 0 near inlets 1 and 2", "-> 0",
+                         f"axis/mid-radius P below the inlets: {r1:.2f}, {r2:.2f}", "-",
+                         max(r1, r2) < 0.25, "axis P below each inlet < 25 % of mid-radius P"))
     else:
         rows.append(_row("case 2 (viscous) profiles", "0 -> 1.8e4 Pa", "-", "-", None, "-"))
     if c3:
@@ -90,9 +97,10 @@ def vessel_claims(runs: dict[str, dict], grid: dict | None) -> list[dict]:
         if c2:
             rows.append(_row("case 3 P far below case 2's", "5.6e3 vs 1.8e4 at the bottom", f"{bot:.3g} vs {c2['axial']['P_Pa'][-1]:.3g} Pa",
                              "-", bot < 0.5 * c2["axial"]["P_Pa"][-1], "case 3 bottom < half of case 2's"))
-        lo = min(_near(a, 3.0), _near(a, 5.0))
-        rows.append(_row("case 3: P drops near inlets 1 and 2 but not to 0", "> 0", f"min {lo:.3g} Pa", "-",
-                         lo > 0.05 * max(a["P_Pa"]), "min near the inlets > 5 % of max"))
+        r1, r2 = _inlet_drop(c3, 3.0), _inlet_drop(c3, 5.0)
+        rows.append(_row("case 3: P drops near inlets 1 and 2 but not to 0", "drop, > 0",
+                         f"axis/mid-radius P below the inlets: {r1:.2f}, {r2:.2f}", "-",
+                         0.05 < min(r1, r2) and max(r1, r2) < 0.9, "ratio between 5 % and 90 %"))
     phis = sorted((s["parameters"]["phi"], s) for k, s in runs.items()
                   if k.startswith("vessel_case3_phi") or k == "vessel_case3")
     if len(phis) >= 2:

@@ -57,7 +57,7 @@ def run_one(case: StudyCase, root: Path) -> CaseOutcome:
             return CaseOutcome(case, folder, "setup_failed", None, f"setup failed, see {logf}")
         (folder / KEY_FILE).write_text(case.key() + "\n")
         r = _cli(["run", str(folder), "--quiet"], log)
-        if r.returncode not in (0, 1):
+        if r.returncode not in (0, 1, 3):  # 3: diverged/failed, still summarised by post
             return CaseOutcome(case, folder, "failed", None, f"run exit {r.returncode}, see {logf}")
         r = _cli(["post", str(folder)], log)
         if r.returncode != 0:

@@ -1,0 +1,69 @@
+"""`foamgran study paper --quick`: the whole paper on coarse grids, the report, the files."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+
+import pytest
+
+from conftest import cli
+
+pytestmark = pytest.mark.solver
+
+
+@pytest.fixture(scope="module")
+def study(build, tmp_path_factory):
+    out = tmp_path_factory.mktemp("study")
+    rc = cli("study", "paper", out, "--quick", "--jobs", "2")[0]
+    return out, rc, json.loads((out / "study.json").read_text())
+
+
+def test_study_writes_report_and_json(study):
+    out, rc, s = study
+    html = (out / "report.html").read_text()
+    assert html.startswith("<!doctype html>")
+    # every figure named in study.json is embedded, and they carry the paper's numbers
+    for name in s["figures"]:
+        assert name in html
+    assert html.count("data:image/png;base64,") == len(s["figures"])
+    assert {"fig03_velocity_profiles.png", "fig04_pressure_width.png", "fig05_pressure_phi.png"} <= set(s["figures"])
+    assert all(re.match(r"(fig\d\d_|operator_)", n) for n in s["figures"])
+    # the claims table: every statement has a status, and none is hidden
+    assert len(s["claims"]) >= 8
+    assert {c["status"] for c in s["claims"]} <= {"reproduced", "differs", "not run"}
+    channel = [c for c in s["claims"] if "phi = 0" in c["statement"] or "proportional" in c["statement"]]
+    assert channel and all(c["status"] == "reproduced" for c in channel)
+    # the exit code says whether every case converged
+    assert rc == (0 if all(c["converged"] for c in s["cases"]) else 1)
+
+
+def test_resume_reuses_finished_cases(study, capsys):
+    out, _, s = study
+    cli("study", "paper", out, "--quick", "--jobs", "2", capsys=capsys)
+    s2 = json.loads((out / "study.json").read_text())
+    done = {c["name"] for c in s["cases"] if c["status"] not in ("setup_failed", "failed")}
+    again = {c["name"]: c["status"] for c in s2["cases"]}
+    assert done and all(again[n] == "reused" for n in done)
+
+
+def test_every_case_opens_in_paraview(study):
+    import pyvista as pv
+
+    out, _, s = study
+    for c in s["cases"]:
+        folder = Path(c["folder"])
+        if not (folder / "post" / "summary.json").is_file() or c["iterations"] in (None, 0):
+            continue
+        summary = json.loads((folder / "post" / "summary.json").read_text())
+        if summary.get("time") is None:
+            continue
+        r = pv.OpenFOAMReader(str(folder / "case.foam"))
+        r.set_active_time_value(r.time_values[-1])
+        names = set(r.read()["internalMesh"].cell_data.keys())
+        want = {"P", "U"} if c["kind"] == "channel" else {"P", "p", "alpha.solid", "U.solid", "U.liquid"}
+        assert want <= names, (c["name"], names)
+        vtm = sorted((folder / "VTK").glob("*.vtm"))
+        assert vtm, c["name"]
+        assert want <= set(pv.read(vtm[-1])["internal"].cell_data.keys())

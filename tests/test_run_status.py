@@ -69,3 +69,28 @@ def test_parallel_matches_serial(build, tmp_path, capsys):
         assert np.max(np.abs(a - b)) / np.max(np.abs(a)) < 1e-3
     ua, ub = res[1].fields["U"], res[2].fields["U"]
     assert np.max(np.abs(ua - ub)) < 1e-3 * 1e-3
+
+
+def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    case = tmp_path / "c"
+    assert cli("setup", "channel", case, "--cells", "48x144", capsys=capsys)[0] == 0
+    _edit(case / "system" / "controlDict", r"^writeInterval\s+\d+;", "writeInterval   20;")
+    proc = subprocess.Popen([sys.executable, "-m", "foamgran", "run", str(case), "--quiet"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    log = case / "log.granularSimpleFoam"
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and not any(p.name.isdigit() and p.name != "0" for p in case.iterdir()):
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, (out, err)
+    assert "interrupted" in err and "Traceback" not in err
+    run = json.loads((case / "run.json").read_text())
+    assert run["status"] == "interrupted" and run["converged"] is False
+    assert log.is_file() and "Time = " in log.read_text()
+    assert any(p.name.isdigit() and p.name != "0" for p in case.iterdir())

@@ -1,0 +1,78 @@
+"""Real granularTwoPhaseFoam runs of the paper's vessel on the coarse 18x41 grid.
+
+The paper's statements are checked where they follow from the model; where
+the model itself says otherwise (DESIGN section 5), the test checks the 2-D
+result against the model's own slice balance, and the report's claims table
+carries the paper comparison with its status.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from foamgran.vessel.config import load_vessel_config
+from foamgran.vessel.slice_balance import slice_profile
+
+pytestmark = pytest.mark.solver
+
+
+@pytest.fixture(scope="module")
+def vessel_runs(build, tmp_path_factory):
+    from foamgran.post.dispatch import post_case
+    from foamgran.runner import run_case
+    from foamgran.vessel.setup import setup_vessel
+
+    root = tmp_path_factory.mktemp("vessel")
+    cache: dict[tuple, dict] = {}
+
+    def get(**flags) -> dict:
+        key = tuple(sorted(flags.items()))
+        if key not in cache:
+            case = root / ("_".join(f"{k}{v}" for k, v in key).replace(".", "p") or "default")
+            setup_vessel(case, **flags)
+            run_case(case, show_progress=False)
+            cache[key] = post_case(case) | {"case_dir": str(case)}
+        return cache[key]
+
+    return get
+
+
+def _p(s: dict, depth: float) -> float:
+    return float(np.interp(depth, s["axial"]["depth_m"], s["axial"]["P_Pa"]))
+
+
+def test_case2_converges_with_mass_balance(vessel_runs):
+    s = vessel_runs(preset="paper-case2", grid="18x41")
+    assert s["converged"] is True
+    for phase in ("solid", "liquid"):
+        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    # the solid leaves through the main outlet only, the liquid through outlet and screens
+    assert s["ports"]["outlet"]["solid_kg_s"] == pytest.approx(s["mass_balance"]["solid"]["in_kg_s"], rel=1e-3)
+
+
+def test_case2_pressure_rises_linearly(vessel_runs):
+    s = vessel_runs(preset="paper-case2", grid="18x41")
+    a = s["axial"]
+    d, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
+    assert np.all(np.diff(P) > 0)  # rises all the way down
+    assert np.corrcoef(d, P)[0, 1] > 0.99  # roughly linear
+    assert 5e3 < P[-1] < 5e4  # order 1e4 Pa at the bottom (paper: 1.8e4)
+    # It is what the model's own 1-D slice balance (frictionless walls, EOS
+    # inlet) says. That balance drops the viscous stresses, the radial
+    # structure and the inlet cell (the 2-D inflow cell sits below the EOS
+    # inlet value, r_s 0.414 vs 0.42); it is an estimate, and this check
+    # guards against gross departures (a wrong EOS, drag or buoyancy would
+    # be off by tens of per cent or a factor), not against its own error.
+    sb = slice_profile(load_vessel_config(None, warn=lambda m: None), 0.0, None)
+    for z in (1.0, 4.0, 6.0, 8.0, 10.0, 11.5):
+        assert _p(s, z) == pytest.approx(float(np.interp(z, sb.depth_m, sb.P_Pa)), rel=0.2)
+
+
+def test_case2_liquor_path_closes(vessel_runs):
+    s = vessel_runs(preset="paper-case2", grid="18x41")
+    lp = s["liquor_path"]
+    assert set(lp) >= {"inlet", "inlet1", "inlet2", "inlet3"}
+    for name, d in lp.items():
+        total = sum(v["fraction"] for v in d["to"].values())
+        assert total == pytest.approx(1.0, abs=0.01), (name, d)

@@ -1,7 +1,8 @@
 """The paper's quantitative statements beside ours: value, difference, status.
 
 Each check states its own criterion; "differs" is reported as such, never
-loosened to pass. Missing cases give "not run".
+loosened to pass. Cases that are missing or did not converge give "not run"
+(the case table says which and why).
 """
 
 from __future__ import annotations

@@ -20,6 +20,17 @@ def _save(fig, path: Path) -> str:
     return path.name
 
 
+def _finish_depth(fig, ax, xlabel: str, title: str, path: Path, height: float = 12.0) -> str:
+    """Depth downward on y, labelled axes, legend, grid; saves the figure."""
+    ax.set_ylim(height, 0)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel("depth (m)")
+    ax.set_title(title, fontsize=9)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    return _save(fig, path)
+
+
 def fig03_profiles(out: Path, runs: dict[str, dict]) -> str | None:
     sel = {k: s for k, s in runs.items() if k in ("channel_D2_phi0", "channel_D2_phi20")}
     if not sel:
@@ -54,13 +65,7 @@ def fig04_width(out: Path, runs: dict[str, dict]) -> str | None:
     fig, ax = plt.subplots(figsize=(5, 4.5))
     for k in keys:
         _p_depth(ax, runs[k], f"D = {runs[k]['parameters']['width']:g} m")
-    ax.set_ylim(12, 0)
-    ax.set_xlabel("P (kPa)")
-    ax.set_ylabel("depth (m)")
-    ax.set_title("Fig. 4: effect of width, $\\phi = \\phi_w$ = 30° (dotted: Janssen, K = 1)", fontsize=9)
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    return _save(fig, out / "fig04_pressure_width.png")
+    return _finish_depth(fig, ax, "P (kPa)", "Fig. 4: effect of width, $\\phi = \\phi_w$ = 30° (dotted: Janssen, K = 1)", out / "fig04_pressure_width.png")
 
 
 def fig05_phi(out: Path, runs: dict[str, dict]) -> str | None:
@@ -73,13 +78,7 @@ def fig05_phi(out: Path, runs: dict[str, dict]) -> str | None:
         _p_depth(ax, runs[k], f"$\\phi$ = {runs[k]['parameters']['phi']:g}°")
     zz = np.linspace(0, 12, 50)
     ax.plot(1132.4 * G * zz / 1e3, zz, "k--", lw=0.8, label="hydrostatic")
-    ax.set_ylim(12, 0)
-    ax.set_xlabel("P (kPa)")
-    ax.set_ylabel("depth (m)")
-    ax.set_title("Fig. 5: effect of $\\phi$, D = 2 m (dotted: Janssen, K = 1)", fontsize=9)
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    return _save(fig, out / "fig05_pressure_phi.png")
+    return _finish_depth(fig, ax, "P (kPa)", "Fig. 5: effect of $\\phi$, D = 2 m (dotted: Janssen, K = 1)", out / "fig05_pressure_phi.png")
 
 
 def _mid(ax, s: dict, key: str, label: str) -> None:
@@ -94,13 +93,7 @@ def fig08_cases(out: Path, runs: dict[str, dict]) -> str | None:
     fig, ax = plt.subplots(figsize=(5, 4.5))
     for k in keys:
         _mid(ax, runs[k], "P_Pa", f"{runs[k]['parameters']['preset']} ({runs[k]['parameters']['rheology']})")
-    ax.set_ylim(12, 0)
-    ax.set_xlabel("P (kPa)")
-    ax.set_ylabel("depth (m)")
-    ax.set_title("Fig. 8: solid pressure at mid-radius, viscous vs Mohr-Coulomb", fontsize=9)
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    return _save(fig, out / "fig08_pressure_cases.png")
+    return _finish_depth(fig, ax, "P (kPa)", "Fig. 8: solid pressure at mid-radius, viscous vs Mohr-Coulomb", out / "fig08_pressure_cases.png")
 
 
 def fig09_phi(out: Path, runs: dict[str, dict]) -> str | None:
@@ -111,13 +104,7 @@ def fig09_phi(out: Path, runs: dict[str, dict]) -> str | None:
     fig, ax = plt.subplots(figsize=(5, 4.5))
     for k in keys:
         _mid(ax, runs[k], "P_Pa", f"$\\phi$ = {runs[k]['parameters']['phi']:g}°")
-    ax.set_ylim(12, 0)
-    ax.set_xlabel("P (kPa)")
-    ax.set_ylabel("depth (m)")
-    ax.set_title("Fig. 9: effect of $\\phi$ on P at mid-radius (Mohr-Coulomb)", fontsize=9)
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    return _save(fig, out / "fig09_pressure_phi.png")
+    return _finish_depth(fig, ax, "P (kPa)", "Fig. 9: effect of $\\phi$ on P at mid-radius (Mohr-Coulomb)", out / "fig09_pressure_phi.png")
 
 
 def fig10_grid(out: Path, runs: dict[str, dict], grid_cases: list[tuple[str, tuple[int, int]]]) -> str | None:
@@ -127,13 +114,7 @@ def fig10_grid(out: Path, runs: dict[str, dict], grid_cases: list[tuple[str, tup
     fig, ax = plt.subplots(figsize=(5, 4.5))
     for k, (nr, nz) in keys:
         _mid(ax, runs[k], "p_Pa", f"{nr}x{nz}")
-    ax.set_ylim(12, 0)
-    ax.set_xlabel("pore pressure p (kPa)")
-    ax.set_ylabel("depth (m)")
-    ax.set_title("Fig. 10: effect of grid size on p at mid-radius", fontsize=9)
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    return _save(fig, out / "fig10_grid.png")
+    return _finish_depth(fig, ax, "pore pressure p (kPa)", "Fig. 10: effect of grid size on p at mid-radius", out / "fig10_grid.png")
 
 
 def fig_wall_load(out: Path, runs: dict[str, dict]) -> str | None:
@@ -145,13 +126,7 @@ def fig_wall_load(out: Path, runs: dict[str, dict]) -> str | None:
     for k in keys:
         w = runs[k]["wall"]
         ax.plot(np.array(w["P_Pa"]) / 1e3, w["depth_m"], lw=1.5, label=k.replace("vessel_", ""))
-    ax.set_ylim(12, 0)
-    ax.set_xlabel("P on the wall (kPa)")
-    ax.set_ylabel("depth (m)")
-    ax.set_title("Load on the shell: solid pressure in the wall cells", fontsize=9)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    return _save(fig, out / "operator_wall_load.png")
+    return _finish_depth(fig, ax, "P on the wall (kPa)", "Load on the shell: solid pressure in the wall cells", out / "operator_wall_load.png")
 
 
 def fig_hang_up(out: Path, runs: dict[str, dict]) -> str | None:

@@ -20,7 +20,9 @@ def study_paper(outdir: Path, jobs: int = 2, quick: bool = False) -> dict:
     outdir.mkdir(parents=True, exist_ok=True)
     cases = paper_plan(quick=quick)
     outcomes = run_cases(cases, outdir / "cases", jobs=jobs)
-    runs = {o.case.name: o.summary for o in outcomes if o.summary}
+    # Figures and claims use converged results only: an unconverged case is
+    # listed with its status, never read as if it were an answer
+    runs = {o.case.name: o.summary for o in outcomes if o.summary and o.summary.get("converged")}
     return write_report(outdir, runs, outcomes, grid_study_cases(quick), quick)
 
 

@@ -43,9 +43,11 @@ def test_resume_reuses_finished_cases(study, capsys):
     out, _, s = study
     cli("study", "paper", out, "--quick", "--jobs", "2", capsys=capsys)
     s2 = json.loads((out / "study.json").read_text())
-    done = {c["name"] for c in s["cases"] if c["status"] not in ("setup_failed", "failed")}
-    again = {c["name"]: c["status"] for c in s2["cases"]}
-    assert done and all(again[n] == "reused" for n in done)
+    done = {c["name"]: c["status"] for c in s["cases"] if c["status"] not in ("setup_failed", "failed")}
+    again = {c["name"]: c for c in s2["cases"]}
+    assert done
+    for name, status in done.items():
+        assert again[name]["message"].startswith("reused") and again[name]["status"] == status
 
 
 def test_every_case_opens_in_paraview(study):

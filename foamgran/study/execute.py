@@ -36,26 +36,37 @@ def _cli(args: list[str], log) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "foamgran", *args], stdout=log, stderr=subprocess.STDOUT, text=True)
 
 
-def finished(folder: Path, case: StudyCase) -> dict | None:
+def solver_digest() -> str:
+    """Digest of the solver sources the cases will run with ("" without a toolchain)."""
+    from .. import toolchain
+
+    try:
+        return toolchain.solver_digest(toolchain.find_toolchain(fetch=False).version)
+    except Exception:  # no toolchain: setup will say so, case by case
+        return ""
+
+
+def finished(folder: Path, key: str) -> dict | None:
     s = folder / "post" / "summary.json"
     k = folder / KEY_FILE
-    if s.is_file() and k.is_file() and k.read_text().strip() == case.key():
+    if s.is_file() and k.is_file() and k.read_text().strip() == key:
         return json.loads(s.read_text())
     return None
 
 
-def run_one(case: StudyCase, root: Path) -> CaseOutcome:
+def run_one(case: StudyCase, root: Path, solver: str = "") -> CaseOutcome:
     folder = root / case.name
-    done = finished(folder, case)
+    key = case.key(solver)
+    done = finished(folder, key)
     if done is not None:
-        return CaseOutcome(case, folder, "reused", done, "reused (same parameters)")
+        return CaseOutcome(case, folder, done["status"], done, "reused: same parameters and solver")
     root.mkdir(parents=True, exist_ok=True)
     logf = root / f"{case.name}.study.log"
     with open(logf, "w") as log:
         r = _cli([*case.setup_args()[:2], str(folder), *case.setup_args()[2:], "--force"], log)
         if r.returncode != 0:
             return CaseOutcome(case, folder, "setup_failed", None, f"setup failed, see {logf}")
-        (folder / KEY_FILE).write_text(case.key() + "\n")
+        (folder / KEY_FILE).write_text(key + "\n")
         r = _cli(["run", str(folder), "--quiet"], log)
         if r.returncode not in (0, 1, 3):  # 3: diverged/failed, still summarised by post
             return CaseOutcome(case, folder, "failed", None, f"run exit {r.returncode}, see {logf}")
@@ -68,6 +79,7 @@ def run_one(case: StudyCase, root: Path) -> CaseOutcome:
 
 def run_cases(cases: list[StudyCase], root: Path, jobs: int = 1, stream=sys.stderr) -> list[CaseOutcome]:
     """Run up to `jobs` cases at once with a progress display; results in input order."""
+    solver = solver_digest()
     running: set[str] = set()
     done: list[str] = []
     lock = threading.Lock()
@@ -87,7 +99,7 @@ def run_cases(cases: list[StudyCase], root: Path, jobs: int = 1, stream=sys.stde
         with lock:
             running.add(c.name)
         show()
-        out = run_one(c, root)
+        out = run_one(c, root, solver)
         with lock:
             running.discard(c.name)
             done.append(c.name)

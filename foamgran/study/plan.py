@@ -14,9 +14,11 @@ class StudyCase:
     flags: dict[str, str] = field(default_factory=dict)  # CLI flags of `foamgran setup KIND`
     group: str = ""  # which figure/statement it serves
 
-    def key(self) -> str:
-        """Identity of the case parameters: a finished case with the same key is reused."""
-        blob = json.dumps({"kind": self.kind, "flags": self.flags}, sort_keys=True)
+    def key(self, solver: str = "") -> str:
+        """Identity of the case: its parameters and the solver build (`solver`,
+        the solver_src digest). A finished case with the same key is reused;
+        a changed solver re-runs it."""
+        blob = json.dumps({"kind": self.kind, "flags": self.flags, "solver": solver}, sort_keys=True)
         return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
     def setup_args(self) -> list[str]:

@@ -104,7 +104,7 @@ def write_report(outdir: Path, runs: dict[str, dict], outcomes: list, grid_cases
         "cases": [{"name": o.case.name, "kind": o.case.kind, "flags": o.case.flags, "status": o.status,
                    "converged": bool(o.summary and o.summary.get("converged")),
                    "iterations": o.summary.get("iterations") if o.summary else None,
-                   "wall_time_s": o.summary.get("wall_time_s") if o.summary else None,
+                   "wall_time_s": round(o.summary["wall_time_s"], 2) if o.summary else None,
                    "folder": str(o.folder), "message": o.message} for o in outcomes],
         "claims": claims,
         "grid_study": grid,

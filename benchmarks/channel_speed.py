@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import sys
 import tempfile
@@ -53,7 +54,9 @@ def main() -> int:
                 "wall_time_s_min": min(times), "wall_time_s_max": max(times),
                 "ms_per_iteration": 1e3 * statistics.median(times) / max(1, statistics.median(iters)),
             })
-    print(f"\nChannel phi = {a.phi}, D = 2 m, H = 12 m, serial; median of {a.repeat} runs")
+    load = os.getloadavg()
+    print(f"\nChannel phi = {a.phi}, D = 2 m, H = 12 m, serial; median of {a.repeat} runs "
+          f"(load average at the end {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on {os.cpu_count()} cores)")
     print("| grid | cells | converged | iterations | wall time (s) median [min-max] | ms/iteration | iterations ratio |")
     print("|---|---|---|---|---|---|---|")
     prev = None

@@ -111,7 +111,7 @@ volScalarField P
 forAll(P.boundaryField(), patchi)
 {
     const fvPatchScalarField& Pp = P.boundaryField()[patchi];
-    if (!Pp.fixesValue()) continue;
+    if (!isA<fixedValueFvPatchScalarField>(Pp)) continue;
 
     fvPatchScalarField& ap = alphaS.boundaryFieldRef()[patchi];
     if (!ap.fixesValue())
@@ -166,7 +166,24 @@ volScalarField eta
              IOobject::MUST_READ, IOobject::AUTO_WRITE),
     mesh
 );
+// Optional floor on the bulk solid viscosity (solid.etaMin, Pa s, default
+// 0): where the bed is loose (P = 0) Mohr-Coulomb gives eta = 0 and the
+// suspension there has only the liquid's viscosity; a floor such as the
+// viscous model's rho_s nu_s keeps that region from convecting wildly.
+// It is a regularisation: it is logged, and results must be checked
+// against it.
+const dimensionedScalar etaMin
+(
+    "etaMin", dimDynamicViscosity, solidDict.getOrDefault<scalar>("etaMin", 0)
+);
+if (etaMin.value() > 0)
+{
+    Info<< "Solid viscosity floor etaMin = " << etaMin.value() << " Pa s"
+        << nl << endl;
+}
+
 eta = rheology->eta();
+#include "etaFloor.H"
 eta.correctBoundaryConditions();
 
 // Interphase drag
@@ -180,9 +197,83 @@ volScalarField K
     drag->K(alphaS, Uf, Us)
 );
 
+// Explicit transpose part of the solid stress, div(r_s eta (grad U)^T -
+// 2/3 r_s eta div U I) (solid.transposeStress, default yes)
+const bool solidTranspose(solidDict.getOrDefault<bool>("transposeStress", true));
+
+// Largest change of alpha.solid per iteration (SIMPLE.maxDeltaAlpha)
+const scalar maxDeltaAlpha
+(
+    simple.dict().getOrDefault<scalar>("maxDeltaAlpha", 1)
+);
+
 // Divergence guard: a velocity this many times the largest boundary speed
 // means the iteration has blown up
 const scalar divergenceFactor
 (
     simple.dict().getOrDefault<scalar>("divergenceFactor", 1e3)
 );
+
+// Controlled solid discharge: on these patches (which must fix p_rgh and
+// U.solid) the solid leaves with a uniform normal velocity set each
+// iteration so that its volume outflow equals the solid inflow through all
+// other boundaries (the digester's discharge device sets the chip rate).
+// Without it the bed drains freely through the outlet.
+labelList dischargePatches;
+{
+    const wordRes names
+    (
+        solidDict.getOrDefault<wordRes>("solidDischarge", wordRes())
+    );
+    dischargePatches = mesh.boundaryMesh().patchSet(names).sortedToc();
+    for (const label patchi : dischargePatches)
+    {
+        if
+        (
+            !p_rgh.boundaryField()[patchi].fixesValue()
+         || !isA<fixedValueFvPatchVectorField>(Us.boundaryField()[patchi])
+        )
+        {
+            FatalErrorInFunction
+                << "solidDischarge patch " << mesh.boundary()[patchi].name()
+                << " needs fixedValue p_rgh and fixedValue U.solid"
+                << exit(FatalError);
+        }
+        Info<< "Controlled solid discharge through "
+            << mesh.boundary()[patchi].name() << endl;
+    }
+}
+
+// Liquid ports given by their superficial velocity (volume flux per area,
+// Table 1's v with v A the flow rate), positive out of the vessel:
+//     liquidPorts { screen1 1.7e-3; inlet3 -4.3e-3; }
+// The liquid phase velocity there is v n/r_f, updated every iteration so
+// the port takes its flow rate whatever the local packing (U.liquid must be
+// fixedValue on these patches).
+List<Tuple2<label, scalar>> liquidPorts;
+{
+    const dictionary& portDict = liquidDict.subOrEmptyDict("ports");
+    for (const entry& e : portDict)
+    {
+        const label patchi = mesh.boundaryMesh().findPatchID(e.keyword());
+        if (patchi < 0)
+        {
+            FatalIOErrorInFunction(portDict)
+                << "liquid port " << e.keyword() << " is not a patch"
+                << exit(FatalIOError);
+        }
+        if (!isA<fixedValueFvPatchVectorField>(Uf.boundaryField()[patchi]))
+        {
+            FatalIOErrorInFunction(portDict)
+                << "liquid port " << e.keyword() << " needs a fixedValue"
+                << " U.liquid" << exit(FatalIOError);
+        }
+        liquidPorts.append
+        (
+            Tuple2<label, scalar>(patchi, readScalar(e.stream()))
+        );
+        Info<< "Liquid port " << e.keyword() << ": superficial velocity "
+            << liquidPorts.last().second() << " m/s (positive out)" << endl;
+    }
+}
+#include "liquidPorts.H"

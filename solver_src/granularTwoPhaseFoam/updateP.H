@@ -6,9 +6,11 @@
     volScalarField::Boundary& Pbf = P.boundaryFieldRef();
     forAll(Pbf, patchi)
     {
-        if (!Pbf[patchi].fixesValue())
+        if (!isA<fixedValueFvPatchScalarField>(Pbf[patchi]))
         {
             Pbf[patchi] == tPeos().boundaryField()[patchi];
         }
     }
+    // constraint patches (wedge) re-evaluate from the new cell values
+    P.correctBoundaryConditions();
 }

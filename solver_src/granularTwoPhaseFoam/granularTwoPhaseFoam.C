@@ -1,0 +1,233 @@
+/*---------------------------------------------------------------------------*\
+    foamgran
+
+Application
+    granularTwoPhaseFoam
+
+Description
+    Steady two-fluid solver for a compressible granular bed (solid, s)
+    saturated with liquid (f), Djebbar, Beale & Sayed 2000, Eqs 11-17, on
+    axisymmetric wedge (or planar) meshes. IPSA-like segregated iteration:
+      1. drag k' from the closure,
+      2. momentum matrices of both phases (optional predictor),
+      3. shared pore pressure p_rgh from the summed volumetric continuity,
+         drag coupling eliminated cell by cell (partial elimination),
+      4. solid fraction from solid continuity with the bed stress r_s P(r_s)
+         implicit (implicit phase pressure), bounded in [0, alphaMax],
+      5. P from the EOS, eta from the rheology (frictional walls via eta's
+         boundary conditions).
+    One "time" step is one outer iteration.
+
+    Convergence: for nConverged consecutive iterations
+        max|dP|/max|P|, max|dp|/max|p|, max|d alpha|, max|dU_k|/U_ref
+    are below the tolerances of SIMPLE.convergence AND the mass imbalance
+    (in - out)/in of each phase over all boundaries and sources, and the
+    local continuity error sum|div(flux)|V/inflow of each phase, are below
+    SIMPLE.convergence.imbalance (default 1e-3). The run then writes and
+    prints "CONVERGED in N iterations". NaN or |U| > divergenceFactor U_ref
+    prints "DIVERGED: ..." and exits with code 3 without writing; the
+    iteration cap prints "NOT CONVERGED: ...".
+
+    Fields: alpha.solid, U.solid, U.liquid, p_rgh, P (boundary types:
+    fixedValue = imposed, with the inflow r_s set to the EOS inverse),
+    eta.solid are read; p, alpha.liquid, K, phi.solid, phi.liquid written.
+
+    constant/twoPhaseProperties:
+        hRef        (0 0 0);          // p_rgh = p - rho_f g.(x - hRef)
+        solid
+        {
+            rho 1132.4;  alphaMax 0.8;
+            rheology viscous|MohrCoulomb;  <rheology>Coeffs {...}
+            solidPressureModel Harkonen;   HarkonenCoeffs {...}
+            solidDischarge (outlet);  // optional: chips out at the inflow rate
+            etaMin 0;                 // optional floor on eta [Pa s]
+            transposeStress yes;      // explicit (grad U)^T part of the stress
+        }
+        liquid
+        {
+            rho 1000;  mu 1e-3;
+            ports { screen1 1.7e-3; inlet3 -4.3e-3; }  // superficial, + out
+        }
+        drag DarcyForchheimer;  DarcyForchheimerCoeffs {...}
+        liquidSources { inlet1 { cells inlet1; area 2.5e-4;
+                                 velocity (0 -1.27 0); } }
+    system/fvSolution SIMPLE: convergence {P p alpha U imbalance nConverged},
+    divergenceFactor (1e3), maxDeltaAlpha (1 = off); relaxationFactors
+    fields p_rgh, alpha.solid, eta.solid, K; equations U.solid, U.liquid.
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "simpleControl.H"
+#include "upwind.H"
+#include "wedgePolyPatch.H"
+#include "cellSet.H"
+#include "unitConversion.H"
+#include "granularRheology.H"
+#include "solidPressureModel.H"
+#include "interphaseDrag.H"
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Steady two-fluid liquid/granular-bed flow (wood chips in liquor)"
+        " with equation of state, Darcy-Forchheimer drag and viscous or"
+        " Mohr-Coulomb solid rheology"
+    );
+
+    #include "addCheckCaseOptions.H"
+    #include "setRootCaseLists.H"
+    #include "createTime.H"
+    #include "createMesh.H"
+    #include "createControl.H"
+    #include "readGravitationalAcceleration.H"
+    #include "createFields.H"
+    #include "createSources.H"
+
+    // Largest imposed boundary speed of either phase: scale of the
+    // velocity changes and of the divergence bound
+    scalar Uref = SMALL;
+    forAll(mesh.boundary(), patchi)
+    {
+        if (polyPatch::constraintType(mesh.boundary()[patchi].type()))
+        {
+            continue;
+        }
+        Uref = max(Uref, gMax(mag(Us.boundaryField()[patchi])()));
+        Uref = max(Uref, gMax(mag(Uf.boundaryField()[patchi])()));
+    }
+    Info<< "Velocity scale U_ref = " << Uref << " m/s" << nl << endl;
+
+    const dictionary convDict(simple.dict().subOrEmptyDict("convergence"));
+    const scalar tolP(convDict.getOrDefault<scalar>("P", 1e-5));
+    const scalar tolp(convDict.getOrDefault<scalar>("p", 1e-5));
+    const scalar tolAlpha(convDict.getOrDefault<scalar>("alpha", 1e-6));
+    const scalar tolU(convDict.getOrDefault<scalar>("U", 1e-5));
+    const scalar tolImb(convDict.getOrDefault<scalar>("imbalance", 1e-3));
+    const label nConverged(convDict.getOrDefault<label>("nConverged", 10));
+    label nInside = 0;
+
+    Info<< "\nStarting iteration loop\n" << endl;
+
+    while (simple.loop())
+    {
+        Info<< "Time = " << runTime.timeName() << nl << endl;
+
+        const volScalarField Pprev("Pprev", P);
+        const volScalarField pPrev("pPrev", p);
+        const volScalarField alphaPrev("alphaPrev", alphaS);
+        const volVectorField UsPrev("UsPrev", Us);
+        const volVectorField UfPrev("UfPrev", Uf);
+
+        // Drag coefficient
+        K.storePrevIter();
+        K = drag->K(alphaS, Uf, Us);
+        K.relax();
+
+        // Face volume fractions of the momentum and pressure equations
+        // (interpolate(alpha.solid) in fvSchemes, linear by default): an
+        // upwind value would flip with the sign of the solid flux where the
+        // bed recirculates and lock the iteration in a two-cycle. The solid
+        // continuity itself stays upwind (bounded); both agree on every
+        // boundary face, so the per-phase balances are exact at convergence.
+        const surfaceScalarField alphaSf
+        (
+            "alphaSf", fvc::interpolate(alphaS, "interpolate(alpha.solid)")
+        );
+        const surfaceScalarField alphaFf("alphaFf", 1 - alphaSf);
+
+        #include "liquidPorts.H"
+        #include "solidDischarge.H"
+        #include "UEqns.H"
+        #include "pEqn.H"
+        #include "alphaEqn.H"
+
+        eta.storePrevIter();
+        eta = rheology->eta();
+        #include "etaFloor.H"
+        eta.correctBoundaryConditions();
+        eta.relax();
+
+        const scalar Umax =
+            max(gMax(mag(Us)().primitiveField()), gMax(mag(Uf)().primitiveField()));
+        const scalar pMaxAbs = gMax(mag(p)().primitiveField());
+        if
+        (
+            !std::isfinite(Umax) || !std::isfinite(pMaxAbs)
+         || !std::isfinite(gSum(alphaS.primitiveField()))
+         || Umax > divergenceFactor*Uref
+        )
+        {
+            Info<< nl << "DIVERGED: max|U| = " << Umax << " m/s (limit "
+                << divergenceFactor << " x U_ref = " << divergenceFactor*Uref
+                << "), max|p| = " << pMaxAbs << " Pa at iteration "
+                << runTime.timeName() << "; last written time kept" << endl;
+            return 3;
+        }
+
+        #include "massBalance.H"
+
+        const scalar dP =
+            gMax(mag(P - Pprev)().primitiveField())
+           /max(gMax(mag(P)().primitiveField()), VSMALL);
+        const scalar dp =
+            gMax(mag(p - pPrev)().primitiveField())/max(pMaxAbs, VSMALL);
+        const scalar dAlpha = gMax(mag(alphaS - alphaPrev)().primitiveField());
+        const scalar dUs = gMax(mag(Us - UsPrev)().primitiveField())/Uref;
+        const scalar dUf = gMax(mag(Uf - UfPrev)().primitiveField())/Uref;
+
+        Info<< "Convergence: dP = " << dP << " dp = " << dp
+            << " dalpha = " << dAlpha << " dUs = " << dUs
+            << " dUf = " << dUf
+            << " imbalance solid = " << imbalanceS
+            << " liquid = " << imbalanceF
+            << " continuity solid = " << contErrS
+            << " liquid = " << contErrF
+            << " (tolerances " << tolP << " " << tolp << " " << tolAlpha
+            << " " << tolU << " " << tolImb << ")" << endl;
+
+        const bool inside =
+            dP < tolP && dp < tolp && dAlpha < tolAlpha
+         && dUs < tolU && dUf < tolU
+         && mag(imbalanceS) < tolImb && mag(imbalanceF) < tolImb
+         && contErrS < tolImb && contErrF < tolImb;
+
+        nInside = inside ? nInside + 1 : 0;
+
+        if (nInside >= nConverged || !runTime.run())
+        {
+            Info<< nl << "Mass balance solid: in = " << inS
+                << " kg/s out = " << outS << " kg/s imbalance = "
+                << imbalanceS << nl
+                << "Mass balance liquid: in = " << inF
+                << " kg/s out = " << outF << " kg/s imbalance = "
+                << imbalanceF << nl
+                << "Continuity error (sum |div| V / inflow): solid = "
+                << contErrS << " liquid = " << contErrF << nl << endl;
+            #include "portFlows.H"
+        }
+
+        if (nInside >= nConverged)
+        {
+            Info<< "CONVERGED in " << runTime.timeName()
+                << " iterations" << nl << endl;
+            runTime.writeNow();
+            runTime.printExecutionTime(Info);
+            break;
+        }
+
+        runTime.write();
+
+        runTime.printExecutionTime(Info);
+    }
+
+    if (nInside < nConverged)
+    {
+        Info<< nl << "NOT CONVERGED: iteration limit "
+            << runTime.timeName() << " reached" << nl << endl;
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}

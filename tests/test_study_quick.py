@@ -31,7 +31,7 @@ def test_study_writes_report_and_json(study):
     assert {"fig03_velocity_profiles.png", "fig04_pressure_width.png", "fig05_pressure_phi.png"} <= set(s["figures"])
     assert all(re.match(r"(fig\d\d_|operator_)", n) for n in s["figures"])
     # the claims table: every statement has a status, and none is hidden
-    assert len(s["claims"]) >= 8
+    assert len(s["claims"]) >= 12  # every statement is listed, run or not
     assert {c["status"] for c in s["claims"]} <= {"reproduced", "differs", "not run"}
     channel = [c for c in s["claims"] if "phi = 0" in c["statement"] or "proportional" in c["statement"]]
     assert channel and all(c["status"] == "reproduced" for c in channel)

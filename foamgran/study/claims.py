@@ -89,6 +89,11 @@ def vessel_claims(runs: dict[str, dict], grid: dict | None) -> list[dict]:
                          max(r1, r2) < 0.25, "axis P below each inlet < 25 % of mid-radius P"))
     else:
         rows.append(_row("case 2 (viscous) profiles", "0 -> 1.8e4 Pa", "-", "-", None, "-"))
+    if not c3:
+        for st, paper in (("case 3: P nearly constant, 5e3 Pa top to 5.6e3 Pa bottom (~5.3e3 mean)", "5.3e3 Pa mean"),
+                          ("case 3 P far below case 2's", "5.6e3 vs 1.8e4 at the bottom"),
+                          ("case 3: P drops near inlets 1 and 2 but not to 0", "drop, > 0")):
+            rows.append(_row(st, paper, "-", "-", None, "case 3 did not converge or was not run"))
     if c3:
         a = c3["axial"]
         top, bot, mean = a["P_Pa"][0], a["P_Pa"][-1], float(np.mean(a["P_Pa"]))
@@ -104,12 +109,18 @@ def vessel_claims(runs: dict[str, dict], grid: dict | None) -> list[dict]:
                          0.05 < min(r1, r2) and max(r1, r2) < 0.9, "ratio between 5 % and 90 %"))
     phis = sorted((s["parameters"]["phi"], s) for k, s in runs.items()
                   if k.startswith("vessel_case3_phi") or k == "vessel_case3")
-    if len(phis) >= 2:
+    if len(phis) < 2:
+        rows.append(_row("P decreases as phi grows (vessel)", "monotone", "-", "-", None,
+                         "needs two converged Mohr-Coulomb vessel cases"))
+    else:
         means = [float(np.mean(s["axial"]["P_Pa"])) for _, s in phis]
         txt = ", ".join(f"{ph:g}: {m / 1e3:.2f}" for (ph, _), m in zip(phis, means))
         rows.append(_row("P decreases as phi grows (vessel)", "monotone", f"mean P kPa: {txt}", "-",
                          all(x > y for x, y in zip(means, means[1:])), "strictly decreasing"))
-    if grid and grid.get("dp"):
+    if not (grid and grid.get("dp")):
+        rows.append(_row("grid: inlet-outlet p difference changes ~30 %, ~3 %, ~0 % per refinement",
+                         "30 %, 3 %, ~0 %", "-", "-", None, "needs at least two converged grids"))
+    else:
         d = grid["dp"]
         ch = [abs(b / a - 1) for a, b in zip(d, d[1:])]
         txt = ", ".join(f"{c:.1%}" for c in ch)

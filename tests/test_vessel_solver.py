@@ -76,3 +76,20 @@ def test_case2_liquor_path_closes(vessel_runs):
     for name, d in lp.items():
         total = sum(v["fraction"] for v in d["to"].values())
         assert total == pytest.approx(1.0, abs=0.01), (name, d)
+
+
+def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
+    from foamgran.post.foamdata import read_latest
+    from foamgran.runner import run_case
+    from foamgran.vessel.setup import setup_vessel
+
+    serial = vessel_runs(preset="paper-case2", grid="18x41")
+    case = tmp_path / "np2"
+    setup_vessel(case, preset="paper-case2", grid="18x41")
+    r = run_case(case, np=2, show_progress=False)
+    assert r.converged
+    from pathlib import Path
+
+    a, b = read_latest(Path(serial["case_dir"])), read_latest(case)
+    for f in ("P", "p"):
+        assert np.max(np.abs(a.fields[f] - b.fields[f])) / np.max(np.abs(a.fields[f])) < 1e-3, f

@@ -10,6 +10,7 @@ the wall friction angle whose mean P equals the paper's ~5.3e3 Pa.
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -36,23 +37,17 @@ def main() -> int:
     print(f"frictionless walls, inlet P from the EOS (966 Pa): P = {s2.P_Pa[0]:.0f} Pa at the top, "
           f"{np.interp(11.9, s2.depth_m, s2.P_Pa):.0f} Pa at 11.9 m (paper case 2: ~0 to 1.8e4 Pa)")
     if len(sys.argv) > 1:
-        import matplotlib
-
-        matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+
+        from foamgran.post.plotting import finish_depth
 
         fig, ax = plt.subplots(figsize=(5, 4.5))
         for a, s in profiles.items():
             ax.plot(s.P_Pa / 1e3, s.depth_m, label=f"$\\phi_w$ = {a:g}°")
         ax.axvline(5.3, color="k", ls="--", lw=0.8, label="paper case 3, ~5.3 kPa")
-        ax.set_ylim(12, 0)
-        ax.set_xlabel("P (kPa), slice balance")
-        ax.set_ylabel("depth (m)")
-        ax.set_title(f"Slice balance: walls carry the column\n(paper level needs $\\phi_w$ = {a53:.1f}°)", fontsize=9)
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
-        fig.tight_layout()
-        fig.savefig(sys.argv[1], dpi=110)
+        finish_depth(fig, ax, "P (kPa), slice balance",
+                     f"Slice balance: walls carry the column\n(paper level needs $\\phi_w$ = {a53:.1f}°)",
+                     Path(sys.argv[1]))
     return 0
 
 

@@ -34,3 +34,14 @@ def require_positive(name: str, v: float, what: str) -> None:
 def require_angle(name: str, v: float) -> None:
     if not 0 <= v < 90:
         raise UserError(f"{name}: {v:g} is outside [0, 90) degrees; give an angle from 0 to below 90")
+
+
+def friction_angles(phi: str | float | None, phi_wall: str | float | None, default_phi: float) -> tuple[float, float]:
+    """--phi and --phi-wall (default: phi), each in [0, 90) and phi_wall <= phi (Eq. 18)."""
+    ph = default_phi if phi is None else parse_float("--phi", phi, "the internal friction angle in degrees")
+    require_angle("--phi", ph)
+    pw = ph if phi_wall is None else parse_float("--phi-wall", phi_wall, "the wall friction angle in degrees")
+    require_angle("--phi-wall", pw)
+    if pw > ph:
+        raise UserError(f"--phi-wall: {pw:g} exceeds --phi {ph:g}; the wall friction angle must be <= phi (Eq. 18)")
+    return ph, pw

@@ -7,6 +7,7 @@ so widths 1, 2, 3 m use 8, 16, 24 cells across.
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -82,7 +83,7 @@ def test_plug_flow_and_outflow(channel_runs):
 
 def test_summary_contract(channel_runs, tmp_path):
     s = channel_runs(phi="20", cells="16x48")
-    on_disk = json.loads((__import__("pathlib").Path(s["case_dir"]) / "post" / "summary.json").read_text())
+    on_disk = json.loads((Path(s["case_dir"]) / "post" / "summary.json").read_text())
     for key in ("kind", "converged", "iterations", "wall_time_s", "parameters", "centerline", "cross_section"):
         assert key in on_disk
     assert on_disk["kind"] == "channel"
@@ -97,7 +98,6 @@ def test_summary_contract(channel_runs, tmp_path):
 
 def test_paraview_files_open(channel_runs):
     import pyvista as pv
-    from pathlib import Path
 
     case = Path(channel_runs(phi="20", cells="16x48")["case_dir"])
     r = pv.OpenFOAMReader(str(case / "case.foam"))

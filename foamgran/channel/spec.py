@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 
 from ..errors import UserError
-from ..params import parse_cells, parse_float, require_angle, require_positive
+from ..params import friction_angles, parse_cells, parse_float, require_positive
 
 # Coarsest grid that still has a plug core between the two wall cells and
 # resolves the Janssen length D/(2 sin phi) along the height.
@@ -55,12 +55,7 @@ def channel_spec_from_args(
     h = base.height if height is None else parse_float("--height", height, "the channel height in metres, e.g. 12")
     require_positive("--width", w, "the channel width in metres, e.g. 2")
     require_positive("--height", h, "the channel height in metres, e.g. 12")
-    ph = base.phi if phi is None else parse_float("--phi", phi, "the internal friction angle in degrees, e.g. 30")
-    require_angle("--phi", ph)
-    pw = ph if phi_wall is None else parse_float("--phi-wall", phi_wall, "the wall friction angle in degrees")
-    require_angle("--phi-wall", pw)
-    if pw > ph:
-        raise UserError(f"--phi-wall: {pw:g} exceeds --phi {ph:g}; the wall friction angle must be <= phi (Eq. 18)")
+    ph, pw = friction_angles(phi, phi_wall, base.phi)
     nx, ny = (base.nx, base.ny) if cells is None else parse_cells("--cells", cells)
     if nx < MIN_NX or ny < MIN_NY:
         raise UserError(

@@ -14,6 +14,7 @@ import numpy as np  # noqa: E402
 from .foamdata import CellData, column_average, read_latest  # noqa: E402
 from .janssen import G, janssen_pressure, janssen_saturation  # noqa: E402
 from .logs import CHANNEL_CONVERGENCE, convergence_history  # noqa: E402
+from .plotting import finish_depth  # noqa: E402
 
 
 def channel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
@@ -109,16 +110,8 @@ def channel_figures(case: Path, s: dict, data: CellData) -> list[str]:
     ax.plot(p["rho"] * G * zz / 1e3, zz, "k--", lw=1, label=r"hydrostatic $\rho g z$")
     ax.plot(janssen_pressure(zz, W, p["phi_wall"], p["rho"]) / 1e3, zz, "r:", lw=1.5,
             label=r"Janssen, K = 1, $\mu_w = \sin\phi_w$")
-    ax.set_ylim(H, 0)
-    ax.set_xlabel("P (kPa)")
-    ax.set_ylabel("depth (m)")
-    ax.set_title(f"Solid pressure on the centreline\n{label}", fontsize=8)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(out / "fig04_pressure_depth.png", dpi=120)
-    plt.close(fig)
-    files.append("fig04_pressure_depth.png")
+    files.append(finish_depth(fig, ax, "P (kPa)", f"Solid pressure on the centreline\n{label}",
+                              out / "fig04_pressure_depth.png", height=H, dpi=120))
     return files
 
 

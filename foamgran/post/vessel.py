@@ -20,6 +20,7 @@ import numpy as np  # noqa: E402
 from .channel import convergence_figure  # noqa: E402
 from .foamdata import CellData, read_latest  # noqa: E402
 from .logs import VESSEL_CONVERGENCE  # noqa: E402
+from .plotting import finish_depth  # noqa: E402
 
 _PORT = re.compile(r"^Port (\S+): solid (\S+) liquid (\S+)")
 _SOURCES = re.compile(r"^Port sources: solid (\S+) liquid (\S+)")
@@ -220,16 +221,8 @@ def vessel_figures(case: Path, s: dict, data: CellData) -> list[str]:
     ax.plot(np.array(w["P_Pa"]) / 1e3, w["depth_m"], ":", lw=1.5, label="P in the wall cells")
     for z in cfg["zones"][1:]:
         ax.axhline(z["depth_top"], color="0.7", lw=0.8)
-    ax.set_ylim(H, 0)
-    ax.set_xlabel("P (kPa)")
-    ax.set_ylabel("depth (m)")
-    ax.set_title(f"Solid pressure, {label}", fontsize=9)
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(out / "fig08_pressure_mid_radius.png", dpi=110)
-    plt.close(fig)
-    files.append("fig08_pressure_mid_radius.png")
+    files.append(finish_depth(fig, ax, "P (kPa)", f"Solid pressure, {label}",
+                              out / "fig08_pressure_mid_radius.png", height=H))
     return files
 
 

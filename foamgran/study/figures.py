@@ -11,24 +11,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..post.janssen import G, janssen_pressure  # noqa: E402
-
-
-def _save(fig, path: Path) -> str:
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path.name
-
-
-def _finish_depth(fig, ax, xlabel: str, title: str, path: Path, height: float = 12.0) -> str:
-    """Depth downward on y, labelled axes, legend, grid; saves the figure."""
-    ax.set_ylim(height, 0)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel("depth (m)")
-    ax.set_title(title, fontsize=9)
-    ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
-    return _save(fig, path)
+from ..post.plotting import finish_depth as _finish_depth  # noqa: E402
+from ..post.plotting import save as _save  # noqa: E402
 
 
 def fig03_profiles(out: Path, runs: dict[str, dict]) -> str | None:

@@ -22,7 +22,7 @@ from typing import Any
 from .. import toolchain
 from ..casefiles import create_case, render_tree, run_utility
 from ..errors import UserError
-from ..params import parse_float, require_angle
+from ..params import friction_angles
 from ..paths import TEMPLATES_DIR
 from .config import DEFAULT_CONFIG, load_vessel_config, with_inlet_solid_pressure
 from .mesh import vessel_mesh_context
@@ -92,12 +92,7 @@ def vessel_spec_from_args(
     if p.rheology != "MohrCoulomb" and (phi is not None or phi_wall is not None):
         flag = "--phi" if phi is not None else "--phi-wall"
         raise UserError(f"{flag}: {preset} is viscous and has no friction angle; drop {flag} or use --preset paper-case3")
-    ph = p.phi if phi is None else parse_float("--phi", phi, "the internal friction angle in degrees, e.g. 45")
-    require_angle("--phi", ph)
-    pw = ph if phi_wall is None else parse_float("--phi-wall", phi_wall, "the wall friction angle in degrees")
-    require_angle("--phi-wall", pw)
-    if pw > ph:
-        raise UserError(f"--phi-wall: {pw:g} exceeds --phi {ph:g}; the wall friction angle must be <= phi (Eq. 18)")
+    ph, pw = friction_angles(phi, phi_wall, p.phi)
     nr, nz = parse_grid(grid)
     # Warnings (e.g. side-flow imbalance) wait until the input is known good,
     # so that bad input still gets exactly one line

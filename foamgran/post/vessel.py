@@ -185,16 +185,20 @@ def vessel_figures(case: Path, s: dict, data: CellData) -> list[str]:
     ys, idx = rows(data)
     keep_rows = set(range(0, len(ys), max(1, len(ys) // 40)))
     sel = np.concatenate([ii[:: max(1, len(ii) // 8)] for k, ii in enumerate(idx) if k in keep_rows])
+    # Arrows in screen units (the vessel is 60x taller than wide), length in
+    # units of the inflow speed and clipped at 4x so the jets do not hide the plug
+    v_in = cfg["ports"]["inlet"]["velocity"]
     for ax, name, col in ((axes[0], "U.solid", "tab:brown"), (axes[1], "U.liquid", "tab:blue")):
         U = data.fields[name][sel]
         mag = np.hypot(U[:, 0], U[:, 1])
-        ref = np.percentile(mag, 90) or 1.0
-        ax.quiver(c[sel, 0], H - c[sel, 1], U[:, 0] / ref, -U[:, 1] / ref, color=col,
-                  scale_units="xy", angles="xy", scale=1 / 0.12, width=0.006)
+        f = np.minimum(mag / v_in, 4.0) / np.maximum(mag, 1e-30)
+        # angles="uv" is screen space: physical up is screen up on the depth axis
+        ax.quiver(c[sel, 0], H - c[sel, 1], U[:, 0] * f, U[:, 1] * f, color=col,
+                  angles="uv", scale_units="inches", scale=8.0, width=0.005)
         ax.set_ylim(H, 0)
         ax.set_xlim(0, max(z["radius"] for z in cfg["zones"]) * 1.05)
         ax.set_xlabel("r (m)")
-        ax.set_title(f"{name} (arrow 0.12 m = {ref * 1e3:.2g} mm/s)", fontsize=8)
+        ax.set_title(f"{name}: arrow 1/8 in = inflow speed {v_in * 1e3:g} mm/s\n(clipped at 4x)", fontsize=8)
     axes[0].set_ylabel("depth (m)")
     fig.suptitle(f"Velocity vectors, {label}", fontsize=9)
     fig.tight_layout()

@@ -11,6 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .summary import summary_header  # noqa: E402
 from .foamdata import CellData, column_average, read_latest  # noqa: E402
 from .janssen import G, janssen_pressure, janssen_saturation  # noqa: E402
 from .logs import CHANNEL_CONVERGENCE, convergence_history  # noqa: E402
@@ -35,14 +36,7 @@ def channel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
     # Plug measure: spread of the velocity over the core (middle half of the width)
     core = np.abs(x - W / 2) <= W / 4
     sat = janssen_saturation(W, p["phi_wall"], p["rho"])
-    return {
-        "kind": "channel",
-        "converged": bool(run["converged"]),
-        "status": run["status"],
-        "iterations": int(run["iterations"]),
-        "wall_time_s": float(run["wall_time_s"]),
-        "parameters": p,
-        "time": data.time,
+    return summary_header(meta, run, data.time) | {
         "centerline": {
             "depth_m": depth.tolist(),
             "P_Pa": Pc[order].tolist(),

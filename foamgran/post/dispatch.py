@@ -9,6 +9,7 @@ from .. import toolchain
 from ..casefiles import read_meta
 from ..errors import UserError
 from ..runner import read_run
+from .summary import summary_header
 
 
 def post_case(case: Path) -> dict:
@@ -45,14 +46,8 @@ def _has_results(case: Path) -> bool:
 
 def _summary_without_results(case: Path, meta: dict, run: dict) -> dict:
     """A run that stopped before writing any iteration still gets an honest summary."""
-    s = {
-        "kind": meta["kind"],
+    s = summary_header(meta, run, None) | {
         "converged": False,
-        "status": run["status"],
-        "iterations": int(run["iterations"]),
-        "wall_time_s": float(run["wall_time_s"]),
-        "parameters": meta["parameters"],
-        "time": None,
         "message": f"{run['message']}; no iteration was written, so there are no profiles",
         "figures": [],
     }

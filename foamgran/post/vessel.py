@@ -18,6 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .channel import convergence_figure  # noqa: E402
+from .summary import summary_header  # noqa: E402
 from .foamdata import CellData, read_latest  # noqa: E402
 from .logs import VESSEL_CONVERGENCE  # noqa: E402
 from .plotting import finish_depth  # noqa: E402
@@ -145,14 +146,7 @@ def vessel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
     cfg = p["config"]
     ports = log_port_flows(case / run["log"])
     wall = wall_profile(data, cfg["height"])
-    return {
-        "kind": "vessel",
-        "converged": bool(run["converged"]),
-        "status": run["status"],
-        "iterations": int(run["iterations"]),
-        "wall_time_s": float(run["wall_time_s"]),
-        "parameters": p,
-        "time": data.time,
+    return summary_header(meta, run, data.time) | {
         "axial": axial_profile(data, cfg["height"], cfg["zones"]),
         "wall": wall,
         "axis": column_profile(data, cfg["height"], outermost=False),

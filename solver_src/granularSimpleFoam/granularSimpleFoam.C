@@ -23,6 +23,7 @@ Description
 #include "fvCFD.H"
 #include "simpleControl.H"
 #include "granularRheology.H"
+#include "iterationMarkers.H"
 
 int main(int argc, char *argv[])
 {
@@ -94,10 +95,7 @@ int main(int argc, char *argv[])
 
         if (nInside >= nConverged)
         {
-            Info<< nl << "CONVERGED in " << runTime.timeName()
-                << " iterations" << nl << endl;
-            runTime.writeNow();
-            runTime.printExecutionTime(Info);
+            granularIteration::converged(runTime);
             break;
         }
 
@@ -108,10 +106,7 @@ int main(int argc, char *argv[])
 
     if (nInside < nConverged)
     {
-        Info<< nl << "NOT CONVERGED: iteration limit "
-            << runTime.timeName() << " reached" << nl << endl;
-        // keep the last iterate for inspection
-        runTime.writeNow();
+        granularIteration::notConverged(runTime);
     }
 
     Info<< "End\n" << endl;

@@ -65,6 +65,7 @@ Description
 #include "granularRheology.H"
 #include "solidPressureModel.H"
 #include "interphaseDrag.H"
+#include "iterationMarkers.H"
 
 int main(int argc, char *argv[])
 {
@@ -209,10 +210,7 @@ int main(int argc, char *argv[])
 
         if (nInside >= nConverged)
         {
-            Info<< "CONVERGED in " << runTime.timeName()
-                << " iterations" << nl << endl;
-            runTime.writeNow();
-            runTime.printExecutionTime(Info);
+            granularIteration::converged(runTime);
             break;
         }
 
@@ -223,8 +221,7 @@ int main(int argc, char *argv[])
 
     if (nInside < nConverged)
     {
-        Info<< nl << "NOT CONVERGED: iteration limit "
-            << runTime.timeName() << " reached" << nl << endl;
+        granularIteration::notConverged(runTime);
     }
 
     Info<< "End\n" << endl;

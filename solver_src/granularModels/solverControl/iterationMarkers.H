@@ -1,0 +1,39 @@
+/*---------------------------------------------------------------------------*\
+Description
+    The end-of-run protocol shared by the foamgran solvers: the log markers
+    that foamgran's runner parses (CONVERGED / NOT CONVERGED) and what is
+    written with each. Both write the final iterate, so a capped run keeps
+    its last state for inspection.
+\*---------------------------------------------------------------------------*/
+
+#ifndef granularIterationMarkers_H
+#define granularIterationMarkers_H
+
+#include "Time.H"
+
+namespace Foam
+{
+namespace granularIteration
+{
+
+//- The convergence criterion held: write the result and say so
+inline void converged(Time& runTime)
+{
+    Info<< nl << "CONVERGED in " << runTime.timeName()
+        << " iterations" << nl << endl;
+    runTime.writeNow();
+    runTime.printExecutionTime(Info);
+}
+
+//- The iteration cap was reached first: write the last iterate and say so
+inline void notConverged(Time& runTime)
+{
+    Info<< nl << "NOT CONVERGED: iteration limit "
+        << runTime.timeName() << " reached" << nl << endl;
+    runTime.writeNow();
+}
+
+} // End namespace granularIteration
+} // End namespace Foam
+
+#endif

@@ -35,7 +35,7 @@ from foamgran.vessel.config import (
     side_flow_warning,
     with_inlet_solid_pressure,
 )
-from foamgran.vessel.mesh import allocate_cells, minimum_grid, vessel_mesh_context
+from foamgran.vessel.mesh import allocate_cells, minimum_grid, source_rings, vessel_mesh_context
 from foamgran.vessel.render import render_mesh_dicts
 
 EXACT = 1e-9
@@ -284,6 +284,22 @@ def test_port_velocities_give_table1_flow_rates():
         assert p["mass_source_kg_m3_s"] * p["zone_volume_m3"] == pytest.approx(1000 * v * 2.5e-4, rel=EXACT)
 
 
+@pytest.mark.parametrize("grid, rings", [((18, 41), 1), ((36, 82), 2), ((54, 123), 2), ((72, 164), 3)])
+def test_axis_sources_cover_the_pipe_radius(grid, rings):
+    # The source zone takes the cells from the axis whose centres lie within the
+    # pipe radius sqrt(2.5e-4/pi) = 8.92 mm, at least the axis cell.
+    cfg = load_vessel_config(None, warn=lambda _: None)
+    ports = vessel_mesh_context(cfg, *grid)["ports"]
+    r_pipe = math.sqrt(2.5e-4 / math.pi)
+    for name in ("inlet1", "inlet2"):
+        p = ports[name]
+        dr = p["cell_radius_m"] / p["n_cells"]
+        assert p["n_cells"] == rings
+        assert (rings - 0.5) * dr < r_pipe or rings == 1  # last ring's centre inside the pipe
+        assert (rings + 0.5) * dr >= r_pipe  # the next ring's centre outside
+    assert source_rings(0.001, 0.01, 18) == 1 and source_rings(0.05, 0.01, 3) == 3
+
+
 def test_templates_render_without_openfoam(tmp_path):
     cfg = load_vessel_config(None, warn=lambda _: None)
     files = render_mesh_dicts(vessel_mesh_context(cfg, 18, 41))
@@ -521,11 +537,12 @@ def test_axis_source_zones(meshed):
     cfg, ctx, mesh, _ = meshed
     a = math.radians(cfg.wedge_angle) / 2
     assert set(mesh.zones) == {"inlet1", "inlet2"}
+    rings = {(18, 41): 1, (36, 82): 2}[(ctx["mesh"]["grid"]["nr"], ctx["mesh"]["grid"]["nz"])]
     for name, depth in (("inlet1", 3.0), ("inlet2", 5.0)):
         cells = mesh.zones[name]
         port = ctx["ports"][name]
-        assert len(cells) == port["n_cells"] == 1
-        pts = mesh.cell_points(cells[0])
+        assert len(cells) == port["n_cells"] == rings
+        pts = np.vstack([mesh.cell_points(c) for c in cells])
         shallow, deep = cfg.height - pts[:, 1].max(), cfg.height - pts[:, 1].min()
         # The cell next to the axis whose top face is at the port depth (pipe discharges down).
         assert shallow == pytest.approx(depth, abs=1e-9)

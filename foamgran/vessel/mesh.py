@@ -36,9 +36,14 @@ bands get 2 and 1 layers beside 0.072 m cells). The meshed band has the band's
 true height, so its area is the config area times the chord factor above, and the
 imposed velocity is raised by the inverse of that factor to keep Table 1's flow.
 
-Liquid inlets 1 and 2 are cell zones (`inlet1`, `inlet2`, made by topoSet): the one
-cell next to the axis in the cell layer just below the port depth (a depth on a
-cell face belongs to the cell below, where the central pipe discharges).
+Liquid inlets 1 and 2 are cell zones (`inlet1`, `inlet2`, made by topoSet) in the
+cell layer just below the port depth (a depth on a cell face belongs to the cell
+below, where the central pipe discharges): the cells next to the axis whose centres
+lie within the pipe's radius sqrt(area/pi) (8.9 mm by default), at least the axis
+cell. On coarse grids that is the axis cell alone; on fine grids the source covers
+the pipe's cross-section, so the injected liquid does not have to squeeze through
+one tiny axis cell (at 72x164 a single axis cell is 2.6 mm wide and the jet would
+leave it at ~3 m/s instead of the pipe's 1.27 m/s).
 """
 
 from __future__ import annotations
@@ -156,6 +161,14 @@ def _layout(cfg: VesselConfig, nr: int, nz: int) -> Layout:
     rows = len(d_edges) - 1
     radius = tuple(cfg.zone_at(0.5 * (d_edges[j] + d_edges[j + 1])).radius for j in range(rows))
     return Layout(r_edges, tuple(r_cells), d_edges, tuple(d_cells), radius, _row_screens(cfg, d_edges))
+
+
+def source_rings(r_pipe: float, dr: float, n_max: int) -> int:
+    """Cells from the axis whose centres lie within the pipe radius (at least 1)."""
+    n = 1
+    while n < n_max and (n + 0.5) * dr < r_pipe - LENGTH_TOL:
+        n += 1
+    return n
 
 
 def _source_cell(layout: Layout, depth: float) -> int:
@@ -386,16 +399,19 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
         d |= {"radius_m": r, "depth_range_m": [d0, d1], "band_height_m": d1 - d0, "cell_layers": n_faces[name]}
         ports[name] = _with_flow(d, s.velocity, s.area, [1.0, 0.0, 0.0], factor)
 
-    # Liquid inlets 1 and 2: one axis cell each, as mass and momentum sources.
+    # Liquid inlets 1 and 2: the axis-adjacent cells within the pipe radius, as
+    # mass and momentum sources.
     cell_edges = lay.cell_depth_edges()
-    r1 = lay.r_edges[1] / lay.r_cells[0]  # outer radius of the axis cells
+    dr = lay.r_edges[1] / lay.r_cells[0]  # radial cell size next to the axis
     cell_sets = []
     for name in ("inlet1", "inlet2"):
         s = getattr(p, name)
+        n_ring = source_rings(math.sqrt(s.area / math.pi), dr, lay.r_cells[0])
+        r1 = n_ring * dr  # outer radius of the source zone
         k = _source_cell(lay, s.depth)
         c0, c1 = cell_edges[k], cell_edges[k + 1]
         dz = c1 - c0
-        vol_w = r1 * r1 * sc * dz  # triangular prism next to the axis
+        vol_w = r1 * r1 * sc * dz  # prism of the axis cell and the rings beside it
         flow = s.velocity * s.area
         flow_w = flow / factor
         ports[name] = {
@@ -404,7 +420,7 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
             "depth_m": s.depth,
             "cell_depth_range_m": [c0, c1],
             "cell_radius_m": r1,
-            "n_cells": 1,
+            "n_cells": n_ring,
             "zone_volume_wedge_m3": vol_w,
             "zone_volume_m3": vol_w * factor,
             "area_m2": s.area,
@@ -420,9 +436,10 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
         cell_sets.append(
             {
                 "name": name,
-                # Axis-cell centroids sit at x = 2/3 r1 cos a, the next ring's beyond r1 cos a.
+                # The centroid of ring n (n = 1 is the axis cell) lies below
+                # (n - 1/6) dr cos a and that of ring n + 1 above it.
                 "box_min": [-r1, yc - 0.25 * dz, -r1],
-                "box_max": [5.0 / 6.0 * r1 * math.cos(a), yc + 0.25 * dz, r1],
+                "box_max": [(n_ring - 1.0 / 6.0) * dr * math.cos(a), yc + 0.25 * dz, r1],
             }
         )
 

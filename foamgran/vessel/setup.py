@@ -22,7 +22,7 @@ from typing import Any
 from .. import toolchain
 from ..casefiles import create_case, render_tree, run_utility
 from ..errors import UserError
-from ..params import friction_angles
+from ..params import friction_angles, parse_float, require_positive
 from ..paths import TEMPLATES_DIR
 from .config import DEFAULT_CONFIG, load_vessel_config, with_inlet_solid_pressure
 from .mesh import vessel_mesh_context
@@ -84,15 +84,18 @@ def vessel_spec_from_args(
     phi_wall: str | float | None = None,
     grid: str | None = None,
     config: Path | None = None,
+    d0: str | float | None = None,
 ) -> VesselSpec:
     """Validated spec from CLI values (None = default); UserError names the flag or field."""
     if preset not in PRESETS:
         raise UserError(f"--preset: '{preset}' is not a preset; use one of: {', '.join(PRESETS)}")
     p = PRESETS[preset]
-    if p.rheology != "MohrCoulomb" and (phi is not None or phi_wall is not None):
-        flag = "--phi" if phi is not None else "--phi-wall"
+    if p.rheology != "MohrCoulomb" and (phi is not None or phi_wall is not None or d0 is not None):
+        flag = "--phi" if phi is not None else "--phi-wall" if phi_wall is not None else "--d0"
         raise UserError(f"{flag}: {preset} is viscous and has no friction angle; drop {flag} or use --preset paper-case3")
     ph, pw = friction_angles(phi, phi_wall, p.phi)
+    dd = D0 if d0 is None else parse_float("--d0", d0, "the threshold rate in 1/s, e.g. 1e-5")
+    require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
     nr, nz = parse_grid(grid)
     # Warnings (e.g. side-flow imbalance) wait until the input is known good,
     # so that bad input still gets exactly one line
@@ -103,7 +106,7 @@ def vessel_spec_from_args(
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
     for w in warnings:
         print(w, file=sys.stderr)
-    return VesselSpec(preset, p.rheology, ph, pw, NU_S, D0, nr, nz, cfg, config or DEFAULT_CONFIG)
+    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, nr, nz, cfg, config or DEFAULT_CONFIG)
 
 
 def template_context(spec: VesselSpec) -> dict[str, Any]:
@@ -121,8 +124,9 @@ def setup_vessel(
     grid: str | None = None,
     config: Path | None = None,
     force: bool = False,
+    d0: str | float | None = None,
 ) -> Path:
-    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config)
+    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0)
     toolchain.require_runtime()
     build = toolchain.require_build()
     env = toolchain.run_env(build)

@@ -23,7 +23,8 @@ Description
     are below the tolerances of SIMPLE.convergence AND the mass imbalance
     (in - out)/in of each phase over all boundaries and sources, and the
     local continuity error sum|div(flux)|V/inflow of each phase, are below
-    SIMPLE.convergence.imbalance (default 1e-3). The run then writes and
+    SIMPLE.convergence.imbalance (default 1e-3); convergence.where yes
+    prints the cells of the largest changes each iteration. The run then writes and
     prints "CONVERGED in N iterations". NaN or |U| > divergenceFactor U_ref
     prints "DIVERGED: ..." and exits with code 3 without writing; the
     iteration cap prints "NOT CONVERGED: ...".
@@ -107,6 +108,8 @@ int main(int argc, char *argv[])
     const scalar tolImb(convDict.getOrDefault<scalar>("imbalance", 1e-3));
     const label nConverged(convDict.getOrDefault<label>("nConverged", 10));
     label nInside = 0;
+    // SIMPLE.convergence.where: print where the largest changes are
+    const bool reportWhere(convDict.getOrDefault<bool>("where", false));
 
     Info<< "\nStarting iteration loop\n" << endl;
 
@@ -176,6 +179,23 @@ int main(int argc, char *argv[])
         const scalar dAlpha = gMax(mag(alphaS - alphaPrev)().primitiveField());
         const scalar dUs = gMax(mag(Us - UsPrev)().primitiveField())/Uref;
         const scalar dUf = gMax(mag(Uf - UfPrev)().primitiveField())/Uref;
+
+        if (reportWhere)
+        {
+            // Where the iteration is still moving: the cells of the largest
+            // solid-velocity and solid-fraction changes
+            const scalarField dUsCells(mag(Us - UsPrev)().primitiveField());
+            const scalarField dAlphaCells
+            (
+                mag(alphaS - alphaPrev)().primitiveField()
+            );
+            const label iU = findMax(dUsCells);
+            const label iA = findMax(dAlphaCells);
+            Info<< "Where: dUs " << dUsCells[iU] << " m/s at "
+                << mesh.C()[iU] << " (U.solid " << Us[iU] << ", U.liquid "
+                << Uf[iU] << ", alpha " << alphaS[iU] << "); dalpha "
+                << dAlphaCells[iA] << " at " << mesh.C()[iA] << endl;
+        }
 
         Info<< "Convergence: dP = " << dP << " dp = " << dp
             << " dalpha = " << dAlpha << " dUs = " << dUs

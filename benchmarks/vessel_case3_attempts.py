@@ -12,6 +12,17 @@ largest solid-continuity error of the last iteration, and P on mid-radius.
 A row whose r_s sits at the bound with the solid at rest is a jammed state:
 the clip at alphaMax removes the solid that keeps coming in, so it is not a
 solution of the model even when the iteration stalls in it.
+
+The row "r_s frozen" starts from the slice balance (benchmarks/vessel_slice_balance.py,
+the flowing column at P ~ 0.2 kPa) and freezes r_s there (trust region
+1e-7): velocities, pore pressure and eta then settle for that packing, and
+the row shows the solid speed on mid-radius over the speed solid continuity
+needs at that r_s. Above 1 the column slides faster than the chips arrive
+and would loosen; below 1 it would pack: the flowing state is an
+equilibrium of the model only where the ratio is 1.
+
+The last row is the paper-case3 preset as `foamgran setup` writes it: solid
+continuity as a correction of the bed stress (bedStressEqn.H).
 """
 
 from __future__ import annotations
@@ -26,22 +37,32 @@ from pathlib import Path
 
 import numpy as np
 
+from foamgran import toolchain
+from foamgran.casefiles import run_utility
 from foamgran.post.dispatch import post_case
 from foamgran.runner import run_case
+from foamgran.vessel.config import load_vessel_config
+from foamgran.vessel.slice_balance import liquid_flow_down, slice_profile
 from foamgran.vessel.setup import setup_vessel
 
 ALPHA_MAX = 0.8
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
 
-# name -> (setup flags, solver switches)
+# name -> (setup flags, solver switches); the switches replace the preset's
+# values (paper-case3: bed-stress correction, no transpose stress, r_s
+# relaxation 0.1, trust region 0.01). "transport" is the r_s transport of
+# alphaEqn.H with the numerics of case 2 (the solver's defaults).
+TRANSPORT = {"bedStressCorrection": "no", "transposeStress": "yes", "alphaRelax": "0.3", "maxDeltaAlpha": "1"}
 VARIANTS: list[tuple[str, dict, dict]] = [
-    ("default", {}, {}),
-    ("no transpose stress", {}, {"transposeStress": "no"}),
-    ("no transpose, trust region 1e-3", {}, {"transposeStress": "no", "maxDeltaAlpha": "1e-3"}),
-    ("phi_w = 0, no transpose, trust region", {"phi_wall": "0"}, {"transposeStress": "no", "maxDeltaAlpha": "1e-3"}),
-    ("d0 = 10, no transpose", {"d0": "10"}, {"transposeStress": "no"}),
-    ("d0 = 1e2, no transpose", {"d0": "1e2"}, {"transposeStress": "no"}),
-    ("d0 = 1e3, no transpose", {"d0": "1e3"}, {"transposeStress": "no"}),
+    ("transport", {}, TRANSPORT),
+    ("transport, no transpose stress", {}, TRANSPORT | {"transposeStress": "no"}),
+    ("transport, no transpose, trust region 1e-3", {}, TRANSPORT | {"transposeStress": "no", "maxDeltaAlpha": "1e-3"}),
+    ("transport, no transpose, phi_w = 0, trust region 1e-3", {"phi_wall": "0"},
+     TRANSPORT | {"transposeStress": "no", "maxDeltaAlpha": "1e-3"}),
+    ("transport, no transpose, d0 = 1e2", {"d0": "1e2"}, TRANSPORT | {"transposeStress": "no"}),
+    ("transport, no transpose, d0 = 1e3", {"d0": "1e3"}, TRANSPORT | {"transposeStress": "no"}),
+    ("r_s frozen at the slice balance", {}, TRANSPORT | {"transposeStress": "no", "maxDeltaAlpha": "1e-7", "slice": "45"}),
+    ("bed-stress correction (the preset)", {}, {}),
 ]
 
 
@@ -55,11 +76,52 @@ def _edit(path: Path, pattern: str, repl: str) -> None:
 
 def apply_switches(case: Path, switches: dict, cap: int) -> None:
     _edit(case / "system/controlDict", r"^endTime\s+\S+;", f"endTime         {cap};")
-    if "transposeStress" in switches:
-        _edit(case / "constant/twoPhaseProperties", r"^(\s*)etaMin(\s+\S+;)",
-              rf"\g<1>etaMin\g<2>\n\g<1>transposeStress {switches['transposeStress']};")
-    if "maxDeltaAlpha" in switches:
-        _edit(case / "system/fvSolution", r"^(\s*)maxDeltaAlpha\s+\S+;", rf"\g<1>maxDeltaAlpha {switches['maxDeltaAlpha']};")
+    where = {
+        "transposeStress": ("constant/twoPhaseProperties", r"^(\s*transposeStress\s+)\S+;"),
+        "maxDeltaAlpha": ("system/fvSolution", r"^(\s*maxDeltaAlpha\s+)\S+;"),
+        "bedStressCorrection": ("system/fvSolution", r"^(\s*bedStressCorrection\s+)\S+;"),
+        "alphaRelax": ("system/fvSolution", r"^(\s*alpha\.solid\s+)[0-9.eE+-]+;"),
+    }
+    for key, value in switches.items():
+        if key in where:
+            rel, pattern = where[key]
+            _edit(case / rel, pattern, rf"\g<1>{value};")
+
+
+def _internal_list(text: str, n: int) -> list[str]:
+    m = re.search(r"internalField\s+nonuniform\s+List<\w+>\s*(\d+)\s*\(", text)
+    if not m or int(m.group(1)) != n:
+        raise SystemExit("benchmark: unexpected field format")
+    return re.findall(r"\(([^()]*)\)", text[m.end():])[:n] if "vector" in text[m.start():m.end()] else text[m.end():].split()[:n]
+
+
+def _set_internal(path: Path, values: list[str], kind: str) -> None:
+    body = "\n".join(values)
+    text = re.sub(r"internalField\s+uniform[^;]*;",
+                  f"internalField   nonuniform List<{kind}> {len(values)}\n(\n{body}\n);", path.read_text(), count=1)
+    path.write_text(text)
+
+
+def start_from_slice_balance(case: Path, phi_wall: float) -> dict:
+    """r_s, U.solid and U.liquid of the slice balance in every cell (zone-wise plug)."""
+    cfg = load_vessel_config(None, warn=lambda m: None)
+    run_utility(["postProcess", "-func", "writeCellCentres", "-time", "0"], case,
+                toolchain.run_env(toolchain.require_build()), "log.writeCellCentres")
+    centres = (case / "0/C").read_text()
+    n = int(re.search(r"internalField\s+nonuniform\s+List<vector>\s*(\d+)", centres).group(1))
+    y = np.array([float(v.split()[1]) for v in _internal_list(centres, n)])
+    depth = cfg.height - y
+    s = slice_profile(cfg, phi_wall, 5000.0)
+    r_s = np.interp(depth, s.depth_m, s.r_s)
+    radius = np.array([cfg.zone_at(min(max(d, 1e-9), cfg.height - 1e-9)).radius for d in depth])
+    area = np.pi * radius**2
+    inl = cfg.ports.inlet
+    w_s = float(s.r_s[0]) * inl.velocity * inl.area / (r_s * area)  # solid continuity
+    w_f = np.array([liquid_flow_down(cfg, d) for d in depth]) / ((1 - r_s) * area)
+    _set_internal(case / "0/alpha.solid", [f"{v:.8g}" for v in r_s], "scalar")
+    _set_internal(case / "0/U.solid", [f"(0 {-v:.8g} 0)" for v in w_s], "vector")
+    _set_internal(case / "0/U.liquid", [f"(0 {-v:.8g} 0)" for v in w_f], "vector")
+    return {"depth": depth, "w_s": w_s}
 
 
 def last_continuity_error(case: Path) -> float:
@@ -74,6 +136,7 @@ def one(tmp: Path, name: str, flags: dict, switches: dict, grid: str, cap: int) 
     case = tmp / re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
     setup_vessel(case, preset="paper-case3", grid=grid, force=True, **flags)
     apply_switches(case, switches, cap)
+    start = start_from_slice_balance(case, float(switches["slice"])) if "slice" in switches else None
     t0 = time.perf_counter()
     res = run_case(case, show_progress=False)
     row = {"variant": name, "status": res.status, "iterations": res.iterations,
@@ -84,6 +147,12 @@ def one(tmp: Path, name: str, flags: dict, switches: dict, grid: str, cap: int) 
         r_s = np.array(ax["r_s"])
         row["at_bound"] = float(np.mean(r_s >= ALPHA_MAX - 1e-6))
         row["P_mid_Pa"] = [float(np.interp(d, ax["depth_m"], ax["P_Pa"])) for d in DEPTHS]
+        if start is not None:
+            order = np.argsort(start["depth"])
+            need = np.interp(ax["depth_m"], start["depth"][order], start["w_s"][order])
+            ratio = np.array(ax["v_s_m_s"]) / need if "v_s_m_s" in ax else None
+            if ratio is not None:
+                row["speed_over_continuity"] = [float(np.interp(d, ax["depth_m"], ratio)) for d in DEPTHS]
     return row
 
 
@@ -102,12 +171,16 @@ def main() -> int:
     print("| variant | end | iterations | time s | mid-radius r_s at bound | solid continuity error | "
           + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " |")
     print("|---" * (6 + len(DEPTHS)) + "|")
+    ratio_rows = [r for r in rows if "speed_over_continuity" in r]
     for r in rows:
         P = r.get("P_mid_Pa")
         cells = [f"{p:.0f}" for p in P] if P else ["-"] * len(DEPTHS)
         bound = f"{100 * r['at_bound']:.0f} %" if "at_bound" in r else "-"
         print(f"| {r['variant']} | {r['status']} | {r['iterations']} | {r['wall_time_s']:.0f} | {bound} | "
               f"{r['continuity_error']:.2g} | " + " | ".join(cells) + " |")
+    for r in ratio_rows:
+        print(f"\n{r['variant']}: solid speed on mid-radius / speed solid continuity needs, at "
+              + ", ".join(f"{d:g} m: {v:.2f}" for d, v in zip(DEPTHS, r["speed_over_continuity"])))
     if a.json:
         a.json.write_text(json.dumps(rows, indent=1))
     return 0

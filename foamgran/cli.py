@@ -41,6 +41,7 @@ def _parser() -> argparse.ArgumentParser:
     ve.add_argument("--phi", metavar="DEG", help="angle of internal friction (Mohr-Coulomb preset)")
     ve.add_argument("--phi-wall", metavar="DEG", help="wall friction angle, <= phi (default phi)")
     ve.add_argument("--d0", metavar="PER_S", help="Mohr-Coulomb threshold rate (default 1e-5)")
+    ve.add_argument("--max-iterations", metavar="N", help="iteration cap of the run (default 20000)")
     ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
     ve.add_argument("--force", action="store_true", help="replace an existing case")
@@ -84,7 +85,7 @@ def _cmd_setup(a: argparse.Namespace) -> int:
         from .vessel.setup import setup_vessel
 
         case = setup_vessel(a.case, preset=a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid,
-                            config=a.config, force=a.force, d0=a.d0)
+                            config=a.config, force=a.force, d0=a.d0, max_iterations=a.max_iterations)
     print(f"foamgran: case written to {case}; next: foamgran run {case}")
     return 0
 

@@ -105,6 +105,8 @@ def test_run_and_post_on_missing_case(tmp_path):
         (["--preset", "paper-case2", "--d0", "1e-3"], "--d0"),
         (["--d0", "0"], "--d0"),
         (["--d0", "fast"], "--d0"),
+        (["--max-iterations", "0"], "--max-iterations"),
+        (["--max-iterations", "lots"], "--max-iterations"),
         (["--grid", "2x3"], "--grid"),
         (["--grid", "36by82"], "--grid"),
         (["--config", "/nonexistent/vessel.toml"], "--config"),

@@ -47,7 +47,7 @@ def axial_profile(data: CellData, height: float, zones: list[dict]) -> dict:
     ys, idx = rows(data)
     depth = height - ys
     R = local_radius(zones, depth)
-    out = {"r_m": [], "depth_m": [], "P_Pa": [], "p_Pa": [], "r_s": []}
+    out = {"r_m": [], "depth_m": [], "P_Pa": [], "p_Pa": [], "r_s": [], "v_s_m_s": [], "v_f_m_s": []}
     for d, rr, ii in sorted(zip(depth, R, idx), key=lambda t: t[0]):
         x = data.centres[ii, 0]
         rm = 0.5 * rr
@@ -55,6 +55,9 @@ def axial_profile(data: CellData, height: float, zones: list[dict]) -> dict:
         out["depth_m"].append(float(d))
         for key, field in (("P_Pa", "P"), ("p_Pa", "p"), ("r_s", "alpha.solid")):
             out[key].append(float(np.interp(rm, x, data.fields[field][ii])))
+        # phase velocities along the depth (positive downward), beyond the contract
+        for key, field in (("v_s_m_s", "U.solid"), ("v_f_m_s", "U.liquid")):
+            out[key].append(float(np.interp(rm, x, -data.fields[field][ii, 1])))
     return out
 
 

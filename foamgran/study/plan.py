@@ -33,6 +33,9 @@ CHANNEL_WIDTHS = (1, 2, 3)
 VESSEL_PHIS = (10, 20, 40)
 GRID_STUDY = ((18, 41), (36, 82), (54, 123), (72, 164))
 QUICK_GRID_STUDY = ((9, 21), (12, 27), (18, 41))
+# --quick caps the Mohr-Coulomb vessel runs: a smoke test of the whole chain
+# in minutes; they report "not converged" unless they converge before it
+QUICK_MC_ITERATIONS = "4000"
 
 
 def channel_cells(width: float, quick: bool) -> str:
@@ -54,16 +57,16 @@ def paper_plan(quick: bool = False, with_vessel: bool = True) -> list[StudyCase]
     if not with_vessel:
         return cases
     grid = "18x41" if quick else "72x164"
+    mc = {"preset": "paper-case3"} | ({"max-iterations": QUICK_MC_ITERATIONS} if quick else {})
     cases.append(StudyCase("vessel_case2", "vessel", {"preset": "paper-case2", "grid": grid}, "vessel-cases"))
-    cases.append(StudyCase("vessel_case3", "vessel", {"preset": "paper-case3", "grid": grid}, "vessel-cases"))
+    cases.append(StudyCase("vessel_case3", "vessel", mc | {"grid": grid}, "vessel-cases"))
     for phi in VESSEL_PHIS:
-        cases.append(StudyCase(f"vessel_case3_phi{phi}", "vessel",
-                               {"preset": "paper-case3", "phi": str(phi), "grid": grid}, "vessel-phi"))
+        cases.append(StudyCase(f"vessel_case3_phi{phi}", "vessel", mc | {"phi": str(phi), "grid": grid}, "vessel-phi"))
     for nr, nz in (QUICK_GRID_STUDY if quick else GRID_STUDY):
         g = f"{nr}x{nz}"
         if g == grid:
             continue  # the case-3 run above is this grid
-        cases.append(StudyCase(f"vessel_case3_grid{g}", "vessel", {"preset": "paper-case3", "grid": g}, "vessel-grid"))
+        cases.append(StudyCase(f"vessel_case3_grid{g}", "vessel", mc | {"grid": g}, "vessel-grid"))
     return cases
 
 

@@ -33,6 +33,7 @@ SOLVER = "granularTwoPhaseFoam"
 DEFAULT_GRID = (36, 82)
 NU_S = 1e-3  # case 2 solid kinematic viscosity [m^2/s] (paper)
 D0 = 1e-5  # Mohr-Coulomb threshold rate [1/s], as for the channel
+MAX_ITERATIONS = 20000  # default iteration cap
 CONFIG_COPY = "vessel.toml"  # the case file, kept in the case for the record
 
 
@@ -41,11 +42,22 @@ class Preset:
     rheology: str  # solver_src rheology name
     phi: float  # default angle of internal friction [deg]
     eos_inlet: bool  # True: inlet P from the EOS, overriding the file
+    numerics: tuple[tuple[str, Any], ...] = ()  # template variables (templates/vessel/README.md)
 
+
+# Mohr-Coulomb: solid continuity as a bed-stress correction (the r_s transport
+# packs the bed into a jam, benchmarks/vessel_case3_attempts.txt), without the
+# explicit transpose stress, with small r_s steps.
+MOHR_COULOMB_NUMERICS = (
+    ("bed_stress_correction", "yes"),
+    ("transpose_stress", "no"),
+    ("relax_alpha", 0.1),
+    ("max_delta_alpha", 0.01),
+)
 
 PRESETS = {
     "paper-case2": Preset(rheology="viscous", phi=45.0, eos_inlet=True),
-    "paper-case3": Preset(rheology="MohrCoulomb", phi=45.0, eos_inlet=False),
+    "paper-case3": Preset(rheology="MohrCoulomb", phi=45.0, eos_inlet=False, numerics=MOHR_COULOMB_NUMERICS),
 }
 
 
@@ -57,6 +69,7 @@ class VesselSpec:
     phi_wall: float  # deg
     nu_s: float  # m^2/s (used by viscous)
     d0: float  # 1/s
+    max_iterations: int  # iteration cap of the run
     nr: int
     nz: int
     config: VesselConfig
@@ -66,6 +79,17 @@ class VesselSpec:
         d = asdict(self)
         d["config_file"] = str(self.config_file)
         return d
+
+
+def parse_count(flag: str, text: str | int) -> int:
+    """A whole number >= 1 for `flag` (UserError naming it otherwise)."""
+    try:
+        n = int(str(text).strip())
+    except ValueError:
+        raise UserError(f"{flag}: '{text}' is not a whole number; give e.g. {flag} 5000") from None
+    if n < 1:
+        raise UserError(f"{flag}: {n} must be at least 1; give e.g. {flag} 5000")
+    return n
 
 
 def parse_grid(text: str | None) -> tuple[int, int]:
@@ -85,6 +109,7 @@ def vessel_spec_from_args(
     grid: str | None = None,
     config: Path | None = None,
     d0: str | float | None = None,
+    max_iterations: str | int | None = None,
 ) -> VesselSpec:
     """Validated spec from CLI values (None = default); UserError names the flag or field."""
     if preset not in PRESETS:
@@ -96,6 +121,7 @@ def vessel_spec_from_args(
     ph, pw = friction_angles(phi, phi_wall, p.phi)
     dd = D0 if d0 is None else parse_float("--d0", d0, "the threshold rate in 1/s, e.g. 1e-5")
     require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
+    cap = MAX_ITERATIONS if max_iterations is None else parse_count("--max-iterations", max_iterations)
     nr, nz = parse_grid(grid)
     # Warnings (e.g. side-flow imbalance) wait until the input is known good,
     # so that bad input still gets exactly one line
@@ -106,14 +132,15 @@ def vessel_spec_from_args(
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
     for w in warnings:
         print(w, file=sys.stderr)
-    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, nr, nz, cfg, config or DEFAULT_CONFIG)
+    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG)
 
 
 def template_context(spec: VesselSpec) -> dict[str, Any]:
     """jinja2 variables for the whole of templates/vessel (without the build paths)."""
     ctx = vessel_mesh_context(spec.config, spec.nr, spec.nz)
-    physics = {"rheology": spec.rheology, "phi": spec.phi, "phi_wall": spec.phi_wall, "nu_s": spec.nu_s, "d0": spec.d0}
-    return ctx | solver_template_values(spec.config, ctx) | physics
+    physics = {"rheology": spec.rheology, "phi": spec.phi, "phi_wall": spec.phi_wall, "nu_s": spec.nu_s, "d0": spec.d0,
+               "max_iterations": spec.max_iterations}
+    return ctx | solver_template_values(spec.config, ctx) | physics | dict(PRESETS[spec.preset].numerics)
 
 
 def setup_vessel(
@@ -125,8 +152,9 @@ def setup_vessel(
     config: Path | None = None,
     force: bool = False,
     d0: str | float | None = None,
+    max_iterations: str | int | None = None,
 ) -> Path:
-    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0)
+    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0, max_iterations)
     toolchain.require_runtime()
     build = toolchain.require_build()
     env = toolchain.run_env(build)

@@ -207,6 +207,13 @@ const scalar maxDeltaAlpha
     simple.dict().getOrDefault<scalar>("maxDeltaAlpha", 1)
 );
 
+// Solid continuity as a bed-stress correction (bedStressEqn.H) instead of
+// the r_s transport of alphaEqn.H (SIMPLE.bedStressCorrection, default no)
+const bool bedStressCorrection
+(
+    simple.dict().getOrDefault<bool>("bedStressCorrection", false)
+);
+
 // Divergence guard: a velocity this many times the largest boundary speed
 // means the iteration has blown up
 const scalar divergenceFactor

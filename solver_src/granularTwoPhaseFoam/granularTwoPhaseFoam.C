@@ -144,7 +144,14 @@ int main(int argc, char *argv[])
         #include "solidDischarge.H"
         #include "UEqns.H"
         #include "pEqn.H"
-        #include "alphaEqn.H"
+        if (bedStressCorrection)
+        {
+            #include "bedStressEqn.H"
+        }
+        else
+        {
+            #include "alphaEqn.H"
+        }
 
         eta.storePrevIter();
         eta = rheology->eta();

@@ -1,0 +1,139 @@
+// Solid continuity as a correction of the bed stress Pi = r_s P
+// (SIMPLE.bedStressCorrection yes), in place of the r_s transport of
+// alphaEqn.H.
+//
+// Why: where the wall friction and the Mohr-Coulomb stress grow with P, the
+// solid speed falls as the bed packs, so r_s transported with the current
+// velocity packs it further (friction ~ P, the weight does not grow): the
+// flowing column is a saddle of that fixed-point map and no relaxation makes
+// it converge. Here, as in SIMPLE for an incompressible fluid, the solid
+// flux is made to satisfy continuity at the current r_s by a correction Pi'
+// of the bed stress, with the solid's mobility relative to the liquid
+// (alphaEqn.H); r_s then follows from the corrected stress by the inverse
+// of the equation of state. The inflow boundary anchors the stress level:
+// with the solid velocity fixed on every boundary, the level of Pi inside
+// would otherwise be free.
+{
+    // Upwind solid fraction of the continuity flux (as in alphaEqn.H)
+    const surfaceScalarField alphaUp
+    (
+        "alphaUp", upwind<scalar>(mesh, phiS).interpolate(alphaS)
+    );
+
+    // Solid velocity flux per unit bed-stress gradient: the consolidation
+    // mobility r_f^2/k' of the solid relative to the liquid through the
+    // drag alone. The mobility of alphaEqn.H also holds the solid's own
+    // viscous resistance, which in a Mohr-Coulomb plug is orders of
+    // magnitude larger; with it the corrections Pi' become so large that the
+    // steep EOS throws r_s between its bounds. The drag mobility gives a
+    // smaller, SIMPLE-like approximate correction that the outer iterations
+    // complete.
+    const surfaceScalarField mobility
+    (
+        "mobility.solid",
+        sqr(alphaFf)
+       /fvc::interpolate(K + dimensionedScalar("small", K.dimensions(), SMALL))
+    );
+    const surfaceScalarField Dpi("Dpi.solid", alphaUp*mobility);
+
+    // Pi' is anchored (zero) where r_s is imposed, free elsewhere
+    wordList piTypes(mesh.boundary().size(), zeroGradientFvPatchScalarField::typeName);
+    forAll(piTypes, patchi)
+    {
+        const fvPatch& fvp = mesh.boundary()[patchi];
+        if (polyPatch::constraintType(fvp.type()))
+        {
+            piTypes[patchi] = fvp.type();
+        }
+        else if (alphaS.boundaryField()[patchi].fixesValue())
+        {
+            piTypes[patchi] = fixedValueFvPatchScalarField::typeName;
+        }
+    }
+    volScalarField PiCorr
+    (
+        IOobject("PiCorr", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimPressure, Zero),
+        piTypes
+    );
+
+    fvScalarMatrix PiEqn
+    (
+        fvm::laplacian(Dpi, PiCorr, "laplacian(Dalpha.solid,alpha.solid)")
+     == fvc::div(alphaUp*phiS)
+    );
+    PiEqn.solve();
+
+    // Corrected fluxes on the internal faces (boundary fluxes are imposed):
+    // the solid moves relative to the liquid, the mixture flux is kept
+    surfaceScalarField dPhi(mobility*fvc::snGrad(PiCorr)*mesh.magSf());
+    forAll(dPhi.boundaryField(), patchi)
+    {
+        if (!dPhi.boundaryField()[patchi].coupled())
+        {
+            dPhi.boundaryFieldRef()[patchi] = 0;
+        }
+    }
+    phiS -= dPhi;
+    phiF += alphaSf/alphaFf*dPhi;
+    Us -= fvc::reconstruct(dPhi);
+    Uf += fvc::reconstruct(alphaSf/alphaFf*dPhi);
+    Us.correctBoundaryConditions();
+    Uf.correctBoundaryConditions();
+
+    // New bed stress, relaxed (relaxationFactors.fields.alpha.solid), and
+    // r_s from it by Newton on r_s P(r_s) = Pi, bounded as before
+    alphaS.storePrevIter();
+    const scalar omega
+    (
+        mesh.relaxField("alpha.solid")
+      ? mesh.fieldRelaxationFactor("alpha.solid") : 1
+    );
+    const scalar aLoose = eos->alphaLoose();
+    scalarField& a = alphaS.primitiveFieldRef();
+    const scalarField& Pi0 = Pi.primitiveField();
+    const scalarField& dPi = PiCorr.primitiveField();
+    forAll(a, celli)
+    {
+        const scalar target = Pi0[celli] + omega*dPi[celli];
+        if (target <= 0)
+        {
+            // loose: no bed stress; keep the packing below the loose limit
+            a[celli] = min(a[celli], aLoose);
+            continue;
+        }
+        scalar x = max(a[celli], aLoose + 1e-6);
+        for (label k = 0; k < 30; ++k)
+        {
+            const scalar f = x*eos->P(x) - target;
+            const scalar df = eos->P(x) + x*eos->dPdAlpha(x);
+            const scalar xNew =
+                min(max(x - f/max(df, VSMALL), 0.5*(x + aLoose)), alphaMax);
+            if (mag(xNew - x) < 1e-12)
+            {
+                x = xNew;
+                break;
+            }
+            x = xNew;
+        }
+        a[celli] = x;
+    }
+
+    if (maxDeltaAlpha < 1)
+    {
+        const scalarField& a0 = alphaS.prevIter().primitiveField();
+        const scalar maxStep = gMax(mag(a - a0)());
+        if (maxStep > maxDeltaAlpha)
+        {
+            a = a0 + (maxDeltaAlpha/maxStep)*(a - a0);
+        }
+    }
+
+    a = max(min(a, alphaMax), scalar(0));
+    alphaS.correctBoundaryConditions();
+    alphaF = 1 - alphaS;
+
+    #include "updateP.H"
+    Pi = alphaS*P;
+}

@@ -50,8 +50,9 @@ DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
 
 # name -> (setup flags, solver switches); the switches replace the preset's
 # values (paper-case3: bed-stress correction, no transpose stress, r_s
-# relaxation 0.1, trust region 0.01). "transport" is the r_s transport of
-# alphaEqn.H with the numerics of case 2 (the solver's defaults).
+# relaxation 0.1 and trust region 0.01 for 5000 iterations, then 0.3 and
+# 0.05). "transport" is the r_s transport of alphaEqn.H with the numerics
+# of case 2 (the solver's defaults).
 TRANSPORT = {"bedStressCorrection": "no", "transposeStress": "yes", "alphaRelax": "0.3", "maxDeltaAlpha": "1"}
 VARIANTS: list[tuple[str, dict, dict]] = [
     ("transport", {}, TRANSPORT),
@@ -159,7 +160,7 @@ def one(tmp: Path, name: str, flags: dict, switches: dict, grid: str, cap: int) 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--grid", default="18x41")
-    ap.add_argument("--cap", type=int, default=8000, help="iteration cap per run")
+    ap.add_argument("--cap", type=int, default=20000, help="iteration cap per run (the preset default)")
     ap.add_argument("--json", type=Path, help="also write the rows here")
     a = ap.parse_args()
     rows = []

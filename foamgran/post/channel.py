@@ -59,6 +59,8 @@ def channel_figures(case: Path, s: dict, data: CellData) -> list[str]:
     p = s["parameters"]
     W, H = p["width"], p["height"]
     label = f"D = {W:g} m, H = {H:g} m, $\\phi$ = {p['phi']:g}°, $\\phi_w$ = {p['phi_wall']:g}°"
+    if not s.get("converged"):
+        label += f" (NOT CONVERGED, iteration {s.get('iterations')})"
     files = []
 
     # Fig. 2: velocity vectors

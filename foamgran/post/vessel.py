@@ -174,6 +174,9 @@ def vessel_figures(case: Path, s: dict, data: CellData) -> list[str]:
     H = cfg["height"]
     label = f"{s['parameters']['preset']}, {s['parameters']['rheology']}" + (
         f", $\\phi$ = {s['parameters']['phi']:g}°" if s["parameters"]["rheology"] == "MohrCoulomb" else "")
+    if not s.get("converged"):
+        # a last iterate, not a solution: say so on every figure
+        label += f" (NOT CONVERGED, iteration {s.get('iterations')})"
     files = []
     c = data.centres
 

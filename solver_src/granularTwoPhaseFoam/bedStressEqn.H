@@ -85,11 +85,15 @@
     // New bed stress, relaxed (relaxationFactors.fields.alpha.solid), and
     // r_s from it by Newton on r_s P(r_s) = Pi, bounded as before
     alphaS.storePrevIter();
+    // During the start-up iterations (SIMPLE.startup) the gentler values
+    const bool starting = runTime.timeIndex() <= startupIterations;
     const scalar omega
     (
-        mesh.relaxField("alpha.solid")
+        starting ? startupRelax
+      : mesh.relaxField("alpha.solid")
       ? mesh.fieldRelaxationFactor("alpha.solid") : 1
     );
+    const scalar maxStepAlpha(starting ? startupMaxDeltaAlpha : maxDeltaAlpha);
     const scalar aLoose = eos->alphaLoose();
     scalarField& a = alphaS.primitiveFieldRef();
     const scalarField& Pi0 = Pi.primitiveField();
@@ -120,13 +124,13 @@
         a[celli] = x;
     }
 
-    if (maxDeltaAlpha < 1)
+    if (maxStepAlpha < 1)
     {
         const scalarField& a0 = alphaS.prevIter().primitiveField();
         const scalar maxStep = gMax(mag(a - a0)());
-        if (maxStep > maxDeltaAlpha)
+        if (maxStep > maxStepAlpha)
         {
-            a = a0 + (maxDeltaAlpha/maxStep)*(a - a0);
+            a = a0 + (maxStepAlpha/maxStep)*(a - a0);
         }
     }
 

@@ -214,6 +214,18 @@ const bool bedStressCorrection
     simple.dict().getOrDefault<bool>("bedStressCorrection", false)
 );
 
+// Start-up of the bed-stress correction (SIMPLE.startup {iterations N;
+// alpha RELAX; maxDeltaAlpha STEP;}): the first N iterations use these
+// smaller r_s relaxation and step, the packing of the initial field being
+// far from the answer; then relaxationFactors and maxDeltaAlpha apply
+const dictionary startupDict(simple.dict().subOrEmptyDict("startup"));
+const label startupIterations(startupDict.getOrDefault<label>("iterations", 0));
+const scalar startupRelax(startupDict.getOrDefault<scalar>("alpha", 0.1));
+const scalar startupMaxDeltaAlpha
+(
+    startupDict.getOrDefault<scalar>("maxDeltaAlpha", 0.01)
+);
+
 // Divergence guard: a velocity this many times the largest boundary speed
 // means the iteration has blown up
 const scalar divergenceFactor

@@ -38,26 +38,8 @@
     alphaEqn.solve();
     alphaS.relax();
 
-    // Trust region: scale the whole change down so that no cell moves by
-    // more than maxDeltaAlpha in one iteration (the EOS is steep: a large
-    // step in r_s is a huge step in P and, for Mohr-Coulomb, in eta).
-    // Off by default (1): case 2 needs large early steps.
-    if (maxDeltaAlpha < 1)
-    {
-        const scalarField& a0 = alphaS.prevIter().primitiveField();
-        scalarField& a = alphaS.primitiveFieldRef();
-        const scalar maxStep = gMax(mag(a - a0)());
-        if (maxStep > maxDeltaAlpha)
-        {
-            a = a0 + (maxDeltaAlpha/maxStep)*(a - a0);
-        }
-    }
-
-    alphaS.primitiveFieldRef() =
-        max(min(alphaS.primitiveField(), alphaMax), scalar(0));
-    alphaS.correctBoundaryConditions();
-    alphaF = 1 - alphaS;
-
-    #include "updateP.H"
-    Pi = alphaS*P;
+    // Trust region maxDeltaAlpha, off by default (1): case 2 needs large
+    // early steps
+    const scalar maxStepAlpha = maxDeltaAlpha;
+    #include "finishAlpha.H"
 }

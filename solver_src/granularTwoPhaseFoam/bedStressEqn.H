@@ -8,11 +8,10 @@
 // flowing column is a saddle of that fixed-point map and no relaxation makes
 // it converge. Here, as in SIMPLE for an incompressible fluid, the solid
 // flux is made to satisfy continuity at the current r_s by a correction Pi'
-// of the bed stress, with the solid's mobility relative to the liquid
-// (alphaEqn.H); r_s then follows from the corrected stress by the inverse
-// of the equation of state. The inflow boundary anchors the stress level:
-// with the solid velocity fixed on every boundary, the level of Pi inside
-// would otherwise be free.
+// of the bed stress (mobility below); r_s then follows from the corrected
+// stress by the inverse of the equation of state. The inflow boundary
+// anchors the correction: with the solid velocity fixed on every boundary,
+// the level of Pi' would otherwise be free.
 {
     // Upwind solid fraction of the continuity flux (as in alphaEqn.H)
     const surfaceScalarField alphaUp
@@ -83,7 +82,7 @@
     Uf.correctBoundaryConditions();
 
     // New bed stress, relaxed (relaxationFactors.fields.alpha.solid), and
-    // r_s from it by Newton on r_s P(r_s) = Pi, bounded as before
+    // r_s from it by Newton on r_s P(r_s) = Pi
     alphaS.storePrevIter();
     // During the start-up iterations (SIMPLE.startup) the gentler values
     const bool starting = runTime.timeIndex() <= startupIterations;
@@ -124,20 +123,5 @@
         a[celli] = x;
     }
 
-    if (maxStepAlpha < 1)
-    {
-        const scalarField& a0 = alphaS.prevIter().primitiveField();
-        const scalar maxStep = gMax(mag(a - a0)());
-        if (maxStep > maxStepAlpha)
-        {
-            a = a0 + (maxStepAlpha/maxStep)*(a - a0);
-        }
-    }
-
-    a = max(min(a, alphaMax), scalar(0));
-    alphaS.correctBoundaryConditions();
-    alphaF = 1 - alphaS;
-
-    #include "updateP.H"
-    Pi = alphaS*P;
+    #include "finishAlpha.H"
 }

@@ -69,3 +69,25 @@ def test_every_case_opens_in_paraview(study):
         vtm = sorted((folder / "VTK").glob("*.vtm"))
         assert vtm, c["name"]
         assert want <= set(pv.read(vtm[-1])["internal"].cell_data.keys())
+
+
+def test_mohr_coulomb_vessel_flows_without_jamming(study):
+    # paper-case3 (capped at 4000 iterations in --quick) does not converge, but
+    # with the bed-stress correction it must neither diverge nor jam: the bed
+    # stays far from the r_s bound 0.8, the chips move down everywhere on
+    # mid-radius, both phases balance at the boundaries, and the solid pressure
+    # is that of a column the walls carry (slice balance: 236 Pa mean), far
+    # below the paper's 5 kPa
+    import numpy as np
+
+    out, _, s = study
+    case = next(c for c in s["cases"] if c["name"] == "vessel_case3")
+    assert case["status"] in ("converged", "not_converged")
+    summ = json.loads((Path(case["folder"]) / "post" / "summary.json").read_text())
+    ax = summ["axial"]
+    depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
+    assert max(ax["r_s"]) < 0.5
+    assert min(ax["v_s_m_s"]) > 0
+    for phase in ("solid", "liquid"):
+        assert abs(summ["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert P[depth > 0.5].mean() < 1000.0

@@ -49,9 +49,8 @@ ALPHA_MAX = 0.8
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
 
 # name -> (setup flags, solver switches); the switches replace the preset's
-# values (paper-case3: bed-stress correction, no transpose stress, r_s
-# relaxation 0.1 and trust region 0.01 for 5000 iterations, then 0.3 and
-# 0.05). "transport" is the r_s transport of alphaEqn.H with the numerics
+# values (paper-case3: bed-stress correction, r_s relaxation 0.1 and trust
+# region 0.01 for 5000 iterations, then 0.3 and 0.05). "transport" is the r_s transport of alphaEqn.H with the numerics
 # of case 2 (the solver's defaults).
 TRANSPORT = {"bedStressCorrection": "no", "transposeStress": "yes", "alphaRelax": "0.3", "maxDeltaAlpha": "1"}
 VARIANTS: list[tuple[str, dict, dict]] = [
@@ -63,6 +62,7 @@ VARIANTS: list[tuple[str, dict, dict]] = [
     ("transport, no transpose, d0 = 1e2", {"d0": "1e2"}, TRANSPORT | {"transposeStress": "no"}),
     ("transport, no transpose, d0 = 1e3", {"d0": "1e3"}, TRANSPORT | {"transposeStress": "no"}),
     ("r_s frozen at the slice balance", {}, TRANSPORT | {"transposeStress": "no", "maxDeltaAlpha": "1e-7", "slice": "45"}),
+    ("bed-stress correction, no transpose stress", {}, {"transposeStress": "no"}),
     ("bed-stress correction (the preset)", {}, {}),
 ]
 

@@ -46,11 +46,10 @@ class Preset:
 
 
 # Mohr-Coulomb: solid continuity as a bed-stress correction (the r_s transport
-# packs the bed into a jam, benchmarks/vessel_case3_attempts.txt), without the
-# explicit transpose stress, with small r_s steps for the first iterations.
+# packs the bed into a jam, benchmarks/vessel_case3_attempts.txt), with small
+# r_s steps for the first iterations.
 MOHR_COULOMB_NUMERICS = (
     ("bed_stress_correction", "yes"),
-    ("transpose_stress", "no"),
     ("startup_iterations", 5000),
     ("startup_relax_alpha", 0.1),
     ("startup_max_delta_alpha", 0.01),

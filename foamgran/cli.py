@@ -9,6 +9,7 @@ import traceback
 from pathlib import Path
 
 from .errors import RunError, UserError
+from .params import parse_count
 
 
 class _Parser(argparse.ArgumentParser):
@@ -93,10 +94,7 @@ def _cmd_setup(a: argparse.Namespace) -> int:
 def _cmd_run(a: argparse.Namespace) -> int:
     from .runner import run_case
 
-    try:
-        np_ = int(a.np)
-    except ValueError:
-        raise UserError(f"--np: '{a.np}' is not an integer; give the number of MPI ranks, e.g. --np 2") from None
+    np_ = parse_count("--np", a.np, "the number of MPI ranks, e.g. --np 2")
     res = run_case(a.case, np=np_, show_progress=not a.quiet)
     print(f"foamgran: {res.message}")
     if res.status in ("diverged", "failed"):
@@ -114,13 +112,7 @@ def _cmd_post(a: argparse.Namespace) -> int:
 
 
 def _jobs(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise UserError(f"--jobs: '{text}' is not an integer; give the number of cases to run at once") from None
-    if n < 1:
-        raise UserError(f"--jobs: {n} must be >= 1; give the number of cases to run at once")
-    return n
+    return parse_count("--jobs", text, "the number of cases to run at once, e.g. --jobs 2")
 
 
 def _cmd_study(a: argparse.Namespace) -> int:

@@ -18,6 +18,17 @@ def parse_float(name: str, text: str | float, what: str) -> float:
     return v
 
 
+def parse_count(name: str, text: str | int, what: str) -> int:
+    """A whole number >= 1 (ranks, jobs, iterations)."""
+    try:
+        n = int(str(text).strip())
+    except ValueError:
+        raise UserError(f"{name}: '{text}' is not an integer; give {what}") from None
+    if n < 1:
+        raise UserError(f"{name}: {n} must be >= 1; give {what}")
+    return n
+
+
 def parse_cells(name: str, text: str) -> tuple[int, int]:
     """'24x72' -> (24, 72)."""
     m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", str(text))

@@ -22,7 +22,7 @@ from typing import Any
 from .. import toolchain
 from ..casefiles import create_case, render_tree, run_utility
 from ..errors import UserError
-from ..params import friction_angles, parse_float, require_positive
+from ..params import friction_angles, parse_count, parse_float, require_positive
 from ..paths import TEMPLATES_DIR
 from .config import DEFAULT_CONFIG, load_vessel_config, with_inlet_solid_pressure
 from .mesh import vessel_mesh_context
@@ -83,17 +83,6 @@ class VesselSpec:
         return d
 
 
-def parse_count(flag: str, text: str | int) -> int:
-    """A whole number >= 1 for `flag` (UserError naming it otherwise)."""
-    try:
-        n = int(str(text).strip())
-    except ValueError:
-        raise UserError(f"{flag}: '{text}' is not a whole number; give e.g. {flag} 5000") from None
-    if n < 1:
-        raise UserError(f"{flag}: {n} must be at least 1; give e.g. {flag} 5000")
-    return n
-
-
 def parse_grid(text: str | None) -> tuple[int, int]:
     """'36x82' -> (36, 82); None = the default grid."""
     if text is None:
@@ -123,7 +112,8 @@ def vessel_spec_from_args(
     ph, pw = friction_angles(phi, phi_wall, p.phi)
     dd = D0 if d0 is None else parse_float("--d0", d0, "the threshold rate in 1/s, e.g. 1e-5")
     require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
-    cap = MAX_ITERATIONS if max_iterations is None else parse_count("--max-iterations", max_iterations)
+    cap = (MAX_ITERATIONS if max_iterations is None
+           else parse_count("--max-iterations", max_iterations, "the iteration cap, e.g. 5000"))
     nr, nz = parse_grid(grid)
     # Warnings (e.g. side-flow imbalance) wait until the input is known good,
     # so that bad input still gets exactly one line

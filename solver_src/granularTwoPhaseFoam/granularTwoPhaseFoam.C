@@ -183,19 +183,16 @@ int main(int argc, char *argv[])
            /max(gMax(mag(P)().primitiveField()), VSMALL);
         const scalar dp =
             gMax(mag(p - pPrev)().primitiveField())/max(pMaxAbs, VSMALL);
-        const scalar dAlpha = gMax(mag(alphaS - alphaPrev)().primitiveField());
-        const scalar dUs = gMax(mag(Us - UsPrev)().primitiveField())/Uref;
+        const scalarField dAlphaCells(mag(alphaS - alphaPrev)().primitiveField());
+        const scalarField dUsCells(mag(Us - UsPrev)().primitiveField());
+        const scalar dAlpha = gMax(dAlphaCells);
+        const scalar dUs = gMax(dUsCells)/Uref;
         const scalar dUf = gMax(mag(Uf - UfPrev)().primitiveField())/Uref;
 
         if (reportWhere)
         {
             // Where the iteration is still moving: the cells of the largest
             // solid-velocity and solid-fraction changes
-            const scalarField dUsCells(mag(Us - UsPrev)().primitiveField());
-            const scalarField dAlphaCells
-            (
-                mag(alphaS - alphaPrev)().primitiveField()
-            );
             const label iU = findMax(dUsCells);
             const label iA = findMax(dAlphaCells);
             Info<< "Where: dUs " << dUsCells[iU] << " m/s at "

@@ -89,11 +89,13 @@ def apply_switches(case: Path, switches: dict, cap: int) -> None:
             _edit(case / rel, pattern, rf"\g<1>{value};")
 
 
-def _internal_list(text: str, n: int) -> list[str]:
-    m = re.search(r"internalField\s+nonuniform\s+List<\w+>\s*(\d+)\s*\(", text)
-    if not m or int(m.group(1)) != n:
-        raise SystemExit("benchmark: unexpected field format")
-    return re.findall(r"\(([^()]*)\)", text[m.end():])[:n] if "vector" in text[m.start():m.end()] else text[m.end():].split()[:n]
+def _cell_heights(case: Path) -> np.ndarray:
+    """y of every cell centre, from writeCellCentres' 0/Cy."""
+    text = (case / "0/Cy").read_text()
+    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
+    if not m:
+        raise SystemExit("benchmark: unexpected format of 0/Cy")
+    return np.array([float(v) for v in text[m.end():].split()[: int(m.group(1))]])
 
 
 def _set_internal(path: Path, values: list[str], kind: str) -> None:
@@ -108,10 +110,7 @@ def start_from_slice_balance(case: Path, phi_wall: float) -> dict:
     cfg = load_vessel_config(None, warn=lambda m: None)
     run_utility(["postProcess", "-func", "writeCellCentres", "-time", "0"], case,
                 toolchain.run_env(toolchain.require_build()), "log.writeCellCentres")
-    centres = (case / "0/C").read_text()
-    n = int(re.search(r"internalField\s+nonuniform\s+List<vector>\s*(\d+)", centres).group(1))
-    y = np.array([float(v.split()[1]) for v in _internal_list(centres, n)])
-    depth = cfg.height - y
+    depth = cfg.height - _cell_heights(case)
     s = slice_profile(cfg, phi_wall, 5000.0)
     r_s = np.interp(depth, s.depth_m, s.r_s)
     radius = np.array([cfg.zone_at(min(max(d, 1e-9), cfg.height - 1e-9)).radius for d in depth])

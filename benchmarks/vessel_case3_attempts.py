@@ -156,12 +156,17 @@ def one(tmp: Path, name: str, flags: dict, switches: dict, grid: str, cap: int) 
     return row
 
 
-def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def case3_arguments(doc: str) -> argparse.ArgumentParser:
+    """The options every case-3 benchmark takes: grid, iteration cap, JSON output."""
+    ap = argparse.ArgumentParser(description=doc.splitlines()[0])
     ap.add_argument("--grid", default="18x41")
     ap.add_argument("--cap", type=int, default=20000, help="iteration cap per run (the preset default)")
     ap.add_argument("--json", type=Path, help="also write the rows here")
-    a = ap.parse_args()
+    return ap
+
+
+def main() -> int:
+    a = case3_arguments(__doc__).parse_args()
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-") as t:
         for name, flags, switches in VARIANTS:

@@ -75,19 +75,18 @@ def test_mohr_coulomb_vessel_flows_without_jamming(study):
     # paper-case3 (capped at 4000 iterations in --quick) does not converge, but
     # with the bed-stress correction it must neither diverge nor jam: the bed
     # stays far from the r_s bound 0.8, the chips move down everywhere on
-    # mid-radius, both phases balance at the boundaries, and the solid pressure
-    # is that of a column the walls carry (slice balance: 236 Pa mean), far
-    # below the paper's 5 kPa
-    import numpy as np
-
+    # mid-radius and both phases balance at the boundaries. (After 4000
+    # iterations from the inflow packing it is still shedding the inlet load,
+    # so its P level is no result; the converged level is checked in
+    # test_vessel_solver.py.)
     out, _, s = study
     case = next(c for c in s["cases"] if c["name"] == "vessel_case3")
     assert case["status"] in ("converged", "not_converged")
     summ = json.loads((Path(case["folder"]) / "post" / "summary.json").read_text())
     ax = summ["axial"]
-    depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
-    assert max(ax["r_s"]) < 0.5
+    # a jam sits at the bound 0.8; a column the walls carry never packs
+    # beyond the chips' inflow packing (0.525, the EOS inverse of 5 kPa)
+    assert max(ax["r_s"]) < 0.55
     assert min(ax["v_s_m_s"]) > 0
     for phase in ("solid", "liquid"):
         assert abs(summ["mass_balance"][phase]["imbalance"]) < 1e-3
-    assert P[depth > 0.5].mean() < 1000.0

@@ -93,3 +93,28 @@ def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
     a, b = read_latest(Path(serial["case_dir"])), read_latest(case)
     for f in ("P", "p"):
         assert np.max(np.abs(a.fields[f] - b.fields[f])) / np.max(np.abs(a.fields[f])) < 1e-3, f
+
+
+def test_case3_without_plastic_cells_converges_above_the_slice_balance(vessel_runs):
+    # paper-case3 with the threshold rate raised to d0 = 0.1 1/s: no cell
+    # deforms faster than d0 (benchmarks/vessel_case3_d0.txt), so the
+    # Mohr-Coulomb bed acts as a P-dependent viscous one, and the iteration
+    # converges (with d0 = 1e-5 it does not). Its wall shear
+    # r_s P sin(phi_w) min(1, slip rate/d0) is at most the fully mobilised
+    # friction of the slice balance, so the walls carry less of the column
+    # and P lies above that balance's level, and still far below the paper's
+    # ~5.3e3 Pa.
+    # (started at the inflow packing it needs ~34000 iterations, over the
+    # preset's 20000 cap)
+    s = vessel_runs(preset="paper-case3", grid="18x41", d0="0.1", max_iterations="60000")
+    assert s["converged"] is True
+    for phase in ("solid", "liquid"):
+        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    a = s["axial"]
+    depth, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
+    below = depth > 0.5
+    assert min(a["v_s_m_s"]) > 0  # the chips move down everywhere on mid-radius
+    sb = slice_profile(load_vessel_config(None, warn=lambda m: None), 45.0, 5000.0)
+    slice_mean = float(np.interp(depth[below], sb.depth_m, sb.P_Pa).mean())
+    assert P[below].mean() > slice_mean
+    assert P[below].mean() < 0.2 * 5.3e3

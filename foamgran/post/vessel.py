@@ -172,11 +172,14 @@ def vessel_figures(case: Path, s: dict, data: CellData) -> list[str]:
     out = case / "post"
     cfg = s["parameters"]["config"]
     H = cfg["height"]
-    label = f"{s['parameters']['preset']}, {s['parameters']['rheology']}" + (
-        f", $\\phi$ = {s['parameters']['phi']:g}°" if s["parameters"]["rheology"] == "MohrCoulomb" else "")
+    par = s["parameters"]
+    label = f"{par['preset']}, {par['rheology']}"
+    if par["rheology"] == "MohrCoulomb":
+        # phi_w and d0 change the answer as much as phi does
+        label += f"\n$\\phi$ = {par['phi']:g}°, $\\phi_w$ = {par['phi_wall']:g}°, $d_0$ = {par['d0']:g} 1/s"
     if not s.get("converged"):
         # a last iterate, not a solution: say so on every figure
-        label += f" (NOT CONVERGED, iteration {s.get('iterations')})"
+        label += f"\nNOT CONVERGED, iteration {s.get('iterations')}"
     files = []
     c = data.centres
 

@@ -120,6 +120,10 @@ class Eos:
     def pressure(self, r_s: float) -> float:
         return self.C * (r_s - self.r_loose) ** self.exponent if r_s > self.r_loose else 0.0
 
+    def r_s(self, P: float) -> float:
+        """Inverse of `pressure` (the loose limit where P <= 0)."""
+        return self.r_loose + (P / self.C) ** (1.0 / self.exponent) if P > 0 else self.r_loose
+
 
 @dataclass(frozen=True)
 class Drag:

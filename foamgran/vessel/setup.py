@@ -55,6 +55,7 @@ MOHR_COULOMB_NUMERICS = (
     ("startup_max_delta_alpha", 0.01),
     ("relax_alpha", 0.3),
     ("max_delta_alpha", 0.05),
+    ("solver_rel_tol", "1e-4"),
 )
 
 PRESETS = {

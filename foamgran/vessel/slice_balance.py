@@ -35,10 +35,7 @@ class SliceProfile:
 
 def r_s_of_P(cfg: VesselConfig, P: float) -> float:
     """Inverse of the equation of state (loose limit where P = 0)."""
-    e = cfg.eos
-    if P <= 0:
-        return e.r_loose
-    return e.r_loose + (P / e.C) ** (1.0 / e.exponent)
+    return cfg.eos.r_s(P)
 
 
 def liquid_flow_down(cfg: VesselConfig, depth: float) -> float:

@@ -1,0 +1,96 @@
+"""How paper-case3 (Mohr-Coulomb vessel) depends on the threshold rate d0.
+
+    .venv/bin/python benchmarks/vessel_case3_d0.py [--grid 18x41] [--cap 20000] [--d0 10,1,...] [--json FILE]
+
+DESIGN 3.1 asks to expose d0 and report how the results depend on it. For
+each d0 this runs the paper-case3 preset as `foamgran setup` writes it
+(phi = phi_w = 45 deg), to convergence or to the iteration cap, and prints:
+how the run ended and after how many iterations; the volume share of the
+bed that deforms plastically (Delta = sqrt(2)|dev(d_s)| above d0, from
+OpenFOAM's grad(U.solid) of the last iteration); the solid continuity error
+of the last iteration; the smallest P in the vessel (a bed near P = 0 has no
+Mohr-Coulomb strength); and P on mid-radius.
+
+The "time s" column is one run each: it says how long the run took, it is
+not a speed measurement.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from foamgran import toolchain
+from foamgran.casefiles import run_utility
+from foamgran.post.dispatch import post_case
+from foamgran.post.foamdata import read_latest
+from foamgran.runner import run_case
+from foamgran.vessel.setup import setup_vessel
+from vessel_case3_attempts import DEPTHS, case3_arguments, last_continuity_error
+
+D0_VALUES = (10.0, 1.0, 0.1, 1e-2, 1e-3, 1e-5)
+
+
+def plastic_share(case: Path, d0: float) -> tuple[float, float]:
+    """(volume share with Delta > d0, minimum P) at the last written iteration."""
+    env = toolchain.run_env(toolchain.require_build())
+    run_utility(["postProcess", "-func", "grad(U.solid)", "-latestTime"], case, env, "log.gradUs")
+    data = read_latest(case)
+    g = data.fields["grad(U.solid)"].reshape(-1, 3, 3)
+    d = 0.5 * (g + g.transpose(0, 2, 1))
+    dev = d - np.trace(d, axis1=1, axis2=2)[:, None, None] / 3 * np.eye(3)
+    delta = np.sqrt(2 * np.sum(dev * dev, axis=(1, 2)))
+    vol = data.volumes
+    return float(vol[delta > d0].sum() / vol.sum()), float(data.fields["P"].min())
+
+
+def one(tmp: Path, d0: float, grid: str, cap: int) -> dict:
+    case = tmp / f"d0_{d0:g}"
+    setup_vessel(case, preset="paper-case3", grid=grid, d0=str(d0), max_iterations=str(cap), force=True)
+    t0 = time.perf_counter()
+    res = run_case(case, show_progress=False)
+    row = {"d0_per_s": d0, "status": res.status, "iterations": res.iterations,
+           "wall_time_s": time.perf_counter() - t0, "continuity_error": last_continuity_error(case)}
+    if res.status in ("converged", "not_converged"):
+        ax = post_case(case)["axial"]
+        depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
+        row["P_mid_Pa"] = [float(np.interp(z, depth, P)) for z in DEPTHS]
+        row["mean_P_below_0_5_m_Pa"] = float(P[depth > 0.5].mean())
+        row["plastic_share"], row["P_min_Pa"] = plastic_share(case, d0)
+    return row
+
+
+def main() -> int:
+    ap = case3_arguments(__doc__)
+    ap.add_argument("--d0", default=",".join(f"{d:g}" for d in D0_VALUES), help="comma-separated d0 values [1/s]")
+    a = ap.parse_args()
+    d0_values = [float(v) for v in a.d0.split(",")]
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="foamgran-case3-d0-") as t:
+        for d0 in d0_values:
+            rows.append(one(Path(t), d0, a.grid, a.cap))
+            print(f"  done: d0 = {d0:g}: {rows[-1]['status']}", file=sys.stderr, flush=True)
+    print(f"paper-case3 (phi = phi_w = 45 deg) by threshold rate d0, grid {a.grid}, cap {a.cap} iterations")
+    print("| d0 1/s | end | iterations | time s | plastic volume share | solid continuity error | min P Pa | "
+          "mean P below 0.5 m Pa | " + " | ".join(f"P({z:g} m) Pa" for z in DEPTHS) + " |")
+    print("|---" * (8 + len(DEPTHS)) + "|")
+    for r in rows:
+        P = r.get("P_mid_Pa")
+        cells = [f"{p:.0f}" for p in P] if P else ["-"] * len(DEPTHS)
+        share = f"{100 * r['plastic_share']:.0f} %" if "plastic_share" in r else "-"
+        pmin = f"{r['P_min_Pa']:.0f}" if "P_min_Pa" in r else "-"
+        mean = f"{r['mean_P_below_0_5_m_Pa']:.0f}" if "mean_P_below_0_5_m_Pa" in r else "-"
+        print(f"| {r['d0_per_s']:g} | {r['status']} | {r['iterations']} | {r['wall_time_s']:.0f} | {share} | "
+              f"{r['continuity_error']:.2g} | {pmin} | {mean} | " + " | ".join(cells) + " |")
+    if a.json:
+        a.json.write_text(json.dumps(rows, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,85 @@
+"""paper-case3 (Mohr-Coulomb vessel) against its slice balance, by wall friction angle.
+
+    .venv/bin/python benchmarks/vessel_case3_phi_wall.py [--grid 18x41] [--cap 20000] [--d0 1e-5,0.1] [--json FILE]
+
+DESIGN 5 asks what wall friction the paper's ~5.3e3 Pa needs. The slice
+balance (benchmarks/vessel_slice_balance.py) answers for the cross-section
+average; this runs the 2-D model for the same wall friction angles
+(phi = 45 deg) at two threshold rates: the preset's d0 = 1e-5 1/s (which
+does not converge: the row is its last iterate) and d0 = 0.1 1/s, the
+smallest of benchmarks/vessel_case3_d0.py that converges. Each row gives
+the mean P on mid-radius below 0.5 m depth and the slice balance's mean
+over the same depths (from the inlet's 5000 Pa), and the 2-D P in the
+first cell below the inlet.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from foamgran.post.dispatch import post_case
+from foamgran.runner import run_case
+from foamgran.vessel.config import load_vessel_config
+from foamgran.vessel.setup import setup_vessel
+from foamgran.vessel.slice_balance import slice_profile
+from vessel_case3_attempts import case3_arguments, last_continuity_error
+
+PHI_WALL = (1.5, 5.0, 20.0, 45.0)
+D0 = (1e-5, 0.1)
+INLET_P = 5000.0
+BELOW = 0.5  # m: below the inlet layer
+
+
+def one(tmp: Path, phi_wall: float, d0: float, grid: str, cap: int) -> dict:
+    case = tmp / f"phiw_{phi_wall:g}_d0_{d0:g}"
+    setup_vessel(case, preset="paper-case3", grid=grid, phi_wall=str(phi_wall), d0=str(d0),
+                 max_iterations=str(cap), force=True)
+    res = run_case(case, show_progress=False)
+    row = {"phi_wall_deg": phi_wall, "d0_per_s": d0, "status": res.status, "iterations": res.iterations,
+           "continuity_error": last_continuity_error(case)}
+    if res.status in ("converged", "not_converged"):
+        ax = post_case(case)["axial"]
+        depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
+        below = depth > BELOW
+        s = slice_profile(load_vessel_config(None, warn=lambda m: None), phi_wall, INLET_P)
+        row["mean_P_2d_Pa"] = float(P[below].mean())
+        row["mean_P_slice_Pa"] = float(np.interp(depth[below], s.depth_m, s.P_Pa).mean())
+        row["P_first_cell_Pa"] = float(P[np.argmin(depth)])
+    return row
+
+
+def main() -> int:
+    ap = case3_arguments(__doc__)
+    ap.add_argument("--d0", default=",".join(f"{d:g}" for d in D0), help="comma-separated d0 values [1/s]")
+    a = ap.parse_args()
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="foamgran-case3-phiw-") as t:
+        for d0 in (float(v) for v in a.d0.split(",")):
+            for pw in PHI_WALL:
+                rows.append(one(Path(t), pw, d0, a.grid, a.cap))
+                print(f"  done: phi_w = {pw:g}, d0 = {d0:g}: {rows[-1]['status']}", file=sys.stderr, flush=True)
+    print(f"paper-case3 (phi = 45 deg) by wall friction angle, grid {a.grid}, cap {a.cap} iterations; "
+          f"means over mid-radius below {BELOW:g} m depth")
+    print("| phi_w (deg) | d0 1/s | end | iterations | solid continuity error | 2-D P first cell Pa | "
+          "2-D mean P Pa | slice balance mean P Pa | 2-D / slice |")
+    print("|---" * 9 + "|")
+    for r in rows:
+        if "mean_P_2d_Pa" in r:
+            vals = (f"{r['P_first_cell_Pa']:.0f} | {r['mean_P_2d_Pa']:.0f} | {r['mean_P_slice_Pa']:.0f} | "
+                    f"{r['mean_P_2d_Pa'] / r['mean_P_slice_Pa']:.2f}")
+        else:
+            vals = "- | - | - | -"
+        print(f"| {r['phi_wall_deg']:g} | {r['d0_per_s']:g} | {r['status']} | {r['iterations']} | "
+              f"{r['continuity_error']:.2g} | {vals} |")
+    if a.json:
+        a.json.write_text(json.dumps(rows, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -80,8 +80,13 @@ def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys
     case = tmp_path / "c"
     assert cli("setup", "channel", case, "--cells", "48x144", capsys=capsys)[0] == 0
     _edit(case / "system" / "controlDict", r"^writeInterval\s+\d+;", "writeInterval   20;")
+    # A user's Ctrl-C reaches a process whose SIGINT is at its default; a
+    # suite started in the background (`cmd &` without job control) passes
+    # SIGINT down as ignored, and Python then installs no KeyboardInterrupt
+    # handler. Restore the default in the child so the test sees what a user does.
     proc = subprocess.Popen([sys.executable, "-m", "foamgran", "run", str(case), "--quiet"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     log = case / "log.granularSimpleFoam"
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and not any(p.name.isdigit() and p.name != "0" for p in case.iterdir()):

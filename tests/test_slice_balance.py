@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from foamgran.vessel.config import load_vessel_config
-from foamgran.vessel.slice_balance import r_s_of_P, slice_profile, wall_friction_for_level
+from foamgran.vessel.slice_balance import slice_profile, wall_friction_for_level
 
 
 @pytest.fixture(scope="module")
@@ -16,7 +16,7 @@ def cfg():
 
 def test_eos_inverse(cfg):
     for r in (0.42, 0.5, 0.525, 0.7):
-        assert r_s_of_P(cfg, cfg.eos.pressure(r)) == pytest.approx(r, rel=1e-9)
+        assert cfg.eos.r_s(cfg.eos.pressure(r)) == pytest.approx(r, rel=1e-9)
     assert cfg.eos.pressure(0.42) == pytest.approx(966, rel=0.01)
     assert cfg.eos.pressure(0.7) == pytest.approx(16.7e3, rel=0.01)
 

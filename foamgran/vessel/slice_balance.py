@@ -33,11 +33,6 @@ class SliceProfile:
     slip_m_s: np.ndarray  # w_f - w_s, positive = liquid faster downward
 
 
-def r_s_of_P(cfg: VesselConfig, P: float) -> float:
-    """Inverse of the equation of state (loose limit where P = 0)."""
-    return cfg.eos.r_s(P)
-
-
 def liquid_flow_down(cfg: VesselConfig, depth: float) -> float:
     """Volumetric liquid flow downward through the section at `depth` [m^3/s]."""
     p = cfg.ports
@@ -66,7 +61,7 @@ def slice_profile(cfg: VesselConfig, phi_wall_deg: float, P_top: float | None, n
     P[0] = P0
     d = cfg.drag
     for i in range(n):
-        r = r_s_of_P(cfg, P[i])
+        r = cfg.eos.r_s(P[i])
         R = cfg.zone_at(min(z[i], cfg.height - 1e-9)).radius
         A = math.pi * R * R
         rf = 1 - r
@@ -81,7 +76,7 @@ def slice_profile(cfg: VesselConfig, phi_wall_deg: float, P_top: float | None, n
             pi_next = max(pi + dpi * dz, 0.0)
             # P from Pi = r_s(P) P: one fixed-point pass is enough at this step size
             Pn = pi_next / r
-            P[i + 1] = pi_next / r_s_of_P(cfg, Pn)
+            P[i + 1] = pi_next / cfg.eos.r_s(Pn)
     return SliceProfile(z, P, rs, slip)
 
 

@@ -26,7 +26,7 @@ def solver_template_values(cfg: VesselConfig, ctx: Mapping[str, Any]) -> dict[st
         # The bed starts packed as the chips enter. With every solid boundary
         # velocity fixed, steady solid continuity fixes the flux but not the
         # inventory: where the walls do not carry the column, its P level is
-        # the one it started from (benchmarks/vessel_case3_phi_wall.txt). With
+        # the one it started from (README, case 3: two starts, two answers). With
         # an imposed inlet P the chips enter at the EOS inverse r_s(P), so a
         # bed started there carries that load.
         "initial_r_s": cfg.eos.r_s(imposed) if imposed is not None else cfg.ports.inlet.r_s,

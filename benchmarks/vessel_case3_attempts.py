@@ -132,18 +132,26 @@ def last_continuity_error(case: Path) -> float:
     return float(m.group(1)) if m else float("nan")
 
 
+def run_and_read(case: Path) -> tuple[dict, dict | None]:
+    """Run a set-up case: the columns every case-3 benchmark reports (end,
+    iterations, wall time, last continuity error) and the mid-radius
+    profiles of its last iterate (None when it diverged or failed)."""
+    t0 = time.perf_counter()
+    res = run_case(case, show_progress=False)
+    row = {"status": res.status, "iterations": res.iterations,
+           "wall_time_s": time.perf_counter() - t0, "continuity_error": last_continuity_error(case)}
+    ax = post_case(case)["axial"] if res.status in ("converged", "not_converged") else None
+    return row, ax
+
+
 def one(tmp: Path, name: str, flags: dict, switches: dict, grid: str, cap: int) -> dict:
     case = tmp / re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
     setup_vessel(case, preset="paper-case3", grid=grid, force=True, **flags)
     apply_switches(case, switches, cap)
     start = start_from_slice_balance(case, float(switches["slice"])) if "slice" in switches else None
-    t0 = time.perf_counter()
-    res = run_case(case, show_progress=False)
-    row = {"variant": name, "status": res.status, "iterations": res.iterations,
-           "wall_time_s": time.perf_counter() - t0, "continuity_error": last_continuity_error(case)}
-    if res.status in ("converged", "not_converged"):
-        s = post_case(case)
-        ax = s["axial"]
+    run, ax = run_and_read(case)
+    row = {"variant": name} | run
+    if ax is not None:
         r_s = np.array(ax["r_s"])
         row["at_bound"] = float(np.mean(r_s >= ALPHA_MAX - 1e-6))
         row["P_mid_Pa"] = [float(np.interp(d, ax["depth_m"], ax["P_Pa"])) for d in DEPTHS]

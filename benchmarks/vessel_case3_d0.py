@@ -20,18 +20,15 @@ from __future__ import annotations
 import json
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
 
 from foamgran import toolchain
 from foamgran.casefiles import run_utility
-from foamgran.post.dispatch import post_case
 from foamgran.post.foamdata import read_latest
-from foamgran.runner import run_case
 from foamgran.vessel.setup import setup_vessel
-from vessel_case3_attempts import DEPTHS, case3_arguments, last_continuity_error
+from vessel_case3_attempts import DEPTHS, case3_arguments, run_and_read
 
 D0_VALUES = (10.0, 1.0, 0.1, 1e-2, 1e-3, 1e-5)
 
@@ -52,12 +49,9 @@ def plastic_share(case: Path, d0: float) -> tuple[float, float]:
 def one(tmp: Path, d0: float, grid: str, cap: int) -> dict:
     case = tmp / f"d0_{d0:g}"
     setup_vessel(case, preset="paper-case3", grid=grid, d0=str(d0), max_iterations=str(cap), force=True)
-    t0 = time.perf_counter()
-    res = run_case(case, show_progress=False)
-    row = {"d0_per_s": d0, "status": res.status, "iterations": res.iterations,
-           "wall_time_s": time.perf_counter() - t0, "continuity_error": last_continuity_error(case)}
-    if res.status in ("converged", "not_converged"):
-        ax = post_case(case)["axial"]
+    run, ax = run_and_read(case)
+    row = {"d0_per_s": d0} | run
+    if ax is not None:
         depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
         row["P_mid_Pa"] = [float(np.interp(z, depth, P)) for z in DEPTHS]
         row["mean_P_below_0_5_m_Pa"] = float(P[depth > 0.5].mean())

@@ -22,12 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
-from foamgran.post.dispatch import post_case
-from foamgran.runner import run_case
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.setup import setup_vessel
 from foamgran.vessel.slice_balance import slice_profile
-from vessel_case3_attempts import case3_arguments, last_continuity_error
+from vessel_case3_attempts import case3_arguments, run_and_read
 
 PHI_WALL = (1.5, 5.0, 20.0, 45.0)
 D0 = (1e-5, 0.1)
@@ -39,11 +37,9 @@ def one(tmp: Path, phi_wall: float, d0: float, grid: str, cap: int) -> dict:
     case = tmp / f"phiw_{phi_wall:g}_d0_{d0:g}"
     setup_vessel(case, preset="paper-case3", grid=grid, phi_wall=str(phi_wall), d0=str(d0),
                  max_iterations=str(cap), force=True)
-    res = run_case(case, show_progress=False)
-    row = {"phi_wall_deg": phi_wall, "d0_per_s": d0, "status": res.status, "iterations": res.iterations,
-           "continuity_error": last_continuity_error(case)}
-    if res.status in ("converged", "not_converged"):
-        ax = post_case(case)["axial"]
+    run, ax = run_and_read(case)
+    row = {"phi_wall_deg": phi_wall, "d0_per_s": d0} | run
+    if ax is not None:
         depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
         below = depth > BELOW
         s = slice_profile(load_vessel_config(None, warn=lambda m: None), phi_wall, INLET_P)

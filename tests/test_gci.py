@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from foamgran.study.gci import grid_convergence, observed_order
-from foamgran.study.plan import paper_plan, sweep_plan
+from foamgran.study.plan import grid_study_cases, paper_plan, sweep_plan
 
 
 @pytest.mark.parametrize("h", [(1.0, 2.0, 4.0), (1.0, 1.5, 2.25), (1.0, 4 / 3, 2.0)])
@@ -39,6 +39,9 @@ def test_paper_plan_covers_the_paper():
     assert same == {n for n in quick if "_grid" not in n}
     assert all(quick[n].key() != full[n].key() for n in same)
     assert sum("_grid" in n for n in quick) == 2 and sum("_grid" in n for n in full) == 3
+    # the grid study runs the viscous case, which converges on every grid
+    assert all(c.flags["preset"] == "paper-case2" for n, c in {**full, **quick}.items() if "_grid" in n)
+    assert [n for n, _ in grid_study_cases(quick=False)][-1] == "vessel_case2"
 
 
 def test_sweep_plan_is_a_product():

@@ -118,3 +118,32 @@ def test_case3_without_plastic_cells_converges_above_the_slice_balance(vessel_ru
     slice_mean = float(np.interp(depth[below], sb.depth_m, sb.P_Pa).mean())
     assert P[below].mean() > slice_mean
     assert P[below].mean() < 0.2 * 5.3e3
+
+
+def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):
+    # Every solid boundary velocity is imposed, so steady solid continuity
+    # leaves how much solid the vessel holds free; inlet_load (paper-case3)
+    # fixes it by the inlet load. Two starts, at r_s 0.42 (below the inflow
+    # packing) and at the inflow packing 0.525, must reach the same column.
+    # d0 = 10 1/s converges in ~4000 iterations, and with phi_w = 1.5 deg the
+    # walls carry little, so the level shows: without inlet_load the 0.42
+    # start ends at 0.45 kPa in the first cell and a 7.8 kPa mean, the
+    # 0.525 start at 5 kPa and 12.6 kPa.
+    import re
+
+    from foamgran.post.dispatch import post_case
+    from foamgran.runner import run_case
+    from foamgran.vessel.setup import setup_vessel
+
+    profiles = []
+    for start in ("0.42", "0.525"):
+        case = tmp_path / f"start{start}"
+        setup_vessel(case, preset="paper-case3", grid="18x41", d0="10", phi_wall="1.5", max_iterations="40000")
+        f = case / "0" / "alpha.solid"
+        f.write_text(re.sub(r"^internalField\s+uniform\s+\S+;", f"internalField   uniform {start};",
+                            f.read_text(), count=1, flags=re.M))
+        assert run_case(case, show_progress=False).converged
+        profiles.append(np.array(post_case(case)["axial"]["P_Pa"]))
+    a, b = profiles
+    assert a[0] == pytest.approx(5000.0, rel=0.01) and b[0] == pytest.approx(5000.0, rel=0.01)
+    assert np.max(np.abs(a - b)) / np.max(b) < 5e-3

@@ -98,7 +98,7 @@ def fig10_grid(out: Path, runs: dict[str, dict], grid_cases: list[tuple[str, tup
     fig, ax = plt.subplots(figsize=(5, 4.5))
     for k, (nr, nz) in keys:
         _mid(ax, runs[k], "p_Pa", f"{nr}x{nz}")
-    return _finish_depth(fig, ax, "pore pressure p (kPa)", "Fig. 10: effect of grid size on p at mid-radius", out / "fig10_grid.png")
+    return _finish_depth(fig, ax, "pore pressure p (kPa)", "Fig. 10: effect of grid size on p at mid-radius (case 2)", out / "fig10_grid.png")
 
 
 def fig_wall_load(out: Path, runs: dict[str, dict]) -> str | None:

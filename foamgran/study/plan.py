@@ -32,7 +32,9 @@ CHANNEL_PHIS = (0, 10, 20, 30, 45)
 CHANNEL_WIDTHS = (1, 2, 3)
 VESSEL_PHIS = (10, 20, 40)
 GRID_STUDY = ((18, 41), (36, 82), (54, 123), (72, 164))
-QUICK_GRID_STUDY = ((9, 21), (12, 27), (18, 41))
+# paper-case2 on 9x21 and 12x27 neither converges nor keeps the axis
+# sources apart from the whole first ring; 27x62 converges in ~8 s
+QUICK_GRID_STUDY = ((18, 41), (27, 62), (36, 82))
 # --quick caps the Mohr-Coulomb vessel runs: a smoke test of the whole chain
 # in minutes; they report "not converged" unless they converge before it
 QUICK_MC_ITERATIONS = "4000"
@@ -65,9 +67,15 @@ def paper_plan(quick: bool = False, with_vessel: bool = True) -> list[StudyCase]
     for nr, nz in (QUICK_GRID_STUDY if quick else GRID_STUDY):
         g = f"{nr}x{nz}"
         if g == grid:
-            continue  # the case-3 run above is this grid
-        cases.append(StudyCase(f"vessel_case3_grid{g}", "vessel", mc | {"grid": g}, "vessel-grid"))
+            continue  # the case-2 run above is this grid
+        cases.append(StudyCase(f"{GRID_STUDY_BASE}_grid{g}", "vessel", {"preset": "paper-case2", "grid": g}, "vessel-grid"))
     return cases
+
+
+# The grid study runs paper-case2: the paper does not say which case its
+# Fig. 10 shows, and the viscous case converges on every grid of the study,
+# where paper-case3 at the paper's d0 converges on none.
+GRID_STUDY_BASE = "vessel_case2"
 
 
 def grid_study_cases(quick: bool) -> list[tuple[str, tuple[int, int]]]:
@@ -75,7 +83,7 @@ def grid_study_cases(quick: bool) -> list[tuple[str, tuple[int, int]]]:
     out = []
     for nr, nz in (QUICK_GRID_STUDY if quick else GRID_STUDY):
         g = f"{nr}x{nz}"
-        out.append(("vessel_case3" if g == grid else f"vessel_case3_grid{g}", (nr, nz)))
+        out.append((GRID_STUDY_BASE if g == grid else f"{GRID_STUDY_BASE}_grid{g}", (nr, nz)))
     return out
 
 

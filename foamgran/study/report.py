@@ -13,7 +13,15 @@ import numpy as np
 
 from . import figures
 from .claims import channel_claims, vessel_claims
+from ..vessel.slice_balance import G
 from .gci import grid_convergence
+
+
+def _hydrostatic_head(summary: dict) -> float:
+    """rho_f g (depth of the last minus the first mid-radius point) [Pa]."""
+    depth = summary["axial"]["depth_m"]
+    rho_f = summary.get("parameters", {}).get("config", {}).get("rho_f", 1000.0)
+    return rho_f * G * (depth[-1] - depth[0])
 
 
 def grid_study(runs: dict[str, dict], grid_cases: list[tuple[str, tuple[int, int]]]) -> dict | None:
@@ -22,11 +30,17 @@ def grid_study(runs: dict[str, dict], grid_cases: list[tuple[str, tuple[int, int
         return None
     cells = [g[0] * g[1] for _, g in have]
     dp = [runs[k]["axial"]["p_Pa"][0] - runs[k]["axial"]["p_Pa"][-1] for k, _ in have]
-    out: dict = {"grids": [f"{g[0]}x{g[1]}" for _, g in have], "cells": cells, "dp": dp,
-                 "converged": [runs[k]["converged"] for k, _ in have]}
+    # The same difference without the liquid's hydrostatic head between the
+    # two mid-radius points (~99 % of it for paper-case2, and grid-free):
+    # the part the flow makes, a sharper test of grid independence
+    dp_excess = [d + _hydrostatic_head(runs[k]) for d, (k, _) in zip(dp, have)]
+    out: dict = {"preset": runs[have[0][0]].get("parameters", {}).get("preset"),
+                 "grids": [f"{g[0]}x{g[1]}" for _, g in have], "cells": cells, "dp": dp,
+                 "dp_excess": dp_excess, "converged": [runs[k]["converged"] for k, _ in have]}
     if len(have) >= 3:
         h = tuple(1 / math.sqrt(c) for c in cells[-3:][::-1])  # fine, medium, coarse
         out["gci_dp"] = grid_convergence(h, tuple(dp[-3:][::-1])).to_dict()
+        out["gci_dp_excess"] = grid_convergence(h, tuple(dp_excess[-3:][::-1])).to_dict()
         z = np.linspace(0.5, 11.5, 23)
         prof = [np.interp(z, runs[k]["axial"]["depth_m"], runs[k]["axial"]["P_Pa"]) for k, _ in have[-3:]][::-1]
         g = [grid_convergence(h, (prof[0][i], prof[1][i], prof[2][i])) for i in range(len(z))]

@@ -56,10 +56,19 @@ MOHR_COULOMB_NUMERICS = (
     ("relax_alpha", 0.3),
     ("max_delta_alpha", 0.05),
     ("solver_rel_tol", "1e-4"),
+    # the inflow cells carry the imposed inlet load: without it the amount of
+    # solid in the vessel, and so the level of P, depends on the initial r_s
+    ("inlet_load", "yes"),
 )
 
+# Viscous: r_s relaxed 0.1 (template default 0.3). At 0.3 the 72x164 grid
+# settles into an r_s oscillation along the axis below liquid inlet 1 (solid
+# continuity error ~3 after 3000 iterations); 0.1 converges there and costs
+# nothing on the coarser grids (18x41: 727 against 719 iterations).
+VISCOUS_NUMERICS = (("relax_alpha", 0.1),)
+
 PRESETS = {
-    "paper-case2": Preset(rheology="viscous", phi=45.0, eos_inlet=True),
+    "paper-case2": Preset(rheology="viscous", phi=45.0, eos_inlet=True, numerics=VISCOUS_NUMERICS),
     "paper-case3": Preset(rheology="MohrCoulomb", phi=45.0, eos_inlet=False, numerics=MOHR_COULOMB_NUMERICS),
 }
 

@@ -9,9 +9,10 @@
 // it converge. Here, as in SIMPLE for an incompressible fluid, the solid
 // flux is made to satisfy continuity at the current r_s by a correction Pi'
 // of the bed stress (mobility below); r_s then follows from the corrected
-// stress by the inverse of the equation of state. The inflow boundary
-// anchors the correction: with the solid velocity fixed on every boundary,
-// the level of Pi' would otherwise be free.
+// stress by the inverse of the equation of state. With the solid velocity
+// fixed on every boundary the level of Pi' is free: either the inflow
+// faces anchor it at zero, or (SIMPLE.inletLoad yes, after the start-up)
+// it is chosen so that the inflow cells carry the imposed inflow bed stress.
 {
     // Upwind solid fraction of the continuity flux (as in alphaEqn.H)
     const surfaceScalarField alphaUp
@@ -35,6 +36,8 @@
     );
     const surfaceScalarField Dpi("Dpi.solid", alphaUp*mobility);
 
+    const bool levelByLoad =
+        inletLoad && runTime.timeIndex() > startupIterations;
     // Pi' is anchored (zero) where r_s is imposed, free elsewhere
     wordList piTypes(mesh.boundary().size(), zeroGradientFvPatchScalarField::typeName);
     forAll(piTypes, patchi)
@@ -44,7 +47,7 @@
         {
             piTypes[patchi] = fvp.type();
         }
-        else if (alphaS.boundaryField()[patchi].fixesValue())
+        else if (!levelByLoad && alphaS.boundaryField()[patchi].fixesValue())
         {
             piTypes[patchi] = fixedValueFvPatchScalarField::typeName;
         }
@@ -62,6 +65,12 @@
         fvm::laplacian(Dpi, PiCorr, "laplacian(Dalpha.solid,alpha.solid)")
      == fvc::div(alphaUp*phiS)
     );
+    if (levelByLoad)
+    {
+        // all-Neumann: one reference cell (on the master), the level is
+        // set in inletLoadLevel.H
+        PiEqn.setReference(Pstream::master() ? 0 : -1, 0);
+    }
     PiEqn.solve();
 
     // Corrected fluxes on the internal faces (boundary fluxes are imposed):
@@ -93,6 +102,10 @@
       ? mesh.fieldRelaxationFactor("alpha.solid") : 1
     );
     const scalar maxStepAlpha(starting ? startupMaxDeltaAlpha : maxDeltaAlpha);
+    if (levelByLoad)
+    {
+        #include "inletLoadLevel.H"
+    }
     const scalar aLoose = eos->alphaLoose();
     scalarField& a = alphaS.primitiveFieldRef();
     const scalarField& Pi0 = Pi.primitiveField();

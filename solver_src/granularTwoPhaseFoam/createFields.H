@@ -214,6 +214,23 @@ const bool bedStressCorrection
     simple.dict().getOrDefault<bool>("bedStressCorrection", false)
 );
 
+// Level of the bed-stress correction (SIMPLE.inletLoad, default no). With
+// the solid velocity fixed on every boundary and the discharge set to the
+// inflow, steady solid continuity fixes the solid flux but not how much
+// solid the vessel holds: the level of r_s P is free, like the pressure
+// level of an incompressible fluid in a closed box, and the answer depends
+// on the initial r_s. yes: after the start-up iterations the level is set
+// each iteration so that the cells on the inflow boundaries carry the
+// inflow bed stress r_s P of the face (the column is fed under the imposed
+// load), and the run cannot converge before; during the start-up, and with
+// no, Pi' is zero on the inflow faces, which leaves the level to the start.
+// (Set from the first iteration, the level's all-Neumann correction
+// diverged in the start-up for phi_w = 20 deg and for d0 = 0.01 1/s.)
+const bool inletLoad
+(
+    simple.dict().getOrDefault<bool>("inletLoad", false)
+);
+
 // Start-up of the bed-stress correction (SIMPLE.startup {iterations N;
 // alpha RELAX; maxDeltaAlpha STEP;}): the first N iterations use these
 // smaller r_s relaxation and step, the packing of the initial field being

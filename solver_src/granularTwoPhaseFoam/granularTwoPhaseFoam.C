@@ -211,8 +211,15 @@ int main(int argc, char *argv[])
             << " (tolerances " << tolP << " " << tolp << " " << tolAlpha
             << " " << tolU << " " << tolImb << ")" << endl;
 
+        // With SIMPLE.inletLoad the level of the bed stress is only set
+        // after the start-up (bedStressEqn.H): not converged before that
+        const bool levelSet =
+            !(bedStressCorrection && inletLoad)
+         || runTime.timeIndex() > startupIterations;
+
         const bool inside =
-            dP < tolP && dp < tolp && dAlpha < tolAlpha
+            levelSet
+         && dP < tolP && dp < tolp && dAlpha < tolAlpha
          && dUs < tolU && dUf < tolU
          && mag(imbalanceS) < tolImb && mag(imbalanceF) < tolImb
          && contErrS < tolImb && contErrF < tolImb;

@@ -1,0 +1,106 @@
+"""paper-case2 (viscous vessel) on the grid study's grids: speed, and the grid convergence.
+
+    .venv/bin/python benchmarks/vessel_case2_grids.py [--repeat 3] [--grids 18x41,36x82,54x123,72x164] [--json FILE]
+
+Each run is a fresh case (`setup --force`) of the preset; the wall time is
+the solver's, measured by `foamgran run` (mesh generation excluded), serial.
+Prints, per grid, the median of the repeats and the spread, then, from the
+last run of each grid, what the paper's grid study (Fig. 10) looks at: the
+inlet-outlet pore-pressure difference on mid-radius (with and without the
+liquid's hydrostatic head), its change per refinement, and Roache's GCI with the observed order for it and for P along
+mid-radius (the same numbers `foamgran study paper` reports).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from foamgran.post.dispatch import post_case
+from foamgran.runner import run_case
+from foamgran.study.report import grid_study
+from foamgran.vessel.setup import setup_vessel
+
+DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--grids", default="18x41,36x82,54x123,72x164")
+    ap.add_argument("--json", type=Path, help="also write the rows and the grid study here")
+    a = ap.parse_args()
+    rows, summaries, grid_cases = [], {}, []
+    with tempfile.TemporaryDirectory(prefix="foamgran-case2-") as tmp:
+        for grid in a.grids.split(","):
+            nr, nz = (int(v) for v in grid.split("x"))
+            case = Path(tmp) / f"c{grid}"
+            times, iters, status = [], [], []
+            for i in range(a.repeat):
+                setup_vessel(case, preset="paper-case2", grid=grid, force=True)
+                r = run_case(case, show_progress=False)
+                times.append(r.wall_time_s)
+                iters.append(r.iterations)
+                status.append(r.status)
+                print(f"  {grid} run {i + 1}: {r.status}, {r.iterations} iterations, {r.wall_time_s:.1f} s",
+                      file=sys.stderr, flush=True)
+            s = post_case(case)
+            summaries[grid] = s
+            grid_cases.append((grid, (nr, nz)))
+            ax = s["axial"]
+            rows.append({
+                "grid": grid, "cells": nr * nz, "status": sorted(set(status)),
+                "iterations": int(statistics.median(iters)),
+                "wall_time_s_median": statistics.median(times),
+                "wall_time_s_min": min(times), "wall_time_s_max": max(times),
+                "ms_per_iteration": 1e3 * statistics.median(times) / max(1, statistics.median(iters)),
+                "imbalance": {ph: s["mass_balance"][ph]["imbalance"] for ph in ("solid", "liquid")},
+                "dp_Pa": ax["p_Pa"][0] - ax["p_Pa"][-1],
+                "P_mid_Pa": [float(np.interp(d, ax["depth_m"], ax["P_Pa"])) for d in DEPTHS],
+            })
+    grid = grid_study(summaries, grid_cases)
+    load = os.getloadavg()
+    print(f"\npaper-case2 (viscous), serial; median of {a.repeat} runs "
+          f"(load average at the end {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on {os.cpu_count()} cores)")
+    print("| grid | cells | end | iterations | wall time (s) median [min-max] | ms/iteration | "
+          "imbalance solid / liquid | p inlet - outlet (Pa) | "
+          + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " |")
+    print("|---" * (8 + len(DEPTHS)) + "|")
+    for r in rows:
+        print(f"| {r['grid']} | {r['cells']} | {'/'.join(r['status'])} | {r['iterations']} | "
+              f"{r['wall_time_s_median']:.1f} [{r['wall_time_s_min']:.1f}-{r['wall_time_s_max']:.1f}] | "
+              f"{r['ms_per_iteration']:.1f} | {r['imbalance']['solid']:.1e} / {r['imbalance']['liquid']:.1e} | "
+              f"{r['dp_Pa']:.0f} | " + " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"]) + " |")
+    if grid:
+        d = grid["dp"]
+        print("\nChange of the inlet-outlet p difference per refinement: "
+              + ", ".join(f"{g0} -> {g1}: {b / a_ - 1:+.2%}" for g0, g1, a_, b in zip(grid["grids"], grid["grids"][1:], d, d[1:])))
+        de = grid["dp_excess"]
+        print("The same without the liquid's hydrostatic head: "
+              + ", ".join(f"{g0} -> {g1}: {b / a_ - 1:+.2%}" for g0, g1, a_, b in zip(grid["grids"], grid["grids"][1:], de, de[1:]))
+              + " (values " + ", ".join(f"{v:.0f}" for v in de) + " Pa)")
+        if "gci_dp" in grid:
+            g = grid["gci_dp"]
+            print(f"GCI of the p difference on the finest grid (last three grids): {g['gci_fine']}, "
+                  f"observed order {g['order']}, extrapolated {g['extrapolated']}")
+            g = grid["gci_dp_excess"]
+            print(f"GCI of it without the hydrostatic head: {g['gci_fine']}, observed order {g['order']}, "
+                  f"extrapolated {g['extrapolated']}")
+            gp = grid["gci_P_mid_radius"]
+            print(f"GCI of P along mid-radius (0.5-11.5 m, 23 points): median {gp['gci_fine_median']}, "
+                  f"max {gp['gci_fine_max']}, median observed order {gp['order_median']}, "
+                  f"points without an order (oscillatory or flat) {gp['points_without_order']}")
+    if a.json:
+        a.json.write_text(json.dumps({"rows": rows, "grid_study": grid}, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -90,3 +90,22 @@ def test_mohr_coulomb_vessel_flows_without_jamming(study):
     assert min(ax["v_s_m_s"]) > 0
     for phase in ("solid", "liquid"):
         assert abs(summ["mass_balance"][phase]["imbalance"]) < 1e-3
+
+
+def test_grid_study_runs_the_viscous_case(study):
+    # --quick runs the grid study on paper-case2 at 18x41, 27x62 and 36x82
+    # (all converge). The paper's criterion is for its four grids, so the
+    # claim stays "not run" here; the numbers must still show a converging
+    # sequence: the p difference without the hydrostatic head changes less
+    # from 27x62 to 36x82 than from 18x41 to 27x62, both under the paper's
+    # 30 % first step.
+    _, _, s = study
+    g = s["grid_study"]
+    assert g["preset"] == "paper-case2" and g["grids"] == ["18x41", "27x62", "36x82"]
+    assert all(g["converged"])
+    d = g["dp_excess"]
+    first, second = abs(d[1] / d[0] - 1), abs(d[2] / d[1] - 1)
+    assert second < first < 0.3
+    assert g["gci_dp"]["order"] is not None
+    row = next(c for c in s["claims"] if c["statement"].startswith("grid:"))
+    assert row["status"] == "not run" and "paper-case2" in row["ours"]

@@ -53,7 +53,9 @@ Description
         liquidSources { inlet1 { cells inlet1; area 2.5e-4;
                                  velocity (0 -1.27 0); } }
     system/fvSolution SIMPLE: convergence {P p alpha U imbalance nConverged},
-    divergenceFactor (1e3), maxDeltaAlpha (1 = off); relaxationFactors
+    divergenceFactor (1e3), maxDeltaAlpha (1 = off), bedStressCorrection
+    (no), inletLoad (no; yes: after the start-up the level of the bed
+    stress is set by the inflow load, createFields.H); relaxationFactors
     fields p_rgh, alpha.solid, eta.solid, K; equations U.solid, U.liquid.
 \*---------------------------------------------------------------------------*/
 

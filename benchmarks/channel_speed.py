@@ -16,11 +16,32 @@ import os
 import statistics
 import sys
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 
 from foamgran.channel.setup import setup_channel
 from foamgran.channel.spec import channel_spec_from_args
-from foamgran.runner import run_case
+from foamgran.runner import RunResult, run_case
+
+
+def timed_runs(setup: Callable[[], Path], repeat: int, label: str) -> tuple[dict, list[RunResult]]:
+    """Set up a fresh case and run it `repeat` times (one progress line per
+    run on stderr): the median iterations, the median, min and max solver
+    wall time and the time per iteration, and the runs' results."""
+    results = []
+    for i in range(repeat):
+        r = run_case(setup(), show_progress=False)
+        results.append(r)
+        print(f"  {label} run {i + 1}: {r.status}, {r.iterations} iterations, {r.wall_time_s:.2f} s",
+              file=sys.stderr, flush=True)
+    times = [r.wall_time_s for r in results]
+    iters = [r.iterations for r in results]
+    return {
+        "iterations": int(statistics.median(iters)),
+        "wall_time_s_median": statistics.median(times),
+        "wall_time_s_min": min(times), "wall_time_s_max": max(times),
+        "ms_per_iteration": 1e3 * statistics.median(times) / max(1, statistics.median(iters)),
+    }, results
 
 
 def main() -> int:
@@ -36,24 +57,11 @@ def main() -> int:
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-bench-") as tmp:
         for grid in a.grids.split(","):
-            times, iters, conv = [], [], []
-            for i in range(a.repeat):
-                case = Path(tmp) / f"c{grid}"
-                spec = channel_spec_from_args(phi=a.phi, cells=grid, **numerics)
-                setup_channel(case, spec, force=True)
-                r = run_case(case, show_progress=False)
-                times.append(r.wall_time_s)
-                iters.append(r.iterations)
-                conv.append(r.converged)
-                print(f"  {grid} run {i + 1}: {r.status}, {r.iterations} iterations, {r.wall_time_s:.2f} s",
-                      file=sys.stderr, flush=True)
-            rows.append({
-                "grid": grid, "cells": spec.nx * spec.ny, "converged": all(conv),
-                "iterations": int(statistics.median(iters)),
-                "wall_time_s_median": statistics.median(times),
-                "wall_time_s_min": min(times), "wall_time_s_max": max(times),
-                "ms_per_iteration": 1e3 * statistics.median(times) / max(1, statistics.median(iters)),
-            })
+            case = Path(tmp) / f"c{grid}"
+            spec = channel_spec_from_args(phi=a.phi, cells=grid, **numerics)
+            stats, results = timed_runs(lambda: setup_channel(case, spec, force=True), a.repeat, grid)
+            rows.append({"grid": grid, "cells": spec.nx * spec.ny,
+                         "converged": all(r.converged for r in results)} | stats)
     load = os.getloadavg()
     print(f"\nChannel phi = {a.phi}, D = 2 m, H = 12 m, serial; median of {a.repeat} runs "
           f"(load average at the end {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on {os.cpu_count()} cores)")

@@ -16,15 +16,14 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import statistics
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from channel_speed import timed_runs  # the benchmark beside this one
 from foamgran.post.dispatch import post_case
-from foamgran.runner import run_case
 from foamgran.study.report import grid_study
 from foamgran.vessel.setup import setup_vessel
 
@@ -42,25 +41,14 @@ def main() -> int:
         for grid in a.grids.split(","):
             nr, nz = (int(v) for v in grid.split("x"))
             case = Path(tmp) / f"c{grid}"
-            times, iters, status = [], [], []
-            for i in range(a.repeat):
-                setup_vessel(case, preset="paper-case2", grid=grid, force=True)
-                r = run_case(case, show_progress=False)
-                times.append(r.wall_time_s)
-                iters.append(r.iterations)
-                status.append(r.status)
-                print(f"  {grid} run {i + 1}: {r.status}, {r.iterations} iterations, {r.wall_time_s:.1f} s",
-                      file=sys.stderr, flush=True)
+            stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case2", grid=grid, force=True),
+                                        a.repeat, grid)
             s = post_case(case)
             summaries[grid] = s
             grid_cases.append((grid, (nr, nz)))
             ax = s["axial"]
             rows.append({
-                "grid": grid, "cells": nr * nz, "status": sorted(set(status)),
-                "iterations": int(statistics.median(iters)),
-                "wall_time_s_median": statistics.median(times),
-                "wall_time_s_min": min(times), "wall_time_s_max": max(times),
-                "ms_per_iteration": 1e3 * statistics.median(times) / max(1, statistics.median(iters)),
+                "grid": grid, "cells": nr * nz, "status": sorted({r.status for r in results})} | stats | {
                 "imbalance": {ph: s["mass_balance"][ph]["imbalance"] for ph in ("solid", "liquid")},
                 "dp_Pa": ax["p_Pa"][0] - ax["p_Pa"][-1],
                 "P_mid_Pa": [float(np.interp(d, ax["depth_m"], ax["P_Pa"])) for d in DEPTHS],

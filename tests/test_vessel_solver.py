@@ -127,8 +127,8 @@ def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):
     # packing) and at the inflow packing 0.525, must reach the same column.
     # d0 = 10 1/s converges in ~4000 iterations, and with phi_w = 1.5 deg the
     # walls carry little, so the level shows: without inlet_load the 0.42
-    # start ends at 0.45 kPa in the first cell and a 7.8 kPa mean, the
-    # 0.525 start at 5 kPa and 12.6 kPa.
+    # start ends at 0.45 kPa in the first cell and a 7.8 kPa mean below
+    # 0.5 m; with it both starts end at 5.0 kPa and 12.7 kPa.
     import re
 
     from foamgran.post.dispatch import post_case

@@ -36,8 +36,6 @@
     );
     const surfaceScalarField Dpi("Dpi.solid", alphaUp*mobility);
 
-    const bool levelByLoad =
-        inletLoad && runTime.timeIndex() > startupIterations;
     // Pi' is anchored (zero) where r_s is imposed, free elsewhere
     wordList piTypes(mesh.boundary().size(), zeroGradientFvPatchScalarField::typeName);
     forAll(piTypes, patchi)
@@ -94,14 +92,13 @@
     // r_s from it by Newton on r_s P(r_s) = Pi
     alphaS.storePrevIter();
     // During the start-up iterations (SIMPLE.startup) the gentler values
-    const bool starting = runTime.timeIndex() <= startupIterations;
     const scalar omega
     (
-        starting ? startupRelax
+        startingUp ? startupRelax
       : mesh.relaxField("alpha.solid")
       ? mesh.fieldRelaxationFactor("alpha.solid") : 1
     );
-    const scalar maxStepAlpha(starting ? startupMaxDeltaAlpha : maxDeltaAlpha);
+    const scalar maxStepAlpha(startingUp ? startupMaxDeltaAlpha : maxDeltaAlpha);
     if (levelByLoad)
     {
         #include "inletLoadLevel.H"

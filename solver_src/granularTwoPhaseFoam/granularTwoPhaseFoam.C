@@ -125,6 +125,12 @@ int main(int argc, char *argv[])
         const volVectorField UsPrev("UsPrev", Us);
         const volVectorField UfPrev("UfPrev", Uf);
 
+        // Start-up iterations of the bed-stress correction (SIMPLE.startup),
+        // after which SIMPLE.inletLoad sets the level of the bed stress
+        const bool startingUp = runTime.timeIndex() <= startupIterations;
+        const bool levelByLoad =
+            bedStressCorrection && inletLoad && !startingUp;
+
         // Drag coefficient
         K.storePrevIter();
         K = drag->K(alphaS, Uf, Us);
@@ -216,8 +222,7 @@ int main(int argc, char *argv[])
         // With SIMPLE.inletLoad the level of the bed stress is only set
         // after the start-up (bedStressEqn.H): not converged before that
         const bool levelSet =
-            !(bedStressCorrection && inletLoad)
-         || runTime.timeIndex() > startupIterations;
+            levelByLoad || !(bedStressCorrection && inletLoad);
 
         const bool inside =
             levelSet

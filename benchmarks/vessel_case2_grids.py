@@ -7,8 +7,9 @@ the solver's, measured by `foamgran run` (mesh generation excluded), serial.
 Prints, per grid, the median of the repeats and the spread, then, from the
 last run of each grid, what the paper's grid study (Fig. 10) looks at: the
 inlet-outlet pore-pressure difference on mid-radius (with and without the
-liquid's hydrostatic head), its change per refinement, and Roache's GCI with the observed order for it and for P along
-mid-radius (the same numbers `foamgran study paper` reports).
+liquid's hydrostatic head), its change per refinement, and Roache's GCI
+with the observed order for it and for P along mid-radius (the same
+numbers `foamgran study paper` reports).
 """
 
 from __future__ import annotations
@@ -67,13 +68,14 @@ def main() -> int:
               f"{r['ms_per_iteration']:.1f} | {r['imbalance']['solid']:.1e} / {r['imbalance']['liquid']:.1e} | "
               f"{r['dp_Pa']:.0f} | " + " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"]) + " |")
     if grid:
-        d = grid["dp"]
-        print("\nChange of the inlet-outlet p difference per refinement: "
-              + ", ".join(f"{g0} -> {g1}: {b / a_ - 1:+.2%}" for g0, g1, a_, b in zip(grid["grids"], grid["grids"][1:], d, d[1:])))
-        de = grid["dp_excess"]
-        print("The same without the liquid's hydrostatic head: "
-              + ", ".join(f"{g0} -> {g1}: {b / a_ - 1:+.2%}" for g0, g1, a_, b in zip(grid["grids"], grid["grids"][1:], de, de[1:]))
-              + " (values " + ", ".join(f"{v:.0f}" for v in de) + " Pa)")
+        g = grid["grids"]
+
+        def steps(v: list[float]) -> str:
+            return ", ".join(f"{g0} -> {g1}: {b / a_ - 1:+.2%}" for g0, g1, a_, b in zip(g, g[1:], v, v[1:]))
+
+        print("\nChange of the inlet-outlet p difference per refinement: " + steps(grid["dp"]))
+        print("The same without the liquid's hydrostatic head: " + steps(grid["dp_excess"])
+              + " (values " + ", ".join(f"{v:.0f}" for v in grid["dp_excess"]) + " Pa)")
         if "gci_dp" in grid:
             g = grid["gci_dp"]
             print(f"GCI of the p difference on the finest grid (last three grids): {g['gci_fine']}, "

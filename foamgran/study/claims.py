@@ -121,11 +121,12 @@ def vessel_claims(runs: dict[str, dict], grid: dict | None) -> list[dict]:
         rows.append(_row("grid: inlet-outlet p difference changes ~30 %, ~3 %, ~0 % per refinement",
                          "30 %, 3 %, ~0 %", "-", "-", None, "needs at least two converged grids"))
     else:
-        d, de = grid["dp"], grid.get("dp_excess") or grid["dp"]
-        ch = [abs(b / a - 1) for a, b in zip(d, d[1:])]
-        che = [abs(b / a - 1) for a, b in zip(de, de[1:])]
+        def steps(v: list[float]) -> list[float]:
+            return [abs(b / a - 1) for a, b in zip(v, v[1:])]
+
+        ch, che = steps(grid["dp"]), steps(grid["dp_excess"])
         txt = (", ".join(f"{c:.1%}" for c in ch) + " (without the hydrostatic head: "
-               + ", ".join(f"{c:.1%}" for c in che) + f"; {grid.get('preset') or 'vessel'})")
+               + ", ".join(f"{c:.1%}" for c in che) + f"; {grid['preset']})")
         rows.append(_row("grid: inlet-outlet p difference changes ~30 %, ~3 %, ~0 % per refinement",
                          "30 %, 3 %, ~0 %", txt, "-",
                          (ch[-1] < 0.03 and che[-1] < 0.03) if len(ch) >= 3 else None,

@@ -20,8 +20,7 @@ from .gci import grid_convergence
 def _hydrostatic_head(summary: dict) -> float:
     """rho_f g (depth of the last minus the first mid-radius point) [Pa]."""
     depth = summary["axial"]["depth_m"]
-    rho_f = summary.get("parameters", {}).get("config", {}).get("rho_f", 1000.0)
-    return rho_f * G * (depth[-1] - depth[0])
+    return summary["parameters"]["config"]["rho_f"] * G * (depth[-1] - depth[0])
 
 
 def grid_study(runs: dict[str, dict], grid_cases: list[tuple[str, tuple[int, int]]]) -> dict | None:
@@ -34,7 +33,7 @@ def grid_study(runs: dict[str, dict], grid_cases: list[tuple[str, tuple[int, int
     # two mid-radius points (~99 % of it for paper-case2, and grid-free):
     # the part the flow makes, a sharper test of grid independence
     dp_excess = [d + _hydrostatic_head(runs[k]) for d, (k, _) in zip(dp, have)]
-    out: dict = {"preset": runs[have[0][0]].get("parameters", {}).get("preset"),
+    out: dict = {"preset": runs[have[0][0]]["parameters"]["preset"],
                  "grids": [f"{g[0]}x{g[1]}" for _, g in have], "cells": cells, "dp": dp,
                  "dp_excess": dp_excess, "converged": [runs[k]["converged"] for k, _ in have]}
     if len(have) >= 3:

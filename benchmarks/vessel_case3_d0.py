@@ -1,6 +1,7 @@
 """How paper-case3 (Mohr-Coulomb vessel) depends on the threshold rate d0.
 
-    .venv/bin/python benchmarks/vessel_case3_d0.py [--grid 18x41] [--cap 20000] [--d0 10,1,...] [--json FILE]
+    .venv/bin/python benchmarks/vessel_case3_d0.py [--grid 18x41] [--cap 200000] [--d0 10,1,...]
+        [--no-continuation] [--json FILE]
 
 DESIGN 3.1 asks to expose d0 and report how the results depend on it. For
 each d0 this runs the paper-case3 preset as `foamgran setup` writes it
@@ -9,7 +10,10 @@ how the run ended and after how many iterations; the volume share of the
 bed that deforms plastically (Delta = sqrt(2)|dev(d_s)| above d0, from
 OpenFOAM's grad(U.solid) of the last iteration); the solid continuity error
 of the last iteration; the smallest P in the vessel (a bed near P = 0 has no
-Mohr-Coulomb strength); and P on mid-radius.
+Mohr-Coulomb strength); and P on mid-radius. Below d0 = 0.1 the preset
+reaches d0 by continuation from 0.1 (thresholdContinuation);
+--no-continuation starts at the case's d0 instead (the runs that showed why
+the continuation is needed).
 
 The "time s" column is one run each: it says how long the run took, it is
 not a speed measurement.
@@ -18,6 +22,7 @@ not a speed measurement.
 from __future__ import annotations
 
 import json
+import re
 import sys
 import tempfile
 from pathlib import Path
@@ -46,9 +51,19 @@ def plastic_share(case: Path, d0: float) -> tuple[float, float]:
     return float(vol[delta > d0].sum() / vol.sum()), float(data.fields["P"].min())
 
 
-def one(tmp: Path, d0: float, grid: str, cap: int) -> dict:
+def without_continuation(case: Path) -> None:
+    """Start the run at the case's d0 (SIMPLE.thresholdContinuation.from 0)."""
+    f = case / "system" / "fvSolution"
+    text, n = re.subn(r"(thresholdContinuation\s*\{[^}]*?from\s+)\S+;", r"\g<1>0;", f.read_text())
+    assert n == 1, "fvSolution without thresholdContinuation"
+    f.write_text(text)
+
+
+def one(tmp: Path, d0: float, grid: str, cap: int, continuation: bool) -> dict:
     case = tmp / f"d0_{d0:g}"
     setup_vessel(case, preset="paper-case3", grid=grid, d0=str(d0), max_iterations=str(cap), force=True)
+    if not continuation:
+        without_continuation(case)
     run, ax = run_and_read(case)
     row = {"d0_per_s": d0} | run
     if ax is not None:
@@ -62,14 +77,17 @@ def one(tmp: Path, d0: float, grid: str, cap: int) -> dict:
 def main() -> int:
     ap = case3_arguments(__doc__)
     ap.add_argument("--d0", default=",".join(f"{d:g}" for d in D0_VALUES), help="comma-separated d0 values [1/s]")
+    ap.add_argument("--no-continuation", action="store_true", help="start every run at its own d0")
+    ap.set_defaults(cap=200000)
     a = ap.parse_args()
     d0_values = [float(v) for v in a.d0.split(",")]
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-d0-") as t:
         for d0 in d0_values:
-            rows.append(one(Path(t), d0, a.grid, a.cap))
+            rows.append(one(Path(t), d0, a.grid, a.cap, not a.no_continuation))
             print(f"  done: d0 = {d0:g}: {rows[-1]['status']}", file=sys.stderr, flush=True)
-    print(f"paper-case3 (phi = phi_w = 45 deg) by threshold rate d0, grid {a.grid}, cap {a.cap} iterations")
+    how = "each run started at its d0" if a.no_continuation else "below 0.1 by continuation from d0 = 0.1"
+    print(f"paper-case3 (phi = phi_w = 45 deg) by threshold rate d0 ({how}), grid {a.grid}, cap {a.cap} iterations")
     print("| d0 1/s | end | iterations | time s | plastic volume share | solid continuity error | min P Pa | "
           "mean P below 0.5 m Pa | " + " | ".join(f"P({z:g} m) Pa" for z in DEPTHS) + " |")
     print("|---" * (8 + len(DEPTHS)) + "|")

@@ -42,7 +42,7 @@ def _parser() -> argparse.ArgumentParser:
     ve.add_argument("--phi", metavar="DEG", help="angle of internal friction (Mohr-Coulomb preset)")
     ve.add_argument("--phi-wall", metavar="DEG", help="wall friction angle, <= phi (default phi)")
     ve.add_argument("--d0", metavar="PER_S", help="Mohr-Coulomb threshold rate (default 1e-5)")
-    ve.add_argument("--max-iterations", metavar="N", help="iteration cap of the run (default 20000)")
+    ve.add_argument("--max-iterations", metavar="N", help="iteration cap of the run (default 20000; paper-case3 200000, its d0 continuation included)")
     ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
     ve.add_argument("--force", action="store_true", help="replace an existing case")

@@ -16,7 +16,7 @@ import signal
 import subprocess
 import sys
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from . import toolchain
@@ -29,6 +29,7 @@ _CONV = re.compile(r"^Convergence: (.*)")
 _CONVERGED = re.compile(r"^CONVERGED in (\d+) iterations")
 _DIVERGED = re.compile(r"^DIVERGED: (.*)")
 _FATAL = re.compile(r"FOAM FATAL")
+_STAGE = re.compile(r"^Threshold continuation: d0 = (\S+)")
 
 
 @dataclass
@@ -41,6 +42,8 @@ class RunResult:
     np: int
     log: str
     message: str
+    # d0 continuation (Mohr-Coulomb): [d0 1/s, iteration it started after]
+    stages: list[list[float]] = field(default_factory=list)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -85,9 +88,10 @@ def _latest_time(case: Path) -> str:
     return max(times, key=float) if times else "0 (no iteration was written)"
 
 
-def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None) -> tuple[int, str, str]:
-    """Follow the log while the solver runs; returns (iterations, marker, detail)."""
-    it, conv, marker, detail = 0, "", "", ""
+def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None) -> tuple[int, str, str, list[list[float]]]:
+    """Follow the log while the solver runs; returns (iterations, marker, detail, stages)."""
+    it, conv, marker, detail, stage = 0, "", "", "", ""
+    stages: list[list[float]] = []
     with open(logf, errors="replace") as fh:
         while True:
             line = fh.readline()
@@ -108,8 +112,11 @@ def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None) -> tup
                         it = int(float(m.group(1)))
                     except ValueError:
                         pass
+                elif m := _STAGE.match(ln):
+                    stage = f"d0 {m.group(1)}  "  # the continuation stage
+                    stages.append([float(m.group(1)), it])
                 elif m := _CONV.match(ln):
-                    conv = m.group(1).split(" (")[0]
+                    conv = stage + m.group(1).split(" (")[0]
                     if progress:
                         progress.update(it, conv)
                 elif m := _CONVERGED.match(ln):
@@ -125,7 +132,7 @@ def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None) -> tup
     if progress:
         progress.update(it, conv, force=True)
         progress.done()
-    return it, marker, detail
+    return it, marker, detail, stages
 
 
 def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
@@ -156,7 +163,7 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         proc = subprocess.Popen(cmd, cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT,
                                 start_new_session=True)
     try:
-        it, marker, detail = _watch(proc, logf, progress)
+        it, marker, detail, stages = _watch(proc, logf, progress)
         rc = proc.wait()
     except KeyboardInterrupt:
         proc.send_signal(signal.SIGTERM)
@@ -181,7 +188,7 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         status, msg = "diverged", f"diverged ({detail}); log {logf.name} and last good time {_latest_time(case)} kept"
     else:
         status, msg = "failed", f"solver failed (exit {rc}: {detail or 'see log'}); log {logf.name} kept"
-    res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg)
+    res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg, stages)
     (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
     return res
 

@@ -99,13 +99,13 @@ def test_case3_without_plastic_cells_converges_above_the_slice_balance(vessel_ru
     # paper-case3 with the threshold rate raised to d0 = 0.1 1/s: no cell
     # deforms faster than d0 (benchmarks/vessel_case3_d0.txt), so the
     # Mohr-Coulomb bed acts as a P-dependent viscous one, and the iteration
-    # converges (with d0 = 1e-5 it does not). Its wall shear
+    # converges from the start (the setup runs no continuation for
+    # d0 >= 0.1; with d0 = 1e-5 it needs one, next test). Its wall shear
     # r_s P sin(phi_w) min(1, slip rate/d0) is at most the fully mobilised
     # friction of the slice balance, so the walls carry less of the column
     # and P lies above that balance's level, and still far below the paper's
     # ~5.3e3 Pa.
-    # (started at the inflow packing it needs ~34000 iterations, over the
-    # preset's 20000 cap)
+    # (started at the inflow packing it needs ~34000 iterations)
     s = vessel_runs(preset="paper-case3", grid="18x41", d0="0.1", max_iterations="60000")
     assert s["converged"] is True
     for phase in ("solid", "liquid"):
@@ -118,6 +118,35 @@ def test_case3_without_plastic_cells_converges_above_the_slice_balance(vessel_ru
     slice_mean = float(np.interp(depth[below], sb.depth_m, sb.P_Pa).mean())
     assert P[below].mean() > slice_mean
     assert P[below].mean() < 0.2 * 5.3e3
+
+
+def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
+    # paper-case3 as shipped (d0 = 1e-5 1/s, a mostly plastic bed): from the
+    # start it does not converge (benchmarks/vessel_case3_d0.txt); the solver
+    # converges it at d0 = 0.1 first and then lowers d0 100-fold at each
+    # convergence. Every stage must show in the log, the last one at the
+    # case's d0, and the end must meet the full criteria.
+    import re
+    from pathlib import Path
+
+    s = vessel_runs(preset="paper-case3", grid="18x41")
+    assert s["converged"] is True
+    for phase in ("solid", "liquid"):
+        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
+    stages = [float(v) for v in re.findall(r"^Threshold continuation: d0 = (\S+)", log, re.M)]
+    assert stages == pytest.approx([0.1, 1e-3, 1e-5])
+    a = s["axial"]
+    depth, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
+    below = depth > 0.5
+    assert P[0] == pytest.approx(5000.0, rel=0.05)  # the inlet load
+    assert min(a["v_s_m_s"]) > 0
+    # the walls carry the column: P below 0.5 m above the fully mobilised
+    # slice balance (the 2-D wall shear is at most that) and far below the
+    # paper's ~5.3e3 Pa
+    sb = slice_profile(load_vessel_config(None, warn=lambda m: None), 45.0, 5000.0)
+    slice_mean = float(np.interp(depth[below], sb.depth_m, sb.P_Pa).mean())
+    assert slice_mean < P[below].mean() < 0.2 * 5.3e3
 
 
 def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):

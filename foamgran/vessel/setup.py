@@ -34,6 +34,15 @@ DEFAULT_GRID = (36, 82)
 NU_S = 1e-3  # case 2 solid kinematic viscosity [m^2/s] (paper)
 D0 = 1e-5  # Mohr-Coulomb threshold rate [1/s], as for the channel
 MAX_ITERATIONS = 20000  # default iteration cap
+# Mohr-Coulomb below this d0 (a mostly plastic bed) runs a continuation in d0
+# (solver SIMPLE.thresholdContinuation): converged at D0_CONTINUATION_FROM,
+# then d0 divided by D0_CONTINUATION_FACTOR at each convergence down to the
+# case's d0. From the start, d0 <= 0.01 1/s does not converge
+# (benchmarks/vessel_case3_d0.txt); 0.1 converges from the start. Factor 100
+# (0.1, 1e-3, 1e-5) took 62579 iterations on 18x41, factor 10 105338.
+D0_CONTINUATION_FROM = 0.1  # 1/s
+D0_CONTINUATION_FACTOR = 100
+MC_MAX_ITERATIONS = 200000  # cap for paper-case3: all the continuation stages
 CONFIG_COPY = "vessel.toml"  # the case file, kept in the case for the record
 
 
@@ -43,6 +52,7 @@ class Preset:
     phi: float  # default angle of internal friction [deg]
     eos_inlet: bool  # True: inlet P from the EOS, overriding the file
     numerics: tuple[tuple[str, Any], ...] = ()  # template variables (templates/vessel/README.md)
+    max_iterations: int = MAX_ITERATIONS  # default iteration cap
 
 
 # Mohr-Coulomb: solid continuity as a bed-stress correction (the r_s transport
@@ -69,7 +79,8 @@ VISCOUS_NUMERICS = (("relax_alpha", 0.1),)
 
 PRESETS = {
     "paper-case2": Preset(rheology="viscous", phi=45.0, eos_inlet=True, numerics=VISCOUS_NUMERICS),
-    "paper-case3": Preset(rheology="MohrCoulomb", phi=45.0, eos_inlet=False, numerics=MOHR_COULOMB_NUMERICS),
+    "paper-case3": Preset(rheology="MohrCoulomb", phi=45.0, eos_inlet=False, numerics=MOHR_COULOMB_NUMERICS,
+                          max_iterations=MC_MAX_ITERATIONS),
 }
 
 
@@ -122,7 +133,7 @@ def vessel_spec_from_args(
     ph, pw = friction_angles(phi, phi_wall, p.phi)
     dd = D0 if d0 is None else parse_float("--d0", d0, "the threshold rate in 1/s, e.g. 1e-5")
     require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
-    cap = (MAX_ITERATIONS if max_iterations is None
+    cap = (p.max_iterations if max_iterations is None
            else parse_count("--max-iterations", max_iterations, "the iteration cap, e.g. 5000"))
     nr, nz = parse_grid(grid)
     # Warnings (e.g. side-flow imbalance) wait until the input is known good,
@@ -142,7 +153,16 @@ def template_context(spec: VesselSpec) -> dict[str, Any]:
     ctx = vessel_mesh_context(spec.config, spec.nr, spec.nz)
     physics = {"rheology": spec.rheology, "phi": spec.phi, "phi_wall": spec.phi_wall, "nu_s": spec.nu_s, "d0": spec.d0,
                "max_iterations": spec.max_iterations}
-    return ctx | solver_template_values(spec.config, ctx) | physics | dict(PRESETS[spec.preset].numerics)
+    return (ctx | solver_template_values(spec.config, ctx) | physics | dict(PRESETS[spec.preset].numerics)
+            | threshold_continuation(spec))
+
+
+def threshold_continuation(spec: VesselSpec) -> dict[str, float]:
+    """Template values of the d0 continuation: on for a Mohr-Coulomb d0 below
+    D0_CONTINUATION_FROM, off (from = 0) otherwise."""
+    on = spec.rheology == "MohrCoulomb" and spec.d0 < D0_CONTINUATION_FROM
+    return {"d0_continuation_from": D0_CONTINUATION_FROM if on else 0,
+            "d0_continuation_factor": D0_CONTINUATION_FACTOR}
 
 
 def setup_vessel(

@@ -243,6 +243,35 @@ const scalar startupMaxDeltaAlpha
     startupDict.getOrDefault<scalar>("maxDeltaAlpha", 0.01)
 );
 
+// Continuation in the threshold rate d0 of a viscous-plastic rheology
+// (SIMPLE.thresholdContinuation {from D; factor F;}, optional): the run
+// starts with d0 = D (rheology and frictional walls) and, each time it
+// meets the convergence criteria, divides d0 by F, down to the d0 of the
+// case; only the last stage's convergence ends the run. From the start, a
+// small d0 (mostly plastic bed) does not converge: the frictional walls and
+// the loose cells keep flipping. From the solution at a 10 x larger d0 it
+// does (18x41 case 3: 0.01 to 1e-3 in 5800 iterations, 1e-3 to 1e-5 in
+// 12000).
+const dictionary continuationDict
+(
+    simple.dict().subOrEmptyDict("thresholdContinuation")
+);
+scalar d0Stage(continuationDict.getOrDefault<scalar>("from", 0));
+const scalar d0Factor(continuationDict.getOrDefault<scalar>("factor", 10));
+// The intermediate stages only provide the start of the next one: their
+// change tolerances (P, p, alpha, U; not the imbalance) are this many times
+// the final ones
+const scalar stageTolFactor
+(
+    continuationDict.getOrDefault<scalar>("stageTolerance", 1)
+);
+if (d0Stage > 0 && (rheology->threshold() <= 0 || d0Factor <= 1))
+{
+    FatalIOErrorInFunction(continuationDict)
+        << "thresholdContinuation needs a rheology with a threshold rate d0"
+        << " (MohrCoulomb) and factor > 1" << exit(FatalIOError);
+}
+
 // Divergence guard: a velocity this many times the largest boundary speed
 // means the iteration has blown up
 const scalar divergenceFactor

@@ -55,7 +55,9 @@ Description
     system/fvSolution SIMPLE: convergence {P p alpha U imbalance nConverged},
     divergenceFactor (1e3), maxDeltaAlpha (1 = off), bedStressCorrection
     (no), inletLoad (no; yes: after the start-up the level of the bed
-    stress is set by the inflow load, createFields.H); relaxationFactors
+    stress is set by the inflow load, createFields.H), thresholdContinuation
+    ({from D; factor F;}: d0 lowered from D by F at each convergence down
+    to the case's d0, createFields.H); relaxationFactors
     fields p_rgh, alpha.solid, eta.solid, K; equations U.solid, U.liquid.
 \*---------------------------------------------------------------------------*/
 
@@ -69,6 +71,7 @@ Description
 #include "solidPressureModel.H"
 #include "interphaseDrag.H"
 #include "iterationMarkers.H"
+#include "granularFrictionWallFvPatchScalarField.H"
 
 int main(int argc, char *argv[])
 {
@@ -112,6 +115,11 @@ int main(int argc, char *argv[])
     label nInside = 0;
     // SIMPLE.convergence.where: print where the largest changes are
     const bool reportWhere(convDict.getOrDefault<bool>("where", false));
+
+    if (d0Stage > 0)
+    {
+        #include "thresholdStage.H"
+    }
 
     Info<< "\nStarting iteration loop\n" << endl;
 
@@ -224,14 +232,25 @@ int main(int argc, char *argv[])
         const bool levelSet =
             levelByLoad || !(bedStressCorrection && inletLoad);
 
+        // intermediate continuation stages: looser change tolerances
+        const scalar f =
+            d0Stage > rheology->threshold() ? stageTolFactor : 1;
         const bool inside =
             levelSet
-         && dP < tolP && dp < tolp && dAlpha < tolAlpha
-         && dUs < tolU && dUf < tolU
+         && dP < f*tolP && dp < f*tolp && dAlpha < f*tolAlpha
+         && dUs < f*tolU && dUf < f*tolU
          && mag(imbalanceS) < tolImb && mag(imbalanceF) < tolImb
          && contErrS < tolImb && contErrF < tolImb;
 
         nInside = inside ? nInside + 1 : 0;
+
+        // A continuation stage converged: next, smaller d0
+        if (nInside >= nConverged && d0Stage > rheology->threshold())
+        {
+            d0Stage = max(d0Stage/d0Factor, rheology->threshold());
+            #include "thresholdStage.H"
+            nInside = 0;
+        }
 
         if (nInside >= nConverged || !runTime.run())
         {

@@ -22,7 +22,8 @@ Foam::granularRheologies::MohrCoulomb::MohrCoulomb
 :
     granularRheology(typeName, dict, U, P, rho),
     phi_(degToRad(coeffs_.get<scalar>("phi"))),
-    d0_("d0", dimless/dimTime, coeffs_.getOrDefault<scalar>("d0", 1e-5))
+    d0_("d0", dimless/dimTime, coeffs_.getOrDefault<scalar>("d0", 1e-5)),
+    d0Floor_(0)
 {
     if (phi_ < 0 || phi_ >= constant::mathematical::piByTwo)
     {
@@ -43,7 +44,8 @@ Foam::granularRheologies::MohrCoulomb::eta() const
     const dimensionedScalar Pmin("Pmin", dimPressure, 0);
     tmp<volScalarField> tEta
     (
-        max(P_, Pmin)*Foam::sin(phi_)/max(strainRate(), d0_)
+        max(P_, Pmin)*Foam::sin(phi_)
+       /max(strainRate(), max(d0_, dimensionedScalar("d0Floor", d0_.dimensions(), d0Floor_)))
     );
     tEta.ref().rename("eta.MohrCoulomb");
     return tEta;

@@ -33,6 +33,9 @@ class MohrCoulomb
     //- Threshold deformation rate [1/s]
     dimensionedScalar d0_;
 
+    //- Continuation floor on d0 (setThresholdFloor) [1/s]
+    scalar d0Floor_;
+
 public:
 
     TypeName("MohrCoulomb");
@@ -48,6 +51,16 @@ public:
     virtual tmp<volScalarField> eta() const;
 
     virtual void describe(Ostream& os) const;
+
+    virtual scalar threshold() const
+    {
+        return d0_.value();
+    }
+
+    virtual void setThresholdFloor(const scalar d0Floor)
+    {
+        d0Floor_ = d0Floor;
+    }
 };
 
 } // End namespace granularRheologies

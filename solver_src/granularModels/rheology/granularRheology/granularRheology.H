@@ -87,6 +87,18 @@ public:
 
     //- One-line description for the log
     virtual void describe(Ostream& os) const = 0;
+
+    //- Threshold rate of a viscous-plastic regularisation [1/s], 0 = none
+    virtual scalar threshold() const
+    {
+        return 0;
+    }
+
+    //- Lower bound on the threshold rate for a continuation in it (the
+    //  model uses max(own d0, floor)); 0 = off. Models without a threshold
+    //  ignore it.
+    virtual void setThresholdFloor(const scalar)
+    {}
 };
 
 } // End namespace Foam

@@ -14,6 +14,7 @@ granularFrictionWallFvPatchScalarField
     fixedValueFvPatchScalarField(p, iF),
     phiWall_(0),
     d0_(1e-5),
+    d0Floor_(0),
     PName_("P"),
     UName_("U")
 {}
@@ -29,6 +30,7 @@ granularFrictionWallFvPatchScalarField
     fixedValueFvPatchScalarField(p, iF, dict),
     phiWall_(degToRad(dict.get<scalar>("phiWall"))),
     d0_(dict.getOrDefault<scalar>("d0", 1e-5)),
+    d0Floor_(0),
     PName_(dict.getOrDefault<word>("P", "P")),
     UName_(dict.getOrDefault<word>("U", "U"))
 {
@@ -58,6 +60,7 @@ granularFrictionWallFvPatchScalarField
     fixedValueFvPatchScalarField(ptf, p, iF, mapper),
     phiWall_(ptf.phiWall_),
     d0_(ptf.d0_),
+    d0Floor_(ptf.d0Floor_),
     PName_(ptf.PName_),
     UName_(ptf.UName_)
 {}
@@ -71,6 +74,7 @@ granularFrictionWallFvPatchScalarField
     fixedValueFvPatchScalarField(ptf),
     phiWall_(ptf.phiWall_),
     d0_(ptf.d0_),
+    d0Floor_(ptf.d0Floor_),
     PName_(ptf.PName_),
     UName_(ptf.UName_)
 {}
@@ -85,6 +89,7 @@ granularFrictionWallFvPatchScalarField
     fixedValueFvPatchScalarField(ptf, iF),
     phiWall_(ptf.phiWall_),
     d0_(ptf.d0_),
+    d0Floor_(ptf.d0Floor_),
     PName_(ptf.PName_),
     UName_(ptf.UName_)
 {}
@@ -113,7 +118,7 @@ void Foam::granularFrictionWallFvPatchScalarField::updateCoeffs()
     const vectorField dUt(dU - n*(n & dU));
     const scalarField rate(mag(dUt)*patch().deltaCoeffs());
 
-    operator==(max(Pp, scalar(0))*Foam::sin(phiWall_)/max(rate, d0_));
+    operator==(max(Pp, scalar(0))*Foam::sin(phiWall_)/max(rate, max(d0_, d0Floor_)));
 
     fixedValueFvPatchScalarField::updateCoeffs();
 }

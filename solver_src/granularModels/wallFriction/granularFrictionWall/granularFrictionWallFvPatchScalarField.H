@@ -41,12 +41,21 @@ class granularFrictionWallFvPatchScalarField
     //- Threshold deformation rate [1/s]
     scalar d0_;
 
+    //- Continuation floor on d0 (setThresholdFloor), not written [1/s]
+    scalar d0Floor_;
+
     word PName_;
     word UName_;
 
 public:
 
     TypeName("granularFrictionWall");
+
+    //- Lower bound on d0 for a continuation in it (0 = off)
+    void setThresholdFloor(const scalar d0Floor)
+    {
+        d0Floor_ = d0Floor;
+    }
 
     granularFrictionWallFvPatchScalarField
     (

@@ -1,0 +1,78 @@
+"""paper-case3 (Mohr-Coulomb vessel) as shipped: wall time and iterations to convergence.
+
+    .venv/bin/python benchmarks/vessel_case3_speed.py [--repeat 3] [--grids 18x41,36x82] [--json FILE]
+
+Each run is a fresh case (`setup --force`) of the preset (phi = phi_w =
+45 deg, d0 = 1e-5 1/s, its d0 continuation 0.1 -> 1e-5), serial; the wall
+time is the solver's, measured by `foamgran run` (mesh generation
+excluded). Prints, per grid, the median of the repeats and the spread, the
+iterations each continuation stage took (last run), the per-phase mass
+imbalance, and P on mid-radius.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from channel_speed import timed_runs  # the benchmark beside this one
+from foamgran.post.dispatch import post_case
+from foamgran.vessel.setup import setup_vessel
+
+DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
+
+
+def stage_iterations(stages: list[list[float]], total: int) -> list[tuple[float, int]]:
+    """(d0, iterations spent at it) from the runner's [d0, started after] list."""
+    ends = [s[1] for s in stages[1:]] + [total]
+    return [(d0, int(end - start)) for (d0, start), end in zip(stages, ends)]
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--grids", default="18x41,36x82")
+    ap.add_argument("--json", type=Path, help="also write the rows here")
+    a = ap.parse_args()
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="foamgran-case3-") as tmp:
+        for grid in a.grids.split(","):
+            case = Path(tmp) / f"c{grid}"
+            stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case3", grid=grid, force=True),
+                                        a.repeat, grid)
+            s = post_case(case)
+            ax = s["axial"]
+            depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
+            rows.append({
+                "grid": grid, "status": sorted({r.status for r in results})} | stats | {
+                "stages": stage_iterations(results[-1].stages, results[-1].iterations),
+                "imbalance": {ph: s["mass_balance"][ph]["imbalance"] for ph in ("solid", "liquid")},
+                "P_mid_Pa": [float(np.interp(d, depth, P)) for d in DEPTHS],
+                "mean_P_below_0_5_m_Pa": float(P[depth > 0.5].mean()),
+            })
+    load = os.getloadavg()
+    print(f"\npaper-case3 (Mohr-Coulomb, d0 = 1e-5 by continuation from 0.1), serial; median of {a.repeat} runs "
+          f"(load average at the end {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on {os.cpu_count()} cores)")
+    print("| grid | end | iterations | wall time (s) median [min-max] | ms/iteration | iterations per stage d0 "
+          "(last run) | imbalance solid / liquid | mean P below 0.5 m Pa | "
+          + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " |")
+    print("|---" * (8 + len(DEPTHS)) + "|")
+    for r in rows:
+        st = ", ".join(f"{d0:g}: {n}" for d0, n in r["stages"])
+        print(f"| {r['grid']} | {'/'.join(r['status'])} | {r['iterations']} | "
+              f"{r['wall_time_s_median']:.1f} [{r['wall_time_s_min']:.1f}-{r['wall_time_s_max']:.1f}] | "
+              f"{r['ms_per_iteration']:.1f} | {st} | {r['imbalance']['solid']:.1e} / {r['imbalance']['liquid']:.1e} | "
+              f"{r['mean_P_below_0_5_m_Pa']:.0f} | " + " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"]) + " |")
+    if a.json:
+        a.json.write_text(json.dumps(rows, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

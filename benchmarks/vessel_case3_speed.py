@@ -46,16 +46,18 @@ def main() -> int:
             case = Path(tmp) / f"c{grid}"
             stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case3", grid=grid, force=True),
                                         a.repeat, grid)
+            row = {"grid": grid, "status": sorted({r.status for r in results})} | stats | {
+                "stages": stage_iterations(results[-1].stages, results[-1].iterations)}
             s = post_case(case)
-            ax = s["axial"]
-            depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
-            rows.append({
-                "grid": grid, "status": sorted({r.status for r in results})} | stats | {
-                "stages": stage_iterations(results[-1].stages, results[-1].iterations),
-                "imbalance": {ph: s["mass_balance"][ph]["imbalance"] for ph in ("solid", "liquid")},
-                "P_mid_Pa": [float(np.interp(d, depth, P)) for d in DEPTHS],
-                "mean_P_below_0_5_m_Pa": float(P[depth > 0.5].mean()),
-            })
+            if s.get("mass_balance") and s.get("axial"):  # none after a divergence
+                ax = s["axial"]
+                depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
+                row |= {
+                    "imbalance": {ph: s["mass_balance"][ph]["imbalance"] for ph in ("solid", "liquid")},
+                    "P_mid_Pa": [float(np.interp(d, depth, P)) for d in DEPTHS],
+                    "mean_P_below_0_5_m_Pa": float(P[depth > 0.5].mean()),
+                }
+            rows.append(row)
     load = os.getloadavg()
     print(f"\npaper-case3 (Mohr-Coulomb, d0 = 1e-5 by continuation from 0.1), serial; median of {a.repeat} runs "
           f"(load average at the end {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on {os.cpu_count()} cores)")
@@ -65,10 +67,13 @@ def main() -> int:
     print("|---" * (8 + len(DEPTHS)) + "|")
     for r in rows:
         st = ", ".join(f"{d0:g}: {n}" for d0, n in r["stages"])
+        res = "- | - | " + " | ".join("-" for _ in DEPTHS)
+        if "imbalance" in r:
+            res = (f"{r['imbalance']['solid']:.1e} / {r['imbalance']['liquid']:.1e} | "
+                   f"{r['mean_P_below_0_5_m_Pa']:.0f} | " + " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"]))
         print(f"| {r['grid']} | {'/'.join(r['status'])} | {r['iterations']} | "
               f"{r['wall_time_s_median']:.1f} [{r['wall_time_s_min']:.1f}-{r['wall_time_s_max']:.1f}] | "
-              f"{r['ms_per_iteration']:.1f} | {st} | {r['imbalance']['solid']:.1e} / {r['imbalance']['liquid']:.1e} | "
-              f"{r['mean_P_below_0_5_m_Pa']:.0f} | " + " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"]) + " |")
+              f"{r['ms_per_iteration']:.1f} | {st} | {res} |")
     if a.json:
         a.json.write_text(json.dumps(rows, indent=1))
     return 0

@@ -38,6 +38,11 @@ QUICK_GRID_STUDY = ((18, 41), (27, 62), (36, 82))
 # --quick caps the Mohr-Coulomb vessel runs: a smoke test of the whole chain
 # in minutes; they report "not converged" unless they converge before it
 QUICK_MC_ITERATIONS = "4000"
+# The full study caps them at 20000 (the preset's cap, 200000, covers its d0
+# continuation, 62579 iterations on 18x41 and more on finer grids; on 72x164,
+# ~0.13 s per iteration, that is not measured and would be many hours per
+# case): the 72x164 Mohr-Coulomb runs end "not converged" in ~45 min each
+FULL_MC_ITERATIONS = "20000"
 
 
 def channel_cells(width: float, quick: bool) -> str:
@@ -59,7 +64,7 @@ def paper_plan(quick: bool = False, with_vessel: bool = True) -> list[StudyCase]
     if not with_vessel:
         return cases
     grid = "18x41" if quick else "72x164"
-    mc = {"preset": "paper-case3"} | ({"max-iterations": QUICK_MC_ITERATIONS} if quick else {})
+    mc = {"preset": "paper-case3", "max-iterations": QUICK_MC_ITERATIONS if quick else FULL_MC_ITERATIONS}
     cases.append(StudyCase("vessel_case2", "vessel", {"preset": "paper-case2", "grid": grid}, "vessel-cases"))
     cases.append(StudyCase("vessel_case3", "vessel", mc | {"grid": grid}, "vessel-cases"))
     for phi in VESSEL_PHIS:

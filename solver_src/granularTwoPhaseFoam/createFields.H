@@ -249,9 +249,9 @@ const scalar startupMaxDeltaAlpha
 // meets the convergence criteria, divides d0 by F, down to the d0 of the
 // case; only the last stage's convergence ends the run. From the start, a
 // small d0 (mostly plastic bed) does not converge: the frictional walls and
-// the loose cells keep flipping. From the solution at a 10 x larger d0 it
-// does (18x41 case 3: 0.01 to 1e-3 in 5800 iterations, 1e-3 to 1e-5 in
-// 12000).
+// the loose cells keep flipping. From the solution at a larger d0 it does
+// (18x41 case 3, factor 100: 33610 iterations at 0.1, 20798 at 1e-3, 8165
+// at 1e-5).
 const dictionary continuationDict
 (
     simple.dict().subOrEmptyDict("thresholdContinuation")
@@ -259,8 +259,9 @@ const dictionary continuationDict
 scalar d0Stage(continuationDict.getOrDefault<scalar>("from", 0));
 const scalar d0Factor(continuationDict.getOrDefault<scalar>("factor", 10));
 // The intermediate stages only provide the start of the next one: their
-// change tolerances (P, p, alpha, U; not the imbalance) are this many times
-// the final ones
+// change tolerances (P, p, alpha, U; not the imbalance) may be this many
+// times the final ones (default 1: on 18x41, 10 and 100 left the last
+// stage stalling near its tolerances)
 const scalar stageTolFactor
 (
     continuationDict.getOrDefault<scalar>("stageTolerance", 1)

@@ -119,6 +119,10 @@ int main(int argc, char *argv[])
     if (d0Stage > 0)
     {
         #include "thresholdStage.H"
+        // the first stage starts from its own eta, as a run at that d0
+        eta = rheology->eta();
+        #include "etaFloor.H"
+        eta.correctBoundaryConditions();
     }
 
     Info<< "\nStarting iteration loop\n" << endl;

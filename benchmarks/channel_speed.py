@@ -44,6 +44,18 @@ def timed_runs(setup: Callable[[], Path], repeat: int, label: str) -> tuple[dict
     }, results
 
 
+def load_note() -> str:
+    """The machine's load when a table is printed (the machine is shared)."""
+    load = os.getloadavg()
+    return f"load average at the end {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on {os.cpu_count()} cores"
+
+
+def time_cell(row: dict, digits: int = 1) -> str:
+    """'median [min-max]' of the wall time from timed_runs' statistics."""
+    return (f"{row['wall_time_s_median']:.{digits}f} "
+            f"[{row['wall_time_s_min']:.{digits}f}-{row['wall_time_s_max']:.{digits}f}]")
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeat", type=int, default=3)
@@ -62,16 +74,14 @@ def main() -> int:
             stats, results = timed_runs(lambda: setup_channel(case, spec, force=True), a.repeat, grid)
             rows.append({"grid": grid, "cells": spec.nx * spec.ny,
                          "converged": all(r.converged for r in results)} | stats)
-    load = os.getloadavg()
-    print(f"\nChannel phi = {a.phi}, D = 2 m, H = 12 m, serial; median of {a.repeat} runs "
-          f"(load average at the end {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on {os.cpu_count()} cores)")
+    print(f"\nChannel phi = {a.phi}, D = 2 m, H = 12 m, serial; median of {a.repeat} runs ({load_note()})")
     print("| grid | cells | converged | iterations | wall time (s) median [min-max] | ms/iteration | iterations ratio |")
     print("|---|---|---|---|---|---|---|")
     prev = None
     for r in rows:
         ratio = f"{r['iterations'] / prev:.2f}" if prev else "-"
         print(f"| {r['grid']} | {r['cells']} | {r['converged']} | {r['iterations']} | "
-              f"{r['wall_time_s_median']:.2f} [{r['wall_time_s_min']:.2f}-{r['wall_time_s_max']:.2f}] | "
+              f"{time_cell(r, 2)} | "
               f"{r['ms_per_iteration']:.2f} | {ratio} |")
         prev = r["iterations"]
     if a.json:

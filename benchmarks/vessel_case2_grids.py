@@ -16,14 +16,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from channel_speed import timed_runs  # the benchmark beside this one
+from channel_speed import load_note, time_cell, timed_runs  # the benchmark beside this one
 from foamgran.post.dispatch import post_case
 from foamgran.study.report import grid_study
 from foamgran.vessel.setup import setup_vessel
@@ -55,16 +54,14 @@ def main() -> int:
                 "P_mid_Pa": [float(np.interp(d, ax["depth_m"], ax["P_Pa"])) for d in DEPTHS],
             })
     grid = grid_study(summaries, grid_cases)
-    load = os.getloadavg()
-    print(f"\npaper-case2 (viscous), serial; median of {a.repeat} runs "
-          f"(load average at the end {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on {os.cpu_count()} cores)")
+    print(f"\npaper-case2 (viscous), serial; median of {a.repeat} runs ({load_note()})")
     print("| grid | cells | end | iterations | wall time (s) median [min-max] | ms/iteration | "
           "imbalance solid / liquid | p inlet - outlet (Pa) | "
           + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " |")
     print("|---" * (8 + len(DEPTHS)) + "|")
     for r in rows:
         print(f"| {r['grid']} | {r['cells']} | {'/'.join(r['status'])} | {r['iterations']} | "
-              f"{r['wall_time_s_median']:.1f} [{r['wall_time_s_min']:.1f}-{r['wall_time_s_max']:.1f}] | "
+              f"{time_cell(r)} | "
               f"{r['ms_per_iteration']:.1f} | {r['imbalance']['solid']:.1e} / {r['imbalance']['liquid']:.1e} | "
               f"{r['dp_Pa']:.0f} | " + " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"]) + " |")
     if grid:

@@ -14,14 +14,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from channel_speed import timed_runs  # the benchmark beside this one
+from channel_speed import load_note, time_cell, timed_runs  # the benchmark beside this one
 from foamgran.post.dispatch import post_case
 from foamgran.vessel.setup import setup_vessel
 
@@ -58,9 +57,7 @@ def main() -> int:
                     "mean_P_below_0_5_m_Pa": float(P[depth > 0.5].mean()),
                 }
             rows.append(row)
-    load = os.getloadavg()
-    print(f"\npaper-case3 (Mohr-Coulomb, d0 = 1e-5 by continuation from 0.1), serial; median of {a.repeat} runs "
-          f"(load average at the end {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on {os.cpu_count()} cores)")
+    print(f"\npaper-case3 (Mohr-Coulomb, d0 = 1e-5 by continuation from 0.1), serial; median of {a.repeat} runs ({load_note()})")
     print("| grid | end | iterations | wall time (s) median [min-max] | ms/iteration | iterations per stage d0 "
           "(last run) | imbalance solid / liquid | mean P below 0.5 m Pa | "
           + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " |")
@@ -72,7 +69,7 @@ def main() -> int:
             res = (f"{r['imbalance']['solid']:.1e} / {r['imbalance']['liquid']:.1e} | "
                    f"{r['mean_P_below_0_5_m_Pa']:.0f} | " + " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"]))
         print(f"| {r['grid']} | {'/'.join(r['status'])} | {r['iterations']} | "
-              f"{r['wall_time_s_median']:.1f} [{r['wall_time_s_min']:.1f}-{r['wall_time_s_max']:.1f}] | "
+              f"{time_cell(r)} | "
               f"{r['ms_per_iteration']:.1f} | {st} | {res} |")
     if a.json:
         a.json.write_text(json.dumps(rows, indent=1))

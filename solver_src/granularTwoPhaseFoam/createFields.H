@@ -182,9 +182,7 @@ if (etaMin.value() > 0)
         << nl << endl;
 }
 
-eta = rheology->eta();
-#include "etaFloor.H"
-eta.correctBoundaryConditions();
+#include "solidViscosity.H"
 
 // Interphase drag
 autoPtr<interphaseDrag> drag(interphaseDrag::New(twoPhaseProperties, rhoF, muF));

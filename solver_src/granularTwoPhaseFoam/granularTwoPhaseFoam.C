@@ -120,9 +120,7 @@ int main(int argc, char *argv[])
     {
         #include "thresholdStage.H"
         // the first stage starts from its own eta, as a run at that d0
-        eta = rheology->eta();
-        #include "etaFloor.H"
-        eta.correctBoundaryConditions();
+        #include "solidViscosity.H"
     }
 
     Info<< "\nStarting iteration loop\n" << endl;
@@ -174,9 +172,7 @@ int main(int argc, char *argv[])
         }
 
         eta.storePrevIter();
-        eta = rheology->eta();
-        #include "etaFloor.H"
-        eta.correctBoundaryConditions();
+        #include "solidViscosity.H"
         eta.relax();
 
         const scalar Umax =

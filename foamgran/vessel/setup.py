@@ -39,7 +39,7 @@ MAX_ITERATIONS = 20000  # default iteration cap
 # then d0 divided by D0_CONTINUATION_FACTOR at each convergence down to the
 # case's d0. From the start, d0 <= 0.01 1/s does not converge
 # (benchmarks/vessel_case3_d0.txt); 0.1 converges from the start. Factor 100
-# (0.1, 1e-3, 1e-5) took 62579 iterations on 18x41, factor 10 105338.
+# (0.1, 1e-3, 1e-5) took 62573 iterations on 18x41, factor 10 105338.
 D0_CONTINUATION_FROM = 0.1  # 1/s
 D0_CONTINUATION_FACTOR = 100
 MC_MAX_ITERATIONS = 200000  # cap for paper-case3: all the continuation stages

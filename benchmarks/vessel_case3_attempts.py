@@ -134,12 +134,14 @@ def last_continuity_error(case: Path) -> float:
 
 def run_and_read(case: Path) -> tuple[dict, dict | None]:
     """Run a set-up case: the columns every case-3 benchmark reports (end,
-    iterations, wall time, last continuity error) and the mid-radius
+    iterations, wall time, last continuity error, last drift) and the mid-radius
     profiles of its last iterate (None when it diverged or failed)."""
     t0 = time.perf_counter()
     res = run_case(case, show_progress=False)
     row = {"status": res.status, "iterations": res.iterations,
-           "wall_time_s": time.perf_counter() - t0, "continuity_error": last_continuity_error(case)}
+           "wall_time_s": time.perf_counter() - t0, "continuity_error": last_continuity_error(case),
+           # max|P - P 1000 iterations before|/max P at the end (solver's drift report)
+           "drift_P": res.drift[-1][2] if res.drift else None}
     ax = post_case(case)["axial"] if res.status in ("converged", "not_converged") else None
     return row, ax
 
@@ -162,6 +164,15 @@ def one(tmp: Path, name: str, flags: dict, switches: dict, grid: str, cap: int) 
             if ratio is not None:
                 row["speed_over_continuity"] = [float(np.interp(d, ax["depth_m"], ratio)) for d in DEPTHS]
     return row
+
+
+def mid_radius_columns(ax: dict | None) -> dict:
+    """P on mid-radius at DEPTHS and its mean below 0.5 m; {} without a profile."""
+    if ax is None:
+        return {}
+    depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
+    return {"P_mid_Pa": [float(np.interp(z, depth, P)) for z in DEPTHS],
+            "mean_P_below_0_5_m_Pa": float(P[depth > 0.5].mean())}
 
 
 def case3_arguments(doc: str) -> argparse.ArgumentParser:

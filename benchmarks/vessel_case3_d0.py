@@ -33,7 +33,7 @@ from foamgran import toolchain
 from foamgran.casefiles import run_utility
 from foamgran.post.foamdata import read_latest
 from foamgran.vessel.setup import setup_vessel
-from vessel_case3_attempts import DEPTHS, case3_arguments, run_and_read
+from vessel_case3_attempts import DEPTHS, case3_arguments, mid_radius_columns, run_and_read
 
 D0_VALUES = (10.0, 1.0, 0.1, 1e-2, 1e-3, 1e-5)
 
@@ -65,11 +65,8 @@ def one(tmp: Path, d0: float, grid: str, cap: int, continuation: bool) -> dict:
     if not continuation:
         without_continuation(case)
     run, ax = run_and_read(case)
-    row = {"d0_per_s": d0} | run
+    row = {"d0_per_s": d0} | run | mid_radius_columns(ax)
     if ax is not None:
-        depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
-        row["P_mid_Pa"] = [float(np.interp(z, depth, P)) for z in DEPTHS]
-        row["mean_P_below_0_5_m_Pa"] = float(P[depth > 0.5].mean())
         row["plastic_share"], row["P_min_Pa"] = plastic_share(case, d0)
     return row
 

@@ -30,6 +30,7 @@ _CONVERGED = re.compile(r"^CONVERGED in (\d+) iterations")
 _DIVERGED = re.compile(r"^DIVERGED: (.*)")
 _FATAL = re.compile(r"FOAM FATAL")
 _STAGE = re.compile(r"^Threshold continuation: d0 = (\S+)")
+_DRIFT = re.compile(r"^Drift over (\d+) iterations: P (\S+)")
 
 
 @dataclass
@@ -44,6 +45,9 @@ class RunResult:
     message: str
     # d0 continuation (Mohr-Coulomb): [d0 1/s, iteration it started after]
     stages: list[list[float]] = field(default_factory=list)
+    # [iteration, window, max|P - P(window iterations before)|/max|P|]
+    # (granularTwoPhaseFoam): a converged run can still drift slowly
+    drift: list[list[float]] = field(default_factory=list)
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -88,10 +92,12 @@ def _latest_time(case: Path) -> str:
     return max(times, key=float) if times else "0 (no iteration was written)"
 
 
-def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None) -> tuple[int, str, str, list[list[float]]]:
-    """Follow the log while the solver runs; returns (iterations, marker, detail, stages)."""
+def _watch(proc: subprocess.Popen, logf: Path,
+           progress: Progress | None) -> tuple[int, str, str, list[list[float]], list[list[float]]]:
+    """Follow the log while the solver runs; returns (iterations, marker, detail, stages, drift)."""
     it, conv, marker, detail, stage = 0, "", "", "", ""
     stages: list[list[float]] = []
+    drift: list[list[float]] = []
     with open(logf, errors="replace") as fh:
         while True:
             line = fh.readline()
@@ -115,6 +121,8 @@ def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None) -> tup
                 elif m := _STAGE.match(ln):
                     stage = f"d0 {m.group(1)}  "  # the continuation stage
                     stages.append([float(m.group(1)), it])
+                elif m := _DRIFT.match(ln):
+                    drift.append([it, int(m.group(1)), float(m.group(2))])
                 elif m := _CONV.match(ln):
                     conv = stage + m.group(1).split(" (")[0]
                     if progress:
@@ -132,7 +140,7 @@ def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None) -> tup
     if progress:
         progress.update(it, conv, force=True)
         progress.done()
-    return it, marker, detail, stages
+    return it, marker, detail, stages, drift
 
 
 def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
@@ -163,7 +171,7 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         proc = subprocess.Popen(cmd, cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT,
                                 start_new_session=True)
     try:
-        it, marker, detail, stages = _watch(proc, logf, progress)
+        it, marker, detail, stages, drift = _watch(proc, logf, progress)
         rc = proc.wait()
     except KeyboardInterrupt:
         proc.send_signal(signal.SIGTERM)
@@ -188,7 +196,9 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         status, msg = "diverged", f"diverged ({detail}); log {logf.name} and last good time {_latest_time(case)} kept"
     else:
         status, msg = "failed", f"solver failed (exit {rc}: {detail or 'see log'}); log {logf.name} kept"
-    res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg, stages)
+    if status == "converged" and drift:
+        msg += f"; P moved {drift[-1][2]:.1e} of max P over the last {drift[-1][1]} iterations"
+    res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg, stages, drift)
     (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
     return res
 

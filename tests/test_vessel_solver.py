@@ -8,6 +8,8 @@ carries the paper comparison with its status.
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -136,6 +138,14 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
     stages = [float(v) for v in re.findall(r"^Threshold continuation: d0 = (\S+)", log, re.M)]
     assert stages == pytest.approx([0.1, 1e-3, 1e-5])
+    # how far P moved over each 1000 iterations, in the log and in run.json:
+    # the criterion tests single iterations and the plastic bed still drifts
+    # (README), so the run must say how much
+    drift = [float(v) for v in re.findall(r"^Drift over 1000 iterations: P (\S+)", log, re.M)]
+    run = json.loads((Path(s["case_dir"]) / "run.json").read_text())
+    assert len(drift) >= 20 and all(d >= 0 for d in drift)
+    assert [d[2] for d in run["drift"]] == pytest.approx(drift)
+    assert all(d[1] == 1000 for d in run["drift"])
     a = s["axial"]
     depth, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
     below = depth > 0.5

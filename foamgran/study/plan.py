@@ -38,11 +38,14 @@ QUICK_GRID_STUDY = ((18, 41), (27, 62), (36, 82))
 # --quick caps the Mohr-Coulomb vessel runs: a smoke test of the whole chain
 # in minutes; they report "not converged" unless they converge before it
 QUICK_MC_ITERATIONS = "4000"
-# The full study caps them at 20000 (the preset's cap, 200000, covers its d0
-# continuation, 62579 iterations on 18x41 and more on finer grids; on 72x164,
-# ~0.13 s per iteration, that is not measured and would be many hours per
-# case): the 72x164 Mohr-Coulomb runs end "not converged" in ~45 min each
-FULL_MC_ITERATIONS = "20000"
+# The full study runs them on 18x41, where the d0 continuation meets its
+# criterion (case 3 in 25019 iterations, ~2 min; phi = 10 and 40 too), and
+# caps them at 60000 iterations (~5 min): phi = 20's last stage circles and
+# would take the preset's whole 200000 (~16 min) to end "not converged". On
+# 72x164 (~0.13 s per iteration) the continuation would take hours per case
+# and on 36x82 its second stage did not converge in 200000 iterations.
+FULL_MC_GRID = "18x41"
+FULL_MC_ITERATIONS = "60000"
 
 
 def channel_cells(width: float, quick: bool) -> str:
@@ -64,11 +67,12 @@ def paper_plan(quick: bool = False, with_vessel: bool = True) -> list[StudyCase]
     if not with_vessel:
         return cases
     grid = "18x41" if quick else "72x164"
-    mc = {"preset": "paper-case3", "max-iterations": QUICK_MC_ITERATIONS if quick else FULL_MC_ITERATIONS}
+    mc = {"preset": "paper-case3", "max-iterations": QUICK_MC_ITERATIONS if quick else FULL_MC_ITERATIONS,
+          "grid": "18x41" if quick else FULL_MC_GRID}
     cases.append(StudyCase("vessel_case2", "vessel", {"preset": "paper-case2", "grid": grid}, "vessel-cases"))
-    cases.append(StudyCase("vessel_case3", "vessel", mc | {"grid": grid}, "vessel-cases"))
+    cases.append(StudyCase("vessel_case3", "vessel", mc, "vessel-cases"))
     for phi in VESSEL_PHIS:
-        cases.append(StudyCase(f"vessel_case3_phi{phi}", "vessel", mc | {"phi": str(phi), "grid": grid}, "vessel-phi"))
+        cases.append(StudyCase(f"vessel_case3_phi{phi}", "vessel", mc | {"phi": str(phi)}, "vessel-phi"))
     for nr, nz in (QUICK_GRID_STUDY if quick else GRID_STUDY):
         g = f"{nr}x{nz}"
         if g == grid:

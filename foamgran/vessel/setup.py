@@ -38,10 +38,17 @@ MAX_ITERATIONS = 20000  # default iteration cap
 # (solver SIMPLE.thresholdContinuation): converged at D0_CONTINUATION_FROM,
 # then d0 divided by D0_CONTINUATION_FACTOR at each convergence down to the
 # case's d0. From the start, d0 <= 0.01 1/s does not converge
-# (benchmarks/vessel_case3_d0.txt); 0.1 converges from the start. Factor 100
-# (0.1, 1e-3, 1e-5) took 62573 iterations on 18x41, factor 10 105338.
+# (benchmarks/vessel_case3_d0.txt); 0.1 converges from the start. With the
+# stages relaxed as the last, factor 100 (0.1, 1e-3, 1e-5) took 62573
+# iterations on 18x41, factor 10 105338.
 D0_CONTINUATION_FROM = 0.1  # 1/s
 D0_CONTINUATION_FACTOR = 100
+# The stages before the last run without momentum or r_s relaxation (their
+# answer is only the start of the next stage): on 18x41 case 3 this cuts the
+# run from 62573 to 25019 iterations. The last, mostly plastic stage keeps
+# 0.7 and 0.3: without relaxation it circles (benchmarks/vessel_case3_relax.txt).
+D0_CONTINUATION_RELAX_U = 1.0
+D0_CONTINUATION_RELAX_ALPHA = 1.0
 MC_MAX_ITERATIONS = 200000  # cap for paper-case3: all the continuation stages
 CONFIG_COPY = "vessel.toml"  # the case file, kept in the case for the record
 
@@ -60,7 +67,7 @@ class Preset:
 # r_s steps for the first iterations.
 MOHR_COULOMB_NUMERICS = (
     ("bed_stress_correction", "yes"),
-    ("startup_iterations", 5000),
+    ("startup_iterations", 1000),
     ("startup_relax_alpha", 0.1),
     ("startup_max_delta_alpha", 0.01),
     ("relax_alpha", 0.3),
@@ -162,7 +169,9 @@ def threshold_continuation(spec: VesselSpec) -> dict[str, float]:
     D0_CONTINUATION_FROM, off (from = 0) otherwise."""
     on = spec.rheology == "MohrCoulomb" and spec.d0 < D0_CONTINUATION_FROM
     return {"d0_continuation_from": D0_CONTINUATION_FROM if on else 0,
-            "d0_continuation_factor": D0_CONTINUATION_FACTOR}
+            "d0_continuation_factor": D0_CONTINUATION_FACTOR,
+            "d0_continuation_relax_U": D0_CONTINUATION_RELAX_U,
+            "d0_continuation_relax_alpha": D0_CONTINUATION_RELAX_ALPHA}
 
 
 def setup_vessel(

@@ -5,6 +5,10 @@
 //   solid:  div(r_s rho_s U_s U_s) - div(r_s 2 eta dev(d_s)) + k' U_s
 //   liquid: div(r_f rho_f U_f U_f) - div(r_f mu grad U_f) + k' U_f
 //           + rho_f s (U_f - U_in)            (central-pipe sources)
+// The intermediate continuation stages may have their own momentum
+// relaxation factor (createFields.H), the last one fvSolution's
+const scalar stageRelaxFactorU = intermediateStage ? stageRelaxU : 0;
+
 const volScalarField alphaEta("alphaEta.solid", alphaS*eta);
 const volScalarField alphaMu("alphaMu.liquid", alphaF*muF);
 
@@ -23,7 +27,7 @@ if (solidTranspose)
     tUsEqn.ref() -= fvc::div(alphaEta*dev2(T(fvc::grad(Us))));
 }
 fvVectorMatrix& UsEqn = tUsEqn.ref();
-UsEqn.relax();
+relaxMomentum(UsEqn, stageRelaxFactorU);
 
 tmp<fvVectorMatrix> tUfEqn
 (
@@ -35,7 +39,7 @@ tmp<fvVectorMatrix> tUfEqn
   - rhoF*sF*UIn
 );
 fvVectorMatrix& UfEqn = tUfEqn.ref();
-UfEqn.relax();
+relaxMomentum(UfEqn, stageRelaxFactorU);
 
 // Forces left out of the matrices, as face fluxes (force per volume . Sf):
 // the same face values that drive the fluxes in pEqn.H, so the predictor

@@ -91,10 +91,12 @@
     // New bed stress, relaxed (relaxationFactors.fields.alpha.solid), and
     // r_s from it by Newton on r_s P(r_s) = Pi
     alphaS.storePrevIter();
-    // During the start-up iterations (SIMPLE.startup) the gentler values
+    // During the start-up iterations (SIMPLE.startup) the gentler values,
+    // in the intermediate continuation stages their own factor if given
     const scalar omega
     (
         startingUp ? startupRelax
+      : intermediateStage && stageRelaxAlpha > 0 ? stageRelaxAlpha
       : mesh.relaxField("alpha.solid")
       ? mesh.fieldRelaxationFactor("alpha.solid") : 1
     );

@@ -248,8 +248,8 @@ const scalar startupMaxDeltaAlpha
 // case; only the last stage's convergence ends the run. From the start, a
 // small d0 (mostly plastic bed) does not converge: the frictional walls and
 // the loose cells keep flipping. From the solution at a larger d0 it does
-// (18x41 case 3, factor 100: 33610 iterations at 0.1, 20798 at 1e-3, 8165
-// at 1e-5).
+// (18x41 case 3, factor 100, intermediate stages unrelaxed: 4005 iterations
+// at 0.1, 11677 at 1e-3, 9337 at 1e-5).
 const dictionary continuationDict
 (
     simple.dict().subOrEmptyDict("thresholdContinuation")
@@ -263,6 +263,16 @@ const scalar d0Factor(continuationDict.getOrDefault<scalar>("factor", 10));
 const scalar stageTolFactor
 (
     continuationDict.getOrDefault<scalar>("stageTolerance", 1)
+);
+// Relaxation factors of the intermediate stages (relaxU: both momentum
+// equations, relaxAlpha: the bed-stress update; 0 = those of fvSolution).
+// The final stage keeps fvSolution's. On 18x41 case 3, d0 = 0.1 converges
+// in 4005 iterations with 1 and 1 against 33610 with 0.7 and 0.3, but the
+// mostly plastic d0 = 1e-5 stage circles without momentum relaxation.
+const scalar stageRelaxU(continuationDict.getOrDefault<scalar>("relaxU", 0));
+const scalar stageRelaxAlpha
+(
+    continuationDict.getOrDefault<scalar>("relaxAlpha", 0)
 );
 if (d0Stage > 0 && (rheology->threshold() <= 0 || d0Factor <= 1))
 {

@@ -24,7 +24,11 @@ Description
     (in - out)/in of each phase over all boundaries and sources, and the
     local continuity error sum|div(flux)|V/inflow of each phase, are below
     SIMPLE.convergence.imbalance (default 1e-3); convergence.where yes
-    prints the cells of the largest changes each iteration. The run then writes and
+    prints the cells of the largest changes each iteration, and every
+    convergence.driftWindow iterations (default 1000, 0 = off) the solver
+    prints "Drift over N iterations: P x", x = max|P - P N iterations
+    before|/max|P| (reported only: a slow mode can pass the per-iteration
+    test while the state still moves). The run then writes and
     prints "CONVERGED in N iterations". NaN or |U| > divergenceFactor U_ref
     prints "DIVERGED: ..." and exits with code 3 without writing; the
     iteration cap prints "NOT CONVERGED: ...".
@@ -56,8 +60,10 @@ Description
     divergenceFactor (1e3), maxDeltaAlpha (1 = off), bedStressCorrection
     (no), inletLoad (no; yes: after the start-up the level of the bed
     stress is set by the inflow load, createFields.H), thresholdContinuation
-    ({from D; factor F;}: d0 lowered from D by F at each convergence down
-    to the case's d0, createFields.H); relaxationFactors
+    ({from D; factor F; stageTolerance T; relaxU RU; relaxAlpha RA;}: d0
+    lowered from D by F at each convergence down to the case's d0, the
+    stages before the last with their own relaxation factors if given,
+    createFields.H); relaxationFactors
     fields p_rgh, alpha.solid, eta.solid, K; equations U.solid, U.liquid.
 \*---------------------------------------------------------------------------*/
 
@@ -72,6 +78,19 @@ Description
 #include "interphaseDrag.H"
 #include "iterationMarkers.H"
 #include "granularFrictionWallFvPatchScalarField.H"
+
+// Relax a momentum matrix by factor if positive, else as fvSolution says
+static void relaxMomentum(Foam::fvVectorMatrix& eqn, const Foam::scalar factor)
+{
+    if (factor > 0)
+    {
+        eqn.relax(factor);
+    }
+    else
+    {
+        eqn.relax();
+    }
+}
 
 int main(int argc, char *argv[])
 {
@@ -115,6 +134,13 @@ int main(int argc, char *argv[])
     label nInside = 0;
     // SIMPLE.convergence.where: print where the largest changes are
     const bool reportWhere(convDict.getOrDefault<bool>("where", false));
+    // Drift: max|P - P(N iterations before)|/max|P| every N =
+    // SIMPLE.convergence.driftWindow iterations (0 = off). A slow mode can
+    // keep every iteration's change below the tolerances while the state
+    // still moves; this says how far it moves. Reported, not tested.
+    const label driftWindow(convDict.getOrDefault<label>("driftWindow", 1000));
+    volScalarField PDrift("PDrift", P);
+    bool haveDrift = false;
 
     if (d0Stage > 0)
     {
@@ -140,6 +166,8 @@ int main(int argc, char *argv[])
         const bool startingUp = runTime.timeIndex() <= startupIterations;
         const bool levelByLoad =
             bedStressCorrection && inletLoad && !startingUp;
+        // In an intermediate stage of the d0 continuation (thresholdStage.H)
+        const bool intermediateStage = d0Stage > rheology->threshold();
 
         // Drag coefficient
         K.storePrevIter();
@@ -194,6 +222,20 @@ int main(int argc, char *argv[])
 
         #include "massBalance.H"
 
+        if (driftWindow > 0 && runTime.timeIndex() % driftWindow == 0)
+        {
+            if (haveDrift)
+            {
+                const scalar drift =
+                    gMax(mag(P - PDrift)().primitiveField())
+                   /max(gMax(mag(P)().primitiveField()), VSMALL);
+                Info<< "Drift over " << driftWindow << " iterations: P "
+                    << drift << endl;
+            }
+            PDrift = P;
+            haveDrift = true;
+        }
+
         const scalar dP =
             gMax(mag(P - Pprev)().primitiveField())
            /max(gMax(mag(P)().primitiveField()), VSMALL);
@@ -233,8 +275,7 @@ int main(int argc, char *argv[])
             levelByLoad || !(bedStressCorrection && inletLoad);
 
         // intermediate continuation stages: looser change tolerances
-        const scalar f =
-            d0Stage > rheology->threshold() ? stageTolFactor : 1;
+        const scalar f = intermediateStage ? stageTolFactor : 1;
         const bool inside =
             levelSet
          && dP < f*tolP && dp < f*tolp && dAlpha < f*tolAlpha
@@ -245,7 +286,7 @@ int main(int argc, char *argv[])
         nInside = inside ? nInside + 1 : 0;
 
         // A continuation stage converged: next, smaller d0
-        if (nInside >= nConverged && d0Stage > rheology->threshold())
+        if (nInside >= nConverged && intermediateStage)
         {
             d0Stage = max(d0Stage/d0Factor, rheology->threshold());
             #include "thresholdStage.H"

@@ -45,8 +45,9 @@ D0_CONTINUATION_FROM = 0.1  # 1/s
 D0_CONTINUATION_FACTOR = 100
 # The stages before the last run without momentum or r_s relaxation (their
 # answer is only the start of the next stage): on 18x41 case 3 this cuts the
-# run from 62573 to 25019 iterations. The last, mostly plastic stage keeps
-# 0.7 and 0.3: without relaxation it circles (benchmarks/vessel_case3_relax.txt).
+# run from 60046 to 25019 iterations (62573 with the old 5000-iteration
+# start-up). The last, mostly plastic stage keeps 0.7 and 0.3: without
+# relaxation it circles (benchmarks/vessel_case3_relax.txt).
 D0_CONTINUATION_RELAX_U = 1.0
 D0_CONTINUATION_RELAX_ALPHA = 1.0
 MC_MAX_ITERATIONS = 200000  # cap for paper-case3: all the continuation stages

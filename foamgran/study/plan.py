@@ -68,7 +68,7 @@ def paper_plan(quick: bool = False, with_vessel: bool = True) -> list[StudyCase]
         return cases
     grid = "18x41" if quick else "72x164"
     mc = {"preset": "paper-case3", "max-iterations": QUICK_MC_ITERATIONS if quick else FULL_MC_ITERATIONS,
-          "grid": "18x41" if quick else FULL_MC_GRID}
+          "grid": grid if quick else FULL_MC_GRID}
     cases.append(StudyCase("vessel_case2", "vessel", {"preset": "paper-case2", "grid": grid}, "vessel-cases"))
     cases.append(StudyCase("vessel_case3", "vessel", mc, "vessel-cases"))
     for phi in VESSEL_PHIS:

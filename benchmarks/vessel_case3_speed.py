@@ -18,13 +18,10 @@ import sys
 import tempfile
 from pathlib import Path
 
-import numpy as np
-
 from channel_speed import load_note, time_cell, timed_runs  # the benchmark beside this one
 from foamgran.post.dispatch import post_case
 from foamgran.vessel.setup import setup_vessel
-
-DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
+from vessel_case3_attempts import DEPTHS, mid_radius_columns
 
 
 def stage_iterations(stages: list[list[float]], total: int) -> list[tuple[float, int]]:
@@ -49,13 +46,8 @@ def main() -> int:
                 "stages": stage_iterations(results[-1].stages, results[-1].iterations)}
             s = post_case(case)
             if s.get("mass_balance") and s.get("axial"):  # none after a divergence
-                ax = s["axial"]
-                depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
-                row |= {
-                    "imbalance": {ph: s["mass_balance"][ph]["imbalance"] for ph in ("solid", "liquid")},
-                    "P_mid_Pa": [float(np.interp(d, depth, P)) for d in DEPTHS],
-                    "mean_P_below_0_5_m_Pa": float(P[depth > 0.5].mean()),
-                }
+                row |= {"imbalance": {ph: s["mass_balance"][ph]["imbalance"] for ph in ("solid", "liquid")}}
+                row |= mid_radius_columns(s["axial"])
             rows.append(row)
     print(f"\npaper-case3 (Mohr-Coulomb, d0 = 1e-5 by continuation from 0.1), serial; median of {a.repeat} runs ({load_note()})")
     print("| grid | end | iterations | wall time (s) median [min-max] | ms/iteration | iterations per stage d0 "

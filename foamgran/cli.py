@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
 import os
+import signal
 import sys
+import threading
 import traceback
 from pathlib import Path
 
@@ -75,6 +79,18 @@ def _parser() -> argparse.ArgumentParser:
     return ap
 
 
+def _validate_setup(a: argparse.Namespace) -> None:
+    """What `setup` checks before it writes anything (UserError names the flag)."""
+    if a.kind == "channel":
+        from .channel.spec import channel_spec_from_args
+
+        channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0)
+    else:
+        from .vessel.setup import vessel_spec_from_args
+
+        vessel_spec_from_args(a.preset, a.phi, a.phi_wall, a.grid, a.config, a.d0, a.max_iterations)
+
+
 def _cmd_setup(a: argparse.Namespace) -> int:
     if a.kind == "channel":
         from .channel.setup import setup_channel
@@ -128,9 +144,20 @@ def _cmd_study(a: argparse.Namespace) -> int:
 def _cmd_sweep(a: argparse.Namespace) -> int:
     from .study.study import sweep
 
-    rows = sweep(a.kind, a.outdir, a.vary, a.set, a.output, jobs=_jobs(a.jobs))
-    print(f"foamgran: wrote {a.outdir / 'sweep.csv'} and {a.outdir / 'sweep.json'} ({len(rows)} cases)")
-    return 0
+    def check_setup(args: list[str]) -> None:
+        """Parse and validate one case's setup flags; writes nothing."""
+        try:
+            ns = _parser().parse_args([*args[:2], "CASE", *args[2:]])
+            with contextlib.redirect_stderr(io.StringIO()):  # setup warns again when it runs
+                _validate_setup(ns)
+        except UserError as e:
+            raise UserError(f"--vary/--set: `foamgran {' '.join(args)}` fails: {e}") from None
+
+    rows = sweep(a.kind, a.outdir, a.vary, a.set, a.output, jobs=_jobs(a.jobs), check_setup=check_setup)
+    bad = [r["case"] for r in rows if r["status"] != "converged"]
+    print(f"foamgran: wrote {a.outdir / 'sweep.csv'} and {a.outdir / 'sweep.json'}; "
+          f"{len(rows) - len(bad)}/{len(rows)} cases converged" + (f" (not: {', '.join(bad)})" if bad else ""))
+    return 0 if not bad else 1
 
 
 def _cmd_build(a: argparse.Namespace) -> int:
@@ -156,7 +183,24 @@ COMMANDS = {"setup": _cmd_setup, "run": _cmd_run, "post": _cmd_post, "study": _c
             "build": _cmd_build, "doctor": _cmd_doctor}
 
 
+def _terminate(signum, frame) -> None:
+    # `kill`, a closed terminal or a batch system's stop: take the Ctrl-C
+    # path, which stops the solver and keeps its log and last written time
+    raise KeyboardInterrupt
+
+
 def main(argv: list[str] | None = None) -> int:
+    previous = {}
+    if threading.current_thread() is threading.main_thread():
+        previous = {sig: signal.signal(sig, _terminate) for sig in (signal.SIGTERM, signal.SIGHUP)}
+    try:
+        return _main(argv)
+    finally:  # tests call main in-process: leave their handlers as they were
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+
+
+def _main(argv: list[str] | None) -> int:
     try:
         a = _parser().parse_args(argv)
         return COMMANDS[a.command](a)

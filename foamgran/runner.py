@@ -8,6 +8,7 @@ written time directory; run.json records the outcome.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -15,6 +16,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -143,6 +145,21 @@ def _watch(proc: subprocess.Popen, logf: Path,
     return it, marker, detail, stages, drift
 
 
+@contextlib.contextmanager
+def _signals_held():
+    """Ignore SIGINT, SIGTERM and SIGHUP inside (main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    sigs = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+    previous = {sig: signal.signal(sig, signal.SIG_IGN) for sig in sigs}
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+
+
 def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     """Run the case's solver (serial or MPI) and record run.json."""
     case = case.resolve()
@@ -174,16 +191,17 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         it, marker, detail, stages, drift = _watch(proc, logf, progress)
         rc = proc.wait()
     except KeyboardInterrupt:
-        proc.send_signal(signal.SIGTERM)
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-        if progress:
-            progress.done()
-        res = RunResult("interrupted", False, 0, time.monotonic() - t0, solver, np, logf.name,
-                        f"interrupted; log and last written time {_latest_time(case)} kept")
-        (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
+        with _signals_held():  # a second Ctrl-C or SIGTERM must not cut this short
+            proc.send_signal(signal.SIGTERM)
+            try:
+                proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+            if progress:
+                progress.done()
+            res = RunResult("interrupted", False, 0, time.monotonic() - t0, solver, np, logf.name,
+                            f"interrupted; log and last written time {_latest_time(case)} kept")
+            (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
         raise
     wall = time.monotonic() - t0
     if np > 1 and marker in ("converged", "not_converged"):

@@ -138,3 +138,9 @@ def test_study_and_sweep_bad_input(tmp_path):
     assert_one_line_error(foamgran("sweep", "tank", tmp_path / "w", "--vary", "phi=1"), "KIND")
     assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi"), "--vary")
     assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=1", "--output", "bogus"), "--output")
+    # every case's setup flags are checked before any case is written
+    assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=10,abc"), "--phi")
+    assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=10",
+                                   "--set", "max-iterations=5"), "--max-iterations")
+    assert_one_line_error(foamgran("sweep", "vessel", tmp_path / "w", "--vary", "grid=18x41,3x3"), "--grid")
+    assert not (tmp_path / "w").exists()

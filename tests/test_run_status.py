@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import json
+import os
 import re
+from pathlib import Path
 
 import pytest
 
@@ -71,7 +73,20 @@ def test_parallel_matches_serial(build, tmp_path, capsys):
     assert np.max(np.abs(ua - ub)) < 1e-3 * 1e-3
 
 
-def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys):
+def _solvers_in(folder: Path) -> list[int]:
+    """PIDs of processes whose working directory is `folder`."""
+    pids = []
+    for p in Path("/proc").iterdir():
+        try:
+            if p.name.isdigit() and Path(os.readlink(p / "cwd")) == folder:
+                pids.append(int(p.name))
+        except OSError:  # gone, or not ours to read
+            pass
+    return pids
+
+
+@pytest.mark.parametrize("signame", ["SIGINT", "SIGTERM"])
+def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys, signame):
     import signal
     import subprocess
     import sys
@@ -91,11 +106,41 @@ def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and not any(p.name.isdigit() and p.name != "0" for p in case.iterdir()):
         time.sleep(0.2)
-    proc.send_signal(signal.SIGINT)
+    # Ctrl-C, or `kill` / a batch system's stop: both stop the solver too
+    proc.send_signal(getattr(signal, signame))
     out, err = proc.communicate(timeout=60)
+    assert _solvers_in(case.resolve()) == []
     assert proc.returncode == 130, (out, err)
     assert "interrupted" in err and "Traceback" not in err
     run = json.loads((case / "run.json").read_text())
     assert run["status"] == "interrupted" and run["converged"] is False
     assert log.is_file() and "Time = " in log.read_text()
     assert any(p.name.isdigit() and p.name != "0" for p in case.iterdir())
+
+
+def test_stopped_sweep_stops_its_cases_and_starts_no_more(build, tmp_path):
+    # SIGTERM to `foamgran sweep` (or `study`): the running case's run stops
+    # its solver and keeps its log (run.json "interrupted"), the queued cases
+    # never start, and the exit code says "interrupted"
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    out = tmp_path / "sw"
+    proc = subprocess.Popen([sys.executable, "-m", "foamgran", "sweep", "channel", str(out), "--vary", "phi=10,20,30",
+                             "--set", "cells=96x288", "--jobs", "1"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    first = out / "cases" / "channel_phi10"
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and not (first / "log.granularSimpleFoam").is_file():
+        time.sleep(0.2)
+    time.sleep(2)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=90)
+    assert proc.returncode == 130, err
+    assert "interrupted" in err and "Traceback" not in err
+    assert _solvers_in(first.resolve()) == []
+    assert json.loads((first / "run.json").read_text())["status"] == "interrupted"
+    assert "Time = " in (first / "log.granularSimpleFoam").read_text()
+    assert not (out / "cases" / "channel_phi20").exists() and not (out / "cases" / "channel_phi30").exists()

@@ -35,6 +35,9 @@ def test_study_writes_report_and_json(study):
     assert {c["status"] for c in s["claims"]} <= {"reproduced", "differs", "not run"}
     channel = [c for c in s["claims"] if "phi = 0" in c["statement"] or "proportional" in c["statement"]]
     assert channel and all(c["status"] == "reproduced" for c in channel)
+    # a value says which run and grid it comes from
+    assert all(re.search(r"channel_D\d_phi\d+ \d+x\d+", c["basis"]) for c in channel)
+    assert {c["grid"] for c in s["cases"] if c["name"] == "vessel_case2"} == {"18x41"}
     # the exit code says whether every case converged
     assert rc == (0 if all(c["converged"] for c in s["cases"]) else 1)
 
@@ -109,3 +112,4 @@ def test_grid_study_runs_the_viscous_case(study):
     assert g["gci_dp"]["order"] is not None
     row = next(c for c in s["claims"] if c["statement"].startswith("grid:"))
     assert row["status"] == "not run" and "paper-case2" in row["ours"]
+    assert row["basis"] == "paper-case2 on 18x41, 27x62, 36x82"

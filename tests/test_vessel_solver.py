@@ -146,6 +146,7 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     assert len(drift) >= 20 and all(d >= 0 for d in drift)
     assert [d[2] for d in run["drift"]] == pytest.approx(drift)
     assert all(d[1] == 1000 for d in run["drift"])
+    assert s["drift"] == {"iteration": run["drift"][-1][0], "window": 1000, "value": pytest.approx(drift[-1])}
     a = s["axial"]
     depth, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
     below = depth > 0.5

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 
 def summary_header(meta: dict, run: dict, time: float | None) -> dict:
-    """kind, converged, status, iterations, wall_time_s, parameters, time."""
+    """kind, converged, status, iterations, wall_time_s, parameters, time,
+    drift (the solver's last drift report, or None)."""
+    drift = (run.get("drift") or [None])[-1]
     return {
         "kind": meta["kind"],
         "converged": bool(run["converged"]),
@@ -13,4 +15,8 @@ def summary_header(meta: dict, run: dict, time: float | None) -> dict:
         "wall_time_s": float(run["wall_time_s"]),
         "parameters": meta["parameters"],
         "time": time,
+        # max|P - P `window` iterations before| / max P at `iteration`: a
+        # run can meet its criterion while P still creeps (README, case 3)
+        "drift": None if drift is None else
+        {"iteration": int(drift[0]), "window": int(drift[1]), "value": float(drift[2])},
     }

@@ -32,8 +32,44 @@ class CaseOutcome:
     message: str
 
 
+# the `foamgran` subprocesses running now, so that a stopped study stops them
+_children: set[subprocess.Popen] = set()
+_children_lock = threading.Lock()
+_stopping = threading.Event()
+
+
+class StudyStopped(Exception):
+    """The study was stopped: no case may start."""
+
+
 def _cli(args: list[str], log) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "foamgran", *args], stdout=log, stderr=subprocess.STDOUT, text=True)
+    with _children_lock:
+        if _stopping.is_set():
+            raise StudyStopped
+        proc = subprocess.Popen([sys.executable, "-m", "foamgran", *args], stdout=log, stderr=subprocess.STDOUT,
+                                text=True)
+        _children.add(proc)
+    try:
+        proc.wait()
+    finally:
+        with _children_lock:
+            _children.discard(proc)
+    return subprocess.CompletedProcess(proc.args, proc.returncode)
+
+
+def _stop_children() -> None:
+    """SIGTERM every running case: its `foamgran run` stops the solver and
+    keeps the log and last written time (as on Ctrl-C), then wait for them."""
+    with _children_lock:
+        _stopping.set()
+        procs = list(_children)
+    for p in procs:
+        p.terminate()
+    for p in procs:
+        try:
+            p.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            p.kill()
 
 
 def solver_digest() -> str:
@@ -106,8 +142,16 @@ def run_cases(cases: list[StudyCase], root: Path, jobs: int = 1, stream=sys.stde
         show()
         return out
 
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+    _stopping.clear()
+    pool = ThreadPoolExecutor(max_workers=max(1, jobs))
+    try:
         results = list(pool.map(job, cases))
+    except KeyboardInterrupt:
+        pool.shutdown(wait=False, cancel_futures=True)
+        _stop_children()
+        raise
+    finally:
+        pool.shutdown(wait=True)
     if stream.isatty():
         stream.write("\n")
     return results

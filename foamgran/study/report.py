@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from . import figures
-from .claims import channel_claims, vessel_claims
+from .claims import channel_claims, grid_label, vessel_claims
 from ..vessel.slice_balance import G
 from .gci import grid_convergence
 
@@ -118,6 +118,8 @@ def write_report(outdir: Path, runs: dict[str, dict], outcomes: list, grid_cases
                    "converged": bool(o.summary and o.summary.get("converged")),
                    "iterations": o.summary.get("iterations") if o.summary else None,
                    "wall_time_s": round(o.summary["wall_time_s"], 2) if o.summary else None,
+                   "grid": grid_label(o.summary) if o.summary else None,
+                   "drift": (o.summary.get("drift") or {}).get("value") if o.summary else None,
                    "folder": str(o.folder), "message": o.message} for o in outcomes],
         "claims": claims,
         "grid_study": grid,
@@ -138,9 +140,12 @@ def write_report(outdir: Path, runs: dict[str, dict], outcomes: list, grid_cases
         "figure{display:inline-block;margin:6px;max-width:48%}</style></head><body>",
         f"<h1>foamgran: Djebbar, Beale &amp; Sayed (2000) reproduced{' (quick)' if quick else ''}</h1>",
         "<h2>Paper statements beside ours</h2>",
-        table(claims, ["statement", "paper", "ours", "difference", "status", "criterion"]),
+        table(claims, ["statement", "paper", "ours", "difference", "status", "criterion", "basis"]),
         "<h2>Cases</h2>",
-        table(study["cases"], ["name", "status", "iterations", "wall_time_s", "message"]),
+        "<p>drift: max|P - P 1000 iterations before| / max P at the end of the run. A Mohr-Coulomb vessel "
+        "case meets its criterion while P still creeps (README, case 3): read its values as the state where "
+        "the criterion held, not as a steady state.</p>",
+        table(study["cases"], ["name", "grid", "status", "iterations", "wall_time_s", "drift", "message"]),
     ]
     if grid:
         parts += ["<h2>Grid study</h2>", f"<pre>{html.escape(json.dumps({k: v for k, v in grid.items() if k != 'gci_P_mid_radius'}, indent=1, default=float))}</pre>"]

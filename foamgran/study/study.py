@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import json
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -68,7 +69,11 @@ def parse_assignments(flag: str, items: list[str]) -> dict[str, str]:
     return out
 
 
-def sweep(kind: str, outdir: Path, vary: list[str], fixed: list[str], outputs: list[str], jobs: int = 2) -> list[dict]:
+def sweep(kind: str, outdir: Path, vary: list[str], fixed: list[str], outputs: list[str], jobs: int = 2,
+          check_setup: Callable[[list[str]], None] | None = None) -> list[dict]:
+    """One case per combination of the --vary values; `check_setup` (the
+    CLI's parser) sees every case's setup arguments before anything runs, so
+    a flag `setup` does not know fails at once, not once per case."""
     if kind not in ("channel", "vessel"):
         raise UserError(f"KIND: '{kind}' must be channel or vessel")
     v = {k: [x for x in val.split(",") if x] for k, val in parse_assignments("--vary", vary).items()}
@@ -76,6 +81,9 @@ def sweep(kind: str, outdir: Path, vary: list[str], fixed: list[str], outputs: l
         raise UserError("--vary: give at least one NAME=V1,V2,... e.g. --vary phi=10,20,30")
     fns = {o: output_fn(o) for o in (outputs or ["converged", "iterations", "P_max_Pa"])}
     cases = sweep_plan(kind, v, parse_assignments("--set", fixed))
+    if check_setup:
+        for c in cases:
+            check_setup(c.setup_args())
     outdir.mkdir(parents=True, exist_ok=True)
     outcomes = run_cases(cases, outdir / "cases", jobs=jobs)
     rows = []

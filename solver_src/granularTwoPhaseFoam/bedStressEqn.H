@@ -14,12 +14,6 @@
 // faces anchor it at zero, or (SIMPLE.inletLoad yes, after the start-up)
 // it is chosen so that the inflow cells carry the imposed inflow bed stress.
 {
-    // Upwind solid fraction of the continuity flux (as in alphaEqn.H)
-    const surfaceScalarField alphaUp
-    (
-        "alphaUp", upwind<scalar>(mesh, phiS).interpolate(alphaS)
-    );
-
     // Solid velocity flux per unit bed-stress gradient: the consolidation
     // mobility r_f^2/k' of the solid relative to the liquid through the
     // drag alone. The mobility of alphaEqn.H also holds the solid's own
@@ -34,6 +28,46 @@
         sqr(alphaFf)
        /fvc::interpolate(K + dimensionedScalar("small", K.dimensions(), SMALL))
     );
+
+    // The boundary fluxes are imposed: corrections act on internal faces
+    auto zeroUncoupled = [](surfaceScalarField& f)
+    {
+        forAll(f.boundaryField(), patchi)
+        {
+            if (!f.boundaryField()[patchi].coupled())
+            {
+                f.boundaryFieldRef()[patchi] = 0;
+            }
+        }
+    };
+
+    // Odd-even damping (SIMPLE.bedStressDamping, createFields.H): part of
+    // the solid flux, relative to the liquid like the correction below, so
+    // continuity holds with it and the mixture flux is unchanged
+    if (bedStressDamping > 0)
+    {
+        // compact minus wide gradient: -h^2/4 d3Pi/dn3 on a uniform grid,
+        // the full gradient for the alternating mode
+        surfaceScalarField phiDamp
+        (
+            bedStressDamping*mobility*mesh.magSf()
+           *(
+                fvc::snGrad(Pi)
+              - (fvc::interpolate(fvc::grad(Pi)) & mesh.Sf())/mesh.magSf()
+            )
+        );
+        zeroUncoupled(phiDamp);
+        phiS -= phiDamp;
+        phiF += alphaSf/alphaFf*phiDamp;
+    }
+
+    // Upwind solid fraction of the continuity flux (as in alphaEqn.H), of the
+    // flux with the damping part, as the continuity check takes it
+    const surfaceScalarField alphaUp
+    (
+        "alphaUp", upwind<scalar>(mesh, phiS).interpolate(alphaS)
+    );
+
     const surfaceScalarField Dpi("Dpi.solid", alphaUp*mobility);
 
     // Pi' is anchored (zero) where r_s is imposed, free elsewhere
@@ -74,13 +108,7 @@
     // Corrected fluxes on the internal faces (boundary fluxes are imposed):
     // the solid moves relative to the liquid, the mixture flux is kept
     surfaceScalarField dPhi(mobility*fvc::snGrad(PiCorr)*mesh.magSf());
-    forAll(dPhi.boundaryField(), patchi)
-    {
-        if (!dPhi.boundaryField()[patchi].coupled())
-        {
-            dPhi.boundaryFieldRef()[patchi] = 0;
-        }
-    }
+    zeroUncoupled(dPhi);
     phiS -= dPhi;
     phiF += alphaSf/alphaFf*dPhi;
     Us -= fvc::reconstruct(dPhi);

@@ -212,6 +212,22 @@ const bool bedStressCorrection
     simple.dict().getOrDefault<bool>("bedStressCorrection", false)
 );
 
+// Odd-even damping of the bed stress (SIMPLE.bedStressDamping, default 0 =
+// off). The cell momentum sees r_s P only through the reconstructed face
+// gradients, whose cell average is blind to a mode alternating from cell to
+// cell; in a Mohr-Coulomb plug the momentum interpolation that would damp it
+// is weighted by 1/A_s, which the plug viscosity makes tiny. The mode then
+// rides on the converged column and random-walks. With c > 0 the solid flux
+// carries c (drag mobility) (snGrad(Pi) - interpolated grad(Pi)) |Sf|: zero
+// for a linear Pi, of third order in the cell size for a smooth one, and
+// the full compact-stencil mobility for the alternating mode. Not a cure:
+// where r_s P is steep (the inlet load) it dominates the solid flux and
+// smears the drop (README, case 3).
+const scalar bedStressDamping
+(
+    simple.dict().getOrDefault<scalar>("bedStressDamping", 0)
+);
+
 // Level of the bed-stress correction (SIMPLE.inletLoad, default no). With
 // the solid velocity fixed on every boundary and the discharge set to the
 // inflow, steady solid continuity fixes the solid flux but not how much

@@ -14,7 +14,6 @@ times indicative.
 from __future__ import annotations
 
 import json
-import re
 import sys
 import tempfile
 from pathlib import Path

@@ -151,7 +151,7 @@ def _cmd_sweep(a: argparse.Namespace) -> int:
             with contextlib.redirect_stderr(io.StringIO()):  # setup warns again when it runs
                 _validate_setup(ns)
         except UserError as e:
-            raise UserError(f"--vary/--set: `foamgran {' '.join(args)}` fails: {e}") from None
+            raise UserError(f"--vary/--set: `foamgran {' '.join([*args[:2], 'CASE', *args[2:]])}` fails: {e}") from None
 
     rows = sweep(a.kind, a.outdir, a.vary, a.set, a.output, jobs=_jobs(a.jobs), check_setup=check_setup)
     bad = [r["case"] for r in rows if r["status"] != "converged"]
@@ -183,16 +183,24 @@ COMMANDS = {"setup": _cmd_setup, "run": _cmd_run, "post": _cmd_post, "study": _c
             "build": _cmd_build, "doctor": _cmd_doctor}
 
 
-def _terminate(signum, frame) -> None:
-    # `kill`, a closed terminal or a batch system's stop: take the Ctrl-C
-    # path, which stops the solver and keeps its log and last written time
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+
+def _stop(signum, frame) -> None:
+    # Ctrl-C, `kill`, a closed terminal or a batch system's stop all take one
+    # path: stop the solver, keep its log and last written time. One-shot, so
+    # that a second signal cannot cut that path short.
+    for sig in STOP_SIGNALS:
+        signal.signal(sig, signal.SIG_IGN)
     raise KeyboardInterrupt
 
 
 def main(argv: list[str] | None = None) -> int:
     previous = {}
     if threading.current_thread() is threading.main_thread():
-        previous = {sig: signal.signal(sig, _terminate) for sig in (signal.SIGTERM, signal.SIGHUP)}
+        # a signal already ignored (nohup, a background job) stays ignored
+        previous = {sig: signal.signal(sig, _stop) for sig in STOP_SIGNALS
+                    if signal.getsignal(sig) is not signal.SIG_IGN}
     try:
         return _main(argv)
     finally:  # tests call main in-process: leave their handlers as they were

@@ -184,19 +184,23 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     logf = case / f"log.{solver}"
     progress = Progress(f"{case.name} {solver}", _max_iterations(case)) if show_progress else None
     t0 = time.monotonic()
-    with open(logf, "w") as out:
-        proc = subprocess.Popen(cmd, cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT,
-                                start_new_session=True)
+    proc: subprocess.Popen | None = None
     try:
+        with open(logf, "w") as out:
+            # its own session: only this runner stops it, and always does
+            proc = subprocess.Popen(cmd, cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT,
+                                    start_new_session=True)
         it, marker, detail, stages, drift = _watch(proc, logf, progress)
         rc = proc.wait()
     except KeyboardInterrupt:
         with _signals_held():  # a second Ctrl-C or SIGTERM must not cut this short
-            proc.send_signal(signal.SIGTERM)
-            try:
-                proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                proc.kill()
+            if proc is not None:
+                proc.send_signal(signal.SIGTERM)
+                try:
+                    proc.wait(timeout=10)
+                except subprocess.TimeoutExpired:
+                    proc.kill()
+                    proc.wait()
             if progress:
                 progress.done()
             res = RunResult("interrupted", False, 0, time.monotonic() - t0, solver, np, logf.name,

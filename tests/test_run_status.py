@@ -135,6 +135,7 @@ def test_stopped_sweep_stops_its_cases_and_starts_no_more(build, tmp_path):
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and not (first / "log.granularSimpleFoam").is_file():
         time.sleep(0.2)
+    assert (first / "log.granularSimpleFoam").is_file()
     time.sleep(2)
     proc.send_signal(signal.SIGTERM)
     _, err = proc.communicate(timeout=90)

@@ -192,8 +192,8 @@ def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):
     assert s["converged"] is True
     for phase in ("solid", "liquid"):
         assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
-    assert _sawtooth(plain) > 0.2
-    assert _sawtooth(s) < 0.1
+    # undamped (as shipped) it is 36 % (benchmarks/vessel_case3_damping.txt)
+    assert _sawtooth(s) < 0.1 < _sawtooth(plain), (_sawtooth(s), _sawtooth(plain))
 
 
 def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import matplotlib
@@ -11,7 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .summary import summary_header  # noqa: E402
+from .summary import summary_header, write_summary  # noqa: E402
 from .foamdata import CellData, column_average, read_latest  # noqa: E402
 from .janssen import G, janssen_pressure, janssen_saturation  # noqa: E402
 from .logs import CHANNEL_CONVERGENCE, convergence_history  # noqa: E402
@@ -140,5 +139,5 @@ def post_channel(case: Path, meta: dict, run: dict, env: dict[str, str]) -> dict
     conv = convergence_figure(case, case / run["log"], f"Convergence, {case.name}")
     s["figures"] = figs + ([conv] if conv else [])
     s["vtk"] = export_vtk(case, env, expect=("P", "U", "eta"))
-    (case / "post" / "summary.json").write_text(json.dumps(s, indent=1) + "\n")
+    write_summary(case, s)
     return s

@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 from .. import toolchain
 from ..casefiles import read_meta
 from ..errors import UserError
 from ..runner import read_run
-from .summary import summary_header
+from .summary import summary_header, write_summary
 
 
 def post_case(case: Path) -> dict:
@@ -51,6 +50,5 @@ def _summary_without_results(case: Path, meta: dict, run: dict) -> dict:
         "message": f"{run['message']}; no iteration was written, so there are no profiles",
         "figures": [],
     }
-    (case / "post").mkdir(exist_ok=True)
-    (case / "post" / "summary.json").write_text(json.dumps(s, indent=1) + "\n")
+    write_summary(case, s)
     return s

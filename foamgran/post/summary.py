@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import json
+import os
+from pathlib import Path
+
 
 def summary_header(meta: dict, run: dict, time: float | None) -> dict:
     """kind, converged, status, iterations, wall_time_s, parameters, time,
@@ -20,3 +24,13 @@ def summary_header(meta: dict, run: dict, time: float | None) -> dict:
         "drift": None if drift is None else
         {"iteration": int(drift[0]), "window": int(drift[1]), "value": float(drift[2])},
     }
+
+
+def write_summary(case: Path, s: dict) -> None:
+    """CASE/post/summary.json, whole or not at all: a study reuses a case
+    by that file, so a post cut short must not leave half of one."""
+    out = case / "post" / "summary.json"
+    out.parent.mkdir(exist_ok=True)
+    tmp = out.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(s, indent=1) + "\n")
+    os.replace(tmp, out)

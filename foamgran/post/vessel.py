@@ -7,7 +7,6 @@ r = half the local vessel radius, interpolated along each cell row.
 
 from __future__ import annotations
 
-import json
 import re
 from pathlib import Path
 
@@ -18,7 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .channel import convergence_figure  # noqa: E402
-from .summary import summary_header  # noqa: E402
+from .summary import summary_header, write_summary  # noqa: E402
 from .foamdata import CellData, read_latest  # noqa: E402
 from .logs import VESSEL_CONVERGENCE  # noqa: E402
 from .plotting import finish_depth  # noqa: E402
@@ -268,5 +267,5 @@ def post_vessel(case: Path, meta: dict, run: dict, env: dict[str, str]) -> dict:
     conv = convergence_figure(case, case / run["log"], f"Convergence, {case.name}", VESSEL_CONVERGENCE)
     s["figures"] = figs + ([conv] if conv else [])
     s["vtk"] = export_vtk(case, env, expect=("P", "p", "alpha.solid", "U.solid", "U.liquid"))
-    (case / "post" / "summary.json").write_text(json.dumps(s, indent=1) + "\n")
+    write_summary(case, s)
     return s

@@ -46,8 +46,10 @@ def _cli(args: list[str], log) -> subprocess.CompletedProcess:
     with _children_lock:
         if _stopping.is_set():
             raise StudyStopped
+        # its own session: a Ctrl-C at the terminal reaches the study alone,
+        # which stops the cases one by one (_stop_children)
         proc = subprocess.Popen([sys.executable, "-m", "foamgran", *args], stdout=log, stderr=subprocess.STDOUT,
-                                text=True)
+                                text=True, start_new_session=True)
         _children.add(proc)
     try:
         proc.wait()
@@ -86,7 +88,10 @@ def finished(folder: Path, key: str) -> dict | None:
     s = folder / "post" / "summary.json"
     k = folder / KEY_FILE
     if s.is_file() and k.is_file() and k.read_text().strip() == key:
-        return json.loads(s.read_text())
+        try:
+            return json.loads(s.read_text())
+        except json.JSONDecodeError:  # cut short while written: run it again
+            return None
     return None
 
 

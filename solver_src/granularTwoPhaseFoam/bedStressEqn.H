@@ -43,7 +43,9 @@
 
     // Odd-even damping (SIMPLE.bedStressDamping, createFields.H): part of
     // the solid flux, relative to the liquid like the correction below, so
-    // continuity holds with it and the mixture flux is unchanged
+    // continuity holds with it and the mixture flux is unchanged. Like the
+    // momentum interpolation it is a face-flux term: the cell velocities
+    // are left as the momentum equations gave them.
     if (bedStressDamping > 0)
     {
         // compact minus wide gradient: -h^2/4 d3Pi/dn3 on a uniform grid,

@@ -227,6 +227,12 @@ const scalar bedStressDamping
 (
     simple.dict().getOrDefault<scalar>("bedStressDamping", 0)
 );
+if (bedStressDamping < 0)
+{
+    FatalIOErrorInFunction(simple.dict())
+        << "SIMPLE.bedStressDamping must be >= 0 (0 = off), not "
+        << bedStressDamping << exit(FatalIOError);
+}
 
 // Level of the bed-stress correction (SIMPLE.inletLoad, default no). With
 // the solid velocity fixed on every boundary and the discharge set to the

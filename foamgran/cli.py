@@ -6,14 +6,13 @@ import argparse
 import contextlib
 import io
 import os
-import signal
 import sys
-import threading
 import traceback
 from pathlib import Path
 
 from .errors import RunError, UserError
 from .params import parse_count
+from .signals import stop_on_signals
 
 
 class _Parser(argparse.ArgumentParser):
@@ -146,12 +145,13 @@ def _cmd_sweep(a: argparse.Namespace) -> int:
 
     def check_setup(args: list[str]) -> None:
         """Parse and validate one case's setup flags; writes nothing."""
+        argv = [*args[:2], "CASE", *args[2:]]
         try:
-            ns = _parser().parse_args([*args[:2], "CASE", *args[2:]])
+            ns = _parser().parse_args(argv)
             with contextlib.redirect_stderr(io.StringIO()):  # setup warns again when it runs
                 _validate_setup(ns)
         except UserError as e:
-            raise UserError(f"--vary/--set: `foamgran {' '.join([*args[:2], 'CASE', *args[2:]])}` fails: {e}") from None
+            raise UserError(f"--vary/--set: `foamgran {' '.join(argv)}` fails: {e}") from None
 
     rows = sweep(a.kind, a.outdir, a.vary, a.set, a.output, jobs=_jobs(a.jobs), check_setup=check_setup)
     bad = [r["case"] for r in rows if r["status"] != "converged"]
@@ -183,29 +183,9 @@ COMMANDS = {"setup": _cmd_setup, "run": _cmd_run, "post": _cmd_post, "study": _c
             "build": _cmd_build, "doctor": _cmd_doctor}
 
 
-STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
-
-
-def _stop(signum, frame) -> None:
-    # Ctrl-C, `kill`, a closed terminal or a batch system's stop all take one
-    # path: stop the solver, keep its log and last written time. One-shot, so
-    # that a second signal cannot cut that path short.
-    for sig in STOP_SIGNALS:
-        signal.signal(sig, signal.SIG_IGN)
-    raise KeyboardInterrupt
-
-
 def main(argv: list[str] | None = None) -> int:
-    previous = {}
-    if threading.current_thread() is threading.main_thread():
-        # a signal already ignored (nohup, a background job) stays ignored
-        previous = {sig: signal.signal(sig, _stop) for sig in STOP_SIGNALS
-                    if signal.getsignal(sig) is not signal.SIG_IGN}
-    try:
+    with stop_on_signals():  # restores the caller's handlers (tests call main in-process)
         return _main(argv)
-    finally:  # tests call main in-process: leave their handlers as they were
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
 
 
 def _main(argv: list[str] | None) -> int:

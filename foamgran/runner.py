@@ -8,7 +8,6 @@ written time directory; run.json records the outcome.
 
 from __future__ import annotations
 
-import contextlib
 import json
 import os
 import re
@@ -16,7 +15,6 @@ import shutil
 import signal
 import subprocess
 import sys
-import threading
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -24,6 +22,7 @@ from pathlib import Path
 from . import toolchain
 from .casefiles import read_meta, run_utility
 from .errors import UserError
+from .signals import signals_held
 
 RUN_META = "run.json"
 _TIME = re.compile(r"^Time = (\S+)")
@@ -145,21 +144,6 @@ def _watch(proc: subprocess.Popen, logf: Path,
     return it, marker, detail, stages, drift
 
 
-@contextlib.contextmanager
-def _signals_held():
-    """Ignore SIGINT, SIGTERM and SIGHUP inside (main thread only)."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    sigs = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
-    previous = {sig: signal.signal(sig, signal.SIG_IGN) for sig in sigs}
-    try:
-        yield
-    finally:
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-
-
 def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     """Run the case's solver (serial or MPI) and record run.json."""
     case = case.resolve()
@@ -193,7 +177,7 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         it, marker, detail, stages, drift = _watch(proc, logf, progress)
         rc = proc.wait()
     except KeyboardInterrupt:
-        with _signals_held():  # a second Ctrl-C or SIGTERM must not cut this short
+        with signals_held():  # a second Ctrl-C or SIGTERM must not cut this short
             if proc is not None:
                 proc.send_signal(signal.SIGTERM)
                 try:

@@ -20,6 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
+from foamgran.post.vessel import column_sawtooth
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.setup import setup_vessel
 from foamgran.vessel.slice_balance import slice_profile
@@ -27,11 +28,6 @@ from vessel_case3_attempts import _edit, case3_arguments, run_and_read
 
 COEFFS = (0.0, 1.0)
 TOP_ROWS = 6  # cell rows below the inlet row whose P is printed
-
-
-def sawtooth(depth: np.ndarray, P: np.ndarray) -> float:
-    inner = ((depth > 1) & (depth < 11))[1:-1]
-    return float(np.abs(P[1:-1] - 0.5 * (P[:-2] + P[2:]))[inner].mean() / P[1:-1][inner].mean())
 
 
 def one(tmp: Path, c: float, grid: str, cap: int) -> dict:
@@ -43,7 +39,7 @@ def one(tmp: Path, c: float, grid: str, cap: int) -> dict:
     row = {"c": c, "stages": stages} | run
     if ax is not None:
         depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
-        row |= {"depth_m": depth.tolist(), "P_Pa": P.tolist(), "sawtooth": sawtooth(depth, P),
+        row |= {"depth_m": depth.tolist(), "P_Pa": P.tolist(), "sawtooth": column_sawtooth(ax),
                 "mean_P_1_11_m_Pa": float(P[(depth > 1) & (depth < 11)].mean())}
     print(f"  done: c = {c:g}: {row['status']} {row['iterations']}", file=sys.stderr, flush=True)
     return row

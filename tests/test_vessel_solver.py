@@ -160,23 +160,16 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     assert slice_mean < P[below].mean() < 0.2 * 5.3e3
 
 
-def _sawtooth(s: dict) -> float:
-    """Mean |P_i - (P_i-1 + P_i+1)/2| over mean P on mid-radius, 1-11 m deep:
-    how much of the column's P alternates from one cell row to the next."""
-    z, P = np.array(s["axial"]["depth_m"]), np.array(s["axial"]["P_Pa"])
-    inner = ((z > 1) & (z < 11))[1:-1]
-    return float(np.abs(P[1:-1] - 0.5 * (P[:-2] + P[2:]))[inner].mean() / P[1:-1][inner].mean())
-
-
 def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):
     # In the Mohr-Coulomb plug the momentum interpolation that would hold r_s P
     # smooth is weighted by 1/A_s, which the plug viscosity makes tiny: the
-    # column's P alternates from row to row (35 % of the mean on 18x41).
+    # column's P alternates from row to row (36 % of the mean on 18x41).
     # SIMPLE.bedStressDamping 1 puts a compact-stencil damping of r_s P in the
     # solid flux; the column must come out smooth and the run converge.
     import re
 
     from foamgran.post.dispatch import post_case
+    from foamgran.post.vessel import column_sawtooth
     from foamgran.runner import run_case
     from foamgran.vessel.setup import setup_vessel
 
@@ -193,7 +186,8 @@ def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):
     for phase in ("solid", "liquid"):
         assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
     # undamped (as shipped) it is 36 % (benchmarks/vessel_case3_damping.txt)
-    assert _sawtooth(s) < 0.1 < _sawtooth(plain), (_sawtooth(s), _sawtooth(plain))
+    damped, undamped = column_sawtooth(s["axial"]), column_sawtooth(plain["axial"])
+    assert damped < 0.1 < undamped, (damped, undamped)
 
 
 def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):

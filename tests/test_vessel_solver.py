@@ -190,6 +190,37 @@ def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):
     assert damped < 0.1 < undamped, (damped, undamped)
 
 
+def test_case3_viscous_bed_stress_correction_shortens_the_first_stage(vessel_runs, tmp_path):
+    # The drag mobility of the bed-stress correction ignores the plug's own
+    # viscous resistance; SIMPLE's thresholdContinuation.viscous 0.1 adds the
+    # Uzawa part -0.1 eta div(r_s U_s) in the stages before the last. The
+    # d0 = 0.1 stage must then converge in fewer iterations than as shipped
+    # (18x41: 2994 against 4005; 36x82: 5460 against 44300,
+    # benchmarks/vessel_case3_viscous.txt).
+    import re
+    from pathlib import Path
+
+    from foamgran.runner import run_case
+    from foamgran.vessel.setup import setup_vessel
+
+    def first_stage(case_dir) -> int | None:
+        """Iterations of the first d0 stage; None while it is still running."""
+        stages = json.loads((Path(case_dir) / "run.json").read_text())["stages"]
+        return int(stages[1][1]) if len(stages) > 1 else None
+
+    shipped = first_stage(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"])
+    assert shipped is not None
+    case = tmp_path / "viscous"
+    setup_vessel(case, preset="paper-case3", grid="18x41", max_iterations=str(shipped))
+    fv = case / "system" / "fvSolution"
+    text, n = re.subn(r"^(\s*viscous\s+)-1;", r"\g<1>0.1;", fv.read_text(), flags=re.M)
+    assert n == 1
+    fv.write_text(text)
+    run_case(case, show_progress=False)
+    with_viscous = first_stage(case)
+    assert with_viscous is not None and with_viscous < 0.85 * shipped, (with_viscous, shipped)
+
+
 def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):
     # Every solid boundary velocity is imposed, so steady solid continuity
     # leaves how much solid the vessel holds free; inlet_load (paper-case3)

@@ -6,8 +6,8 @@
 //   liquid: div(r_f rho_f U_f U_f) - div(r_f mu grad U_f) + k' U_f
 //           + rho_f s (U_f - U_in)            (central-pipe sources)
 // The intermediate continuation stages may have their own momentum
-// relaxation factor (createFields.H), the last one fvSolution's
-const scalar stageRelaxFactorU = intermediateStage ? stageRelaxU : 0;
+// relaxation factor (createFields.H, relaxStages), the last one fvSolution's
+const scalar stageRelaxFactorU = stageRelaxed ? stageRelaxU : 0;
 
 const volScalarField alphaEta("alphaEta.solid", alphaS*eta);
 const volScalarField alphaMu("alphaMu.liquid", alphaF*muF);

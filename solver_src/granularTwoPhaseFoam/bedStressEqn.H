@@ -94,10 +94,13 @@
         piTypes
     );
 
+    // solid continuity error of the momentum's flux
+    const volScalarField divS("divS", fvc::div(alphaUp*phiS));
+
     fvScalarMatrix PiEqn
     (
         fvm::laplacian(Dpi, PiCorr, "laplacian(Dalpha.solid,alpha.solid)")
-     == fvc::div(alphaUp*phiS)
+     == divS
     );
     if (levelByLoad)
     {
@@ -118,6 +121,42 @@
     Us.correctBoundaryConditions();
     Uf.correctBoundaryConditions();
 
+    // Viscous part (SIMPLE.bedStressViscous, createFields.H): moves no flux
+    // now, the next momentum solution answers it
+    const scalar cVisc =
+        intermediateStage && stageBedStressViscous >= 0
+      ? stageBedStressViscous : bedStressViscous;
+    if (cVisc > 0)
+    {
+        scalarField PiVisc(cVisc*eta.primitiveField()*divS.primitiveField());
+        // not in the cells at the inflow faces: their Pi is the anchor of
+        // the level (inletLoadLevel.H), a local change there would shift
+        // the whole column
+        forAll(mesh.boundary(), patchi)
+        {
+            if
+            (
+                !polyPatch::constraintType(mesh.boundary()[patchi].type())
+             && alphaS.boundaryField()[patchi].fixesValue()
+            )
+            {
+                UIndirectList<scalar>
+                (
+                    PiVisc, mesh.boundary()[patchi].faceCells()
+                ) = 0;
+            }
+        }
+        PiCorr.primitiveFieldRef() -= PiVisc;
+        if (reportWhere)
+        {
+            const label i = findMax(mag(PiVisc)());
+            Info<< "Where: viscous Pi' " << -PiVisc[i] << " Pa at "
+                << mesh.C()[i] << " (eta " << eta[i] << ", div "
+                << divS[i] << ", drag Pi' " << PiCorr[i] + PiVisc[i]
+                << ", Pi " << Pi[i] << ")" << endl;
+        }
+    }
+
     // New bed stress, relaxed (relaxationFactors.fields.alpha.solid), and
     // r_s from it by Newton on r_s P(r_s) = Pi
     alphaS.storePrevIter();
@@ -126,7 +165,7 @@
     const scalar omega
     (
         startingUp ? startupRelax
-      : intermediateStage && stageRelaxAlpha > 0 ? stageRelaxAlpha
+      : stageRelaxed && stageRelaxAlpha > 0 ? stageRelaxAlpha
       : mesh.relaxField("alpha.solid")
       ? mesh.fieldRelaxationFactor("alpha.solid") : 1
     );

@@ -234,6 +234,28 @@ if (bedStressDamping < 0)
         << bedStressDamping << exit(FatalIOError);
 }
 
+// Viscous part of the bed-stress correction (SIMPLE.bedStressViscous c,
+// default 0 = off): Pi' gains -c eta div(r_s U_s), cell by cell. The drag
+// mobility of the correction (bedStressEqn.H) is the solid's response to a
+// bed-stress gradient only where the drag holds it; in a Mohr-Coulomb plug
+// the viscosity does. For a compression mode of wavenumber k the response
+// is k^2/(K' + (4/3) eta k^2), whose inverse is K'/k^2 (the Laplacian of
+// the drag mobility) PLUS (4/3) eta: the Schur complement of the viscous
+// solid is the mass matrix over (4/3) eta, as in the Uzawa iteration of
+// Stokes flow (c = 4/3: the full step for a uniform bed; 18x41 and 36x82
+// case 3 only stay stable near 0.1, README). Only the drag part moves
+// fluxes; this part acts through the next momentum solution.
+const scalar bedStressViscous
+(
+    simple.dict().getOrDefault<scalar>("bedStressViscous", 0)
+);
+if (bedStressViscous < 0)
+{
+    FatalIOErrorInFunction(simple.dict())
+        << "SIMPLE.bedStressViscous must be >= 0 (0 = off), not "
+        << bedStressViscous << exit(FatalIOError);
+}
+
 // Level of the bed-stress correction (SIMPLE.inletLoad, default no). With
 // the solid velocity fixed on every boundary and the discharge set to the
 // inflow, steady solid continuity fixes the solid flux but not how much
@@ -295,6 +317,20 @@ const scalar stageRelaxU(continuationDict.getOrDefault<scalar>("relaxU", 0));
 const scalar stageRelaxAlpha
 (
     continuationDict.getOrDefault<scalar>("relaxAlpha", 0)
+);
+// How many of the first stages take relaxU and relaxAlpha (relaxStages N;
+// default -1: all before the last); the later ones fvSolution's
+const label stageRelaxCount
+(
+    continuationDict.getOrDefault<label>("relaxStages", -1)
+);
+// Index of the current continuation stage (0 = the first)
+label stageIndex = 0;
+// Viscous part of the bed-stress correction in the intermediate stages
+// (viscous C; negative, the default: SIMPLE.bedStressViscous)
+const scalar stageBedStressViscous
+(
+    continuationDict.getOrDefault<scalar>("viscous", -1)
 );
 if (d0Stage > 0 && (rheology->threshold() <= 0 || d0Factor <= 1))
 {

@@ -168,6 +168,10 @@ int main(int argc, char *argv[])
             bedStressCorrection && inletLoad && !startingUp;
         // In an intermediate stage of the d0 continuation (thresholdStage.H)
         const bool intermediateStage = d0Stage > rheology->threshold();
+        // ... whose relaxation factors it takes (relaxStages)
+        const bool stageRelaxed =
+            intermediateStage
+         && (stageRelaxCount < 0 || stageIndex < stageRelaxCount);
 
         // Drag coefficient
         K.storePrevIter();
@@ -289,6 +293,7 @@ int main(int argc, char *argv[])
         if (nInside >= nConverged && intermediateStage)
         {
             d0Stage = max(d0Stage/d0Factor, rheology->threshold());
+            ++stageIndex;
             #include "thresholdStage.H"
             nInside = 0;
         }

@@ -25,6 +25,7 @@ from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.setup import setup_vessel
 from foamgran.vessel.slice_balance import slice_profile
 from vessel_case3_attempts import _edit, case3_arguments, run_and_read
+from vessel_case3_speed import stage_iterations
 
 COEFFS = (0.0, 1.0)
 TOP_ROWS = 6  # cell rows below the inlet row whose P is printed
@@ -83,8 +84,7 @@ def main() -> int:
         top = " / ".join(f"{p:.0f}" for p in r["P_Pa"][1:TOP_ROWS + 1]) if "P_Pa" in r else "-"
         saw = f"{r['sawtooth']:.0%}" if "sawtooth" in r else "-"
         mean = f"{r['mean_P_1_11_m_Pa']:.0f}" if "P_Pa" in r else "-"
-        starts = [int(s[1]) for s in r["stages"]] + [r["iterations"]]  # stages: [d0, first iteration]
-        per = " / ".join(str(b - a) for a, b in zip(starts, starts[1:]))
+        per = " / ".join(str(n) for _, n in stage_iterations(r["stages"], r["iterations"]))
         drift = f"{r['drift_P']:.1e}" if r.get("drift_P") is not None else "-"
         print(f"| {r['c']:g} | {r['status']} | {r['iterations']} ({per}) | {r['wall_time_s']:.0f} | {saw} | {mean} | "
               f"{top} | {drift} |")

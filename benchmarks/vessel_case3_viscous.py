@@ -7,8 +7,9 @@ SIMPLE.bedStressViscous c adds -c eta div(r_s U_s) to the bed-stress
 correction (bedStressEqn.H); thresholdContinuation.viscous sets it for the
 stages before the last. Variants: "shipped" (c = 0), "stages" (0.1 in the
 stages before the last, 0 in the last), "all" (0.1 in every stage). Prints,
-per variant, the end, the iterations each d0 stage took (a stage still
-running at the cap is marked "+"), the last drift report and P on
+per variant, the end, the iterations each d0 stage took (the stage a run
+ended in without converging, at the cap or by divergence, is marked "+"),
+the last drift report and P on
 mid-radius. One run each: iterations exact, times indicative.
 """
 
@@ -21,16 +22,16 @@ from pathlib import Path
 
 from foamgran.vessel.setup import setup_vessel
 from vessel_case3_attempts import DEPTHS, _edit, case3_arguments, mid_radius_columns, run_and_read
+from vessel_case3_speed import stage_iterations
 
 C = 0.1
 VARIANTS = {"shipped": (0.0, -1.0), "stages": (0.0, C), "all": (C, -1.0)}  # (SIMPLE, stages; -1 = as SIMPLE)
 
 
 def stage_cells(stages: list[list[float]], total: int, status: str) -> list[str]:
-    """'d0: iterations' per stage from the runner's [d0, started after] list;
-    the stage the run ended in is marked '+' unless it converged."""
-    ends = [int(s[1]) for s in stages[1:]] + [total]
-    cells = [f"{d0:g}: {end - int(start)}" for (d0, start), end in zip(stages, ends)]
+    """'d0: iterations' per stage; the stage the run ended in is marked '+'
+    unless it converged."""
+    cells = [f"{d0:g}: {n}" for d0, n in stage_iterations(stages, total)]
     if cells and status != "converged":
         cells[-1] += "+"
     return cells

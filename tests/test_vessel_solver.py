@@ -195,8 +195,8 @@ def test_case3_viscous_bed_stress_correction_shortens_the_first_stage(vessel_run
     # viscous resistance; SIMPLE's thresholdContinuation.viscous 0.1 adds the
     # Uzawa part -0.1 eta div(r_s U_s) in the stages before the last. The
     # d0 = 0.1 stage must then converge in fewer iterations than as shipped
-    # (18x41: 2994 against 4005; 36x82: 5460 against 44300,
-    # benchmarks/vessel_case3_viscous.txt).
+    # (18x41: 2994 against 4005; 36x82: 5460 against more than 6000,
+    # benchmarks/vessel_case3_viscous.txt, and 44300 in a hand run, README).
     import re
     from pathlib import Path
 
@@ -211,14 +211,15 @@ def test_case3_viscous_bed_stress_correction_shortens_the_first_stage(vessel_run
     shipped = first_stage(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"])
     assert shipped is not None
     case = tmp_path / "viscous"
-    setup_vessel(case, preset="paper-case3", grid="18x41", max_iterations=str(shipped))
+    cap = int(0.85 * shipped)  # the first stage must end within it
+    setup_vessel(case, preset="paper-case3", grid="18x41", max_iterations=str(cap))
     fv = case / "system" / "fvSolution"
     text, n = re.subn(r"^(\s*viscous\s+)-1;", r"\g<1>0.1;", fv.read_text(), flags=re.M)
     assert n == 1
     fv.write_text(text)
     run_case(case, show_progress=False)
     with_viscous = first_stage(case)
-    assert with_viscous is not None and with_viscous < 0.85 * shipped, (with_viscous, shipped)
+    assert with_viscous is not None and with_viscous <= cap, (with_viscous, shipped)
 
 
 def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):

@@ -81,7 +81,7 @@
         {
             piTypes[patchi] = fvp.type();
         }
-        else if (!levelByLoad && alphaS.boundaryField()[patchi].fixesValue())
+        else if (!levelByLoad && alphaFixedPatch[patchi])
         {
             piTypes[patchi] = fixedValueFvPatchScalarField::typeName;
         }
@@ -129,16 +129,12 @@
     if (cVisc > 0)
     {
         scalarField PiVisc(cVisc*eta.primitiveField()*divS.primitiveField());
-        // not in the cells at the inflow faces: their Pi is the anchor of
-        // the level (inletLoadLevel.H), a local change there would shift
-        // the whole column
+        // not in the cells at the faces where r_s is imposed (inlet and
+        // outlet, createFields.H): their Pi is the anchor of the level
+        // (inletLoadLevel.H), a local change there would shift the column
         forAll(mesh.boundary(), patchi)
         {
-            if
-            (
-                !polyPatch::constraintType(mesh.boundary()[patchi].type())
-             && alphaS.boundaryField()[patchi].fixesValue()
-            )
+            if (alphaFixedPatch[patchi])
             {
                 UIndirectList<scalar>
                 (
@@ -147,7 +143,8 @@
             }
         }
         PiCorr.primitiveFieldRef() -= PiVisc;
-        if (reportWhere)
+        // (per processor; none on a processor without cells)
+        if (reportWhere && mesh.nCells() > 0)
         {
             const label i = findMax(mag(PiVisc)());
             Info<< "Where: viscous Pi' " << -PiVisc[i] << " Pa at "

@@ -139,6 +139,17 @@ forAll(P.boundaryField(), patchi)
 alphaS.correctBoundaryConditions();
 alphaF = 1 - alphaS;
 
+// Patches where alpha.solid is imposed: the anchor of the bed-stress level
+// (bedStressEqn.H, inletLoadLevel.H). fixesValue() is also true for
+// inletOutlet (mixed), so the outlet counts as well as the inlet.
+boolList alphaFixedPatch(mesh.boundary().size(), false);
+forAll(alphaFixedPatch, patchi)
+{
+    alphaFixedPatch[patchi] =
+        !polyPatch::constraintType(mesh.boundary()[patchi].type())
+     && alphaS.boundaryField()[patchi].fixesValue();
+}
+
 // Fill P from the EOS (internal and non-imposed boundary values)
 #include "updateP.H"
 
@@ -235,16 +246,17 @@ if (bedStressDamping < 0)
 }
 
 // Viscous part of the bed-stress correction (SIMPLE.bedStressViscous c,
-// default 0 = off): Pi' gains -c eta div(r_s U_s), cell by cell. The drag
-// mobility of the correction (bedStressEqn.H) is the solid's response to a
+// default 0 = off): Pi' gains -c eta div(r_s U_s), cell by cell, before
+// the relaxation of the update (so c acts as omega c). The drag mobility
+// of the correction (bedStressEqn.H) is the solid's response to a
 // bed-stress gradient only where the drag holds it; in a Mohr-Coulomb plug
 // the viscosity does. For a compression mode of wavenumber k the response
-// is k^2/(K' + (4/3) eta k^2), whose inverse is K'/k^2 (the Laplacian of
-// the drag mobility) PLUS (4/3) eta: the Schur complement of the viscous
-// solid is the mass matrix over (4/3) eta, as in the Uzawa iteration of
-// Stokes flow (c = 4/3: the full step for a uniform bed; 18x41 and 36x82
-// case 3 only stay stable near 0.1, README). Only the drag part moves
-// fluxes; this part acts through the next momentum solution.
+// of div(r_s U_s) is r_s k^2/(K' + (4/3) r_s eta k^2), K' = k'/r_f^2,
+// whose inverse is K'/(r_s k^2) (the Laplacian of the drag mobility) PLUS
+// (4/3) eta, as in the Uzawa iteration of Stokes flow (c = 4/3: the full
+// step for a uniform bed with transposeStress yes, 1 without; case 3 only
+// stays stable near 0.1, README). Only the drag part moves fluxes; this
+// part acts through the next momentum solution.
 const scalar bedStressViscous
 (
     simple.dict().getOrDefault<scalar>("bedStressViscous", 0)
@@ -332,6 +344,20 @@ const scalar stageBedStressViscous
 (
     continuationDict.getOrDefault<scalar>("viscous", -1)
 );
+if (stageBedStressViscous < 0 && stageBedStressViscous != -1)
+{
+    FatalIOErrorInFunction(continuationDict)
+        << "thresholdContinuation.viscous must be >= 0, or -1 (as"
+        << " SIMPLE.bedStressViscous), not " << stageBedStressViscous
+        << exit(FatalIOError);
+}
+if (stageRelaxCount < -1)
+{
+    FatalIOErrorInFunction(continuationDict)
+        << "thresholdContinuation.relaxStages must be >= 0, or -1 (every"
+        << " stage before the last), not " << stageRelaxCount
+        << exit(FatalIOError);
+}
 if (d0Stage > 0 && (rheology->threshold() <= 0 || d0Factor <= 1))
 {
     FatalIOErrorInFunction(continuationDict)

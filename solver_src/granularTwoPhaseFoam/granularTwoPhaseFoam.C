@@ -251,10 +251,10 @@ int main(int argc, char *argv[])
         const scalar dUs = gMax(dUsCells)/Uref;
         const scalar dUf = gMax(mag(Uf - UfPrev)().primitiveField())/Uref;
 
-        if (reportWhere)
+        if (reportWhere && mesh.nCells() > 0)
         {
             // Where the iteration is still moving: the cells of the largest
-            // solid-velocity and solid-fraction changes
+            // solid-velocity and solid-fraction changes (per processor)
             const label iU = findMax(dUsCells);
             const label iA = findMax(dAlphaCells);
             Info<< "Where: dUs " << dUsCells[iU] << " m/s at "

@@ -1,21 +1,18 @@
 // Level of the bed-stress correction Pi' (SIMPLE.inletLoad yes): shift Pi'
 // so that, after the relaxed update Pi + omega Pi', the cells next to the
-// inflow faces (those where r_s is imposed) carry on average (weighted by
-// face area) the bed stress r_s P of their faces. A uniform shift moves no
+// faces where r_s is imposed (alphaFixedPatch, createFields.H: the inflow,
+// and the outlet's inletOutlet) carry on average (weighted by face area)
+// the bed stress r_s P of their faces. A uniform shift moves no
 // flux; it sets how much solid the vessel holds.
 {
     scalar sumArea = 0, sumDeficit = 0;
     forAll(mesh.boundary(), patchi)
     {
-        const fvPatchScalarField& alphaB = alphaS.boundaryField()[patchi];
-        if
-        (
-            polyPatch::constraintType(mesh.boundary()[patchi].type())
-         || !alphaB.fixesValue()
-        )
+        if (!alphaFixedPatch[patchi])
         {
             continue;
         }
+        const fvPatchScalarField& alphaB = alphaS.boundaryField()[patchi];
         const labelUList& faceCells = mesh.boundary()[patchi].faceCells();
         const scalarField& area = mesh.magSf().boundaryField()[patchi];
         const scalarField& PB = P.boundaryField()[patchi];

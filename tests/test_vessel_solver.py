@@ -160,26 +160,32 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     assert slice_mean < P[below].mean() < 0.2 * 5.3e3
 
 
+def _case3_edited(case, pattern: str, repl: str, **flags):
+    """A set-up 18x41 paper-case3 case whose fvSolution has one line edited."""
+    import re
+
+    from foamgran.vessel.setup import setup_vessel
+
+    setup_vessel(case, preset="paper-case3", grid="18x41", **flags)
+    fv = case / "system" / "fvSolution"
+    text, n = re.subn(pattern, repl, fv.read_text(), flags=re.M)
+    assert n == 1, pattern
+    fv.write_text(text)
+    return case
+
+
 def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):
     # In the Mohr-Coulomb plug the momentum interpolation that would hold r_s P
     # smooth is weighted by 1/A_s, which the plug viscosity makes tiny: the
     # column's P alternates from row to row (36 % of the mean on 18x41).
     # SIMPLE.bedStressDamping 1 puts a compact-stencil damping of r_s P in the
     # solid flux; the column must come out smooth and the run converge.
-    import re
-
     from foamgran.post.dispatch import post_case
     from foamgran.post.vessel import column_sawtooth
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
 
     plain = vessel_runs(preset="paper-case3", grid="18x41")
-    case = tmp_path / "damped"
-    setup_vessel(case, preset="paper-case3", grid="18x41")
-    fv = case / "system" / "fvSolution"
-    text, n = re.subn(r"^(\s*bedStressDamping\s+)0;", r"\g<1>1;", fv.read_text(), flags=re.M)
-    assert n == 1
-    fv.write_text(text)
+    case = _case3_edited(tmp_path / "damped", r"^(\s*bedStressDamping\s+)0;", r"\g<1>1;")
     run_case(case, show_progress=False)
     s = post_case(case)
     assert s["converged"] is True
@@ -197,11 +203,9 @@ def test_case3_viscous_bed_stress_correction_shortens_the_first_stage(vessel_run
     # d0 = 0.1 stage must then converge in fewer iterations than as shipped
     # (18x41: 2994 against 4005; 36x82: 5460 against more than 6000,
     # benchmarks/vessel_case3_viscous.txt, and 44300 in a hand run, README).
-    import re
     from pathlib import Path
 
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
 
     def first_stage(case_dir) -> int | None:
         """Iterations of the first d0 stage; None while it is still running."""
@@ -210,13 +214,8 @@ def test_case3_viscous_bed_stress_correction_shortens_the_first_stage(vessel_run
 
     shipped = first_stage(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"])
     assert shipped is not None
-    case = tmp_path / "viscous"
     cap = int(0.85 * shipped)  # the first stage must end within it
-    setup_vessel(case, preset="paper-case3", grid="18x41", max_iterations=str(cap))
-    fv = case / "system" / "fvSolution"
-    text, n = re.subn(r"^(\s*viscous\s+)-1;", r"\g<1>0.1;", fv.read_text(), flags=re.M)
-    assert n == 1
-    fv.write_text(text)
+    case = _case3_edited(tmp_path / "viscous", r"^(\s*viscous\s+)-1;", r"\g<1>0.1;", max_iterations=str(cap))
     run_case(case, show_progress=False)
     with_viscous = first_stage(case)
     assert with_viscous is not None and with_viscous <= cap, (with_viscous, shipped)

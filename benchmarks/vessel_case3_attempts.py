@@ -141,7 +141,8 @@ def run_and_read(case: Path) -> tuple[dict, dict | None]:
     row = {"status": res.status, "iterations": res.iterations,
            "wall_time_s": time.perf_counter() - t0, "continuity_error": last_continuity_error(case),
            # max|P - P 1000 iterations before|/max P at the end (solver's drift report)
-           "drift_P": res.drift[-1][2] if res.drift else None}
+           "drift_P": res.drift[-1][2] if res.drift else None,
+           "stages": res.stages}  # [d0, started after iteration] per continuation stage
     ax = post_case(case)["axial"] if res.status in ("converged", "not_converged") else None
     return row, ax
 

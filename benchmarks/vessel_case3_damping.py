@@ -36,8 +36,7 @@ def one(tmp: Path, c: float, grid: str, cap: int) -> dict:
     setup_vessel(case, preset="paper-case3", grid=grid, max_iterations=str(cap), force=True)
     _edit(case / "system" / "fvSolution", r"^(\s*bedStressDamping\s+)\S+;", rf"\g<1>{c:g};")
     run, ax = run_and_read(case)
-    stages = json.loads((case / "run.json").read_text()).get("stages", [])
-    row = {"c": c, "stages": stages} | run
+    row = {"c": c} | run
     if ax is not None:
         depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
         row |= {"depth_m": depth.tolist(), "P_Pa": P.tolist(), "sawtooth": column_sawtooth(ax),

@@ -9,8 +9,7 @@ stages before the last. Variants: "shipped" (c = 0), "stages" (0.1 in the
 stages before the last, 0 in the last), "all" (0.1 in every stage). Prints,
 per variant, the end, the iterations each d0 stage took (the stage a run
 ended in without converging, at the cap or by divergence, is marked "+"),
-the last drift report and P on
-mid-radius. One run each: iterations exact, times indicative.
+the last drift report and P on mid-radius. One run each: iterations exact, times indicative.
 """
 
 from __future__ import annotations
@@ -45,8 +44,7 @@ def one(tmp: Path, name: str, grid: str, cap: int) -> dict:
     _edit(fv, r"^(\s*bedStressViscous\s+)\S+;", rf"\g<1>{simple:g};")
     _edit(fv, r"^(\s*viscous\s+)\S+;", rf"\g<1>{stages:g};")
     run, ax = run_and_read(case)
-    row = {"variant": name, "bedStressViscous": simple, "stage_viscous": stages,
-           "stages": json.loads((case / "run.json").read_text()).get("stages", [])} | run
+    row = {"variant": name, "bedStressViscous": simple, "stage_viscous": stages} | run
     row |= mid_radius_columns(ax)
     print(f"  done: {name}: {row['status']} {row['iterations']}", file=sys.stderr, flush=True)
     return row

@@ -234,16 +234,7 @@ const bool bedStressCorrection
 // the full compact-stencil mobility for the alternating mode. Not a cure:
 // where r_s P is steep (the inlet load) it dominates the solid flux and
 // smears the drop (README, case 3).
-const scalar bedStressDamping
-(
-    simple.dict().getOrDefault<scalar>("bedStressDamping", 0)
-);
-if (bedStressDamping < 0)
-{
-    FatalIOErrorInFunction(simple.dict())
-        << "SIMPLE.bedStressDamping must be >= 0 (0 = off), not "
-        << bedStressDamping << exit(FatalIOError);
-}
+const scalar bedStressDamping(readCoefficient(simple.dict(), "bedStressDamping"));
 
 // Viscous part of the bed-stress correction (SIMPLE.bedStressViscous c,
 // default 0 = off): Pi' gains -c eta div(r_s U_s), cell by cell, before
@@ -257,16 +248,7 @@ if (bedStressDamping < 0)
 // step for a uniform bed with transposeStress yes, 1 without; case 3 only
 // stays stable near 0.1, README). Only the drag part moves fluxes; this
 // part acts through the next momentum solution.
-const scalar bedStressViscous
-(
-    simple.dict().getOrDefault<scalar>("bedStressViscous", 0)
-);
-if (bedStressViscous < 0)
-{
-    FatalIOErrorInFunction(simple.dict())
-        << "SIMPLE.bedStressViscous must be >= 0 (0 = off), not "
-        << bedStressViscous << exit(FatalIOError);
-}
+const scalar bedStressViscous(readCoefficient(simple.dict(), "bedStressViscous"));
 
 // Level of the bed-stress correction (SIMPLE.inletLoad, default no). With
 // the solid velocity fixed on every boundary and the discharge set to the

@@ -79,6 +79,24 @@ Description
 #include "iterationMarkers.H"
 #include "granularFrictionWallFvPatchScalarField.H"
 
+// SIMPLE.<key>: a coefficient that is off at 0 (the default) and must not
+// be negative
+static Foam::scalar readCoefficient
+(
+    const Foam::dictionary& simpleDict,
+    const Foam::word& key
+)
+{
+    const Foam::scalar c(simpleDict.getOrDefault<Foam::scalar>(key, 0));
+    if (c < 0)
+    {
+        FatalIOErrorInFunction(simpleDict)
+            << "SIMPLE." << key << " must be >= 0 (0 = off), not " << c
+            << Foam::exit(Foam::FatalIOError);
+    }
+    return c;
+}
+
 // Relax a momentum matrix by factor if positive, else as fvSolution says
 static void relaxMomentum(Foam::fvVectorMatrix& eqn, const Foam::scalar factor)
 {

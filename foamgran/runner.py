@@ -162,23 +162,29 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     if np > 1:
         if shutil.which("mpirun") is None:
             raise UserError("--np: mpirun not found; apt-get install openmpi-bin, or run with --np 1")
-        _write_decompose_dict(case, np)
-        run_utility(["decomposePar", "-force"], case, env, "log.decomposePar")
         cmd = ["mpirun", *(["--allow-run-as-root"] if os.geteuid() == 0 else []), "--oversubscribe", "-np", str(np), *cmd, "-parallel"]
     logf = case / f"log.{solver}"
     progress = Progress(f"{case.name} {solver}", _max_iterations(case)) if show_progress else None
     t0 = time.monotonic()
     proc: subprocess.Popen | None = None
+    step = "decomposePar" if np > 1 else solver  # what a stop interrupts
     try:
+        if np > 1:
+            _write_decompose_dict(case, np)
+            run_utility(["decomposePar", "-force"], case, env, "log.decomposePar")
+            step = solver
         with open(logf, "w") as out:
             # its own session: only this runner stops it, and always does
             proc = subprocess.Popen(cmd, cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT,
                                     start_new_session=True)
         it, marker, detail, stages, drift = _watch(proc, logf, progress)
         rc = proc.wait()
+        wall = time.monotonic() - t0
+        step = "reconstructPar"
+        unreconstructed = _reconstruct(case, env) if np > 1 else ""
     except KeyboardInterrupt:
         with signals_held():  # a second Ctrl-C or SIGTERM must not cut this short
-            if proc is not None:
+            if proc is not None and proc.poll() is None:
                 proc.send_signal(signal.SIGTERM)
                 try:
                     proc.wait(timeout=10)
@@ -187,26 +193,58 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
                     proc.wait()
             if progress:
                 progress.done()
-            res = RunResult("interrupted", False, 0, time.monotonic() - t0, solver, np, logf.name,
-                            f"interrupted; log and last written time {_latest_time(case)} kept")
+            if step == "decomposePar":
+                it, msg = 0, "interrupted in decomposePar, before the solver started"
+            else:
+                # a parallel run's last written time is brought into the case
+                note = _reconstruct(case, env) if np > 1 else ""
+                it = _last_iteration(logf)
+                msg = (f"interrupted{' in reconstructPar' if step == 'reconstructPar' else ''}; "
+                       f"log {logf.name} and last written time {_latest_time(case)} kept{note}")
+            res = RunResult("interrupted", False, it, time.monotonic() - t0, solver, np, logf.name, msg)
             (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
         raise
-    wall = time.monotonic() - t0
-    if np > 1 and marker in ("converged", "not_converged"):
-        run_utility(["reconstructPar", "-latestTime"], case, env, "log.reconstructPar")
-    if marker == "converged" and rc == 0:
+    if unreconstructed and marker in ("converged", "not_converged"):
+        # the solver's answer is only in processor*/: post cannot read it
+        status, msg = "failed", f"solver ended {marker.replace('_', ' ')} after {it} iterations{unreconstructed}"
+    elif marker == "converged" and rc == 0:
         status, msg = "converged", f"converged in {it} iterations ({wall:.1f} s)"
     elif marker == "not_converged":
         status, msg = "not_converged", f"not converged after {it} iterations; last iteration written"
     elif marker == "diverged" or rc == 3:
-        status, msg = "diverged", f"diverged ({detail}); log {logf.name} and last good time {_latest_time(case)} kept"
+        status, msg = "diverged", (f"diverged ({detail}); log {logf.name} and last good time "
+                                   f"{_latest_time(case)} kept{unreconstructed}")
     else:
-        status, msg = "failed", f"solver failed (exit {rc}: {detail or 'see log'}); log {logf.name} kept"
+        status, msg = "failed", f"solver failed (exit {rc}: {detail or 'see log'}); log {logf.name} kept{unreconstructed}"
     if status == "converged" and drift:
         msg += f"; P moved {drift[-1][2]:.1e} of max P over the last {drift[-1][1]} iterations"
     res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg, stages, drift)
     (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
     return res
+
+
+def _reconstruct(case: Path, env: dict[str, str]) -> str:
+    """Bring a parallel run's last written time into the case; "" when done
+    (or nothing was written), else a note for the run's message."""
+    if not any(p.is_dir() and p.name != "0" and re.fullmatch(r"\d+(\.\d+)?", p.name)
+               for p in (case / "processor0").glob("*")):
+        return ""
+    try:
+        run_utility(["reconstructPar", "-latestTime"], case, env, "log.reconstructPar")
+    except UserError as e:
+        return f"; reconstructPar failed, the results are in processor*/ ({e})"
+    return ""
+
+
+def _last_iteration(logf: Path) -> int:
+    """The last `Time = N` of a solver log (read from its end: logs are long)."""
+    if not logf.is_file():
+        return 0
+    with open(logf, "rb") as fh:
+        fh.seek(max(0, fh.seek(0, os.SEEK_END) - 65536))
+        tail = fh.read().decode(errors="replace")
+    found = re.findall(r"^Time = (\d+)", tail, re.M)
+    return int(found[-1]) if found else 0
 
 
 def _write_decompose_dict(case: Path, np: int) -> None:

@@ -85,8 +85,12 @@ def _solvers_in(folder: Path) -> list[int]:
     return pids
 
 
-@pytest.mark.parametrize("signame", ["SIGINT", "SIGTERM"])
-def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys, signame):
+def _written_times(folder: Path) -> list[int]:
+    return [int(p.name) for p in folder.iterdir() if p.name.isdigit() and p.name != "0"] if folder.is_dir() else []
+
+
+@pytest.mark.parametrize("signame,np_", [("SIGINT", 1), ("SIGTERM", 1), ("SIGTERM", 2)])
+def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys, signame, np_):
     import signal
     import subprocess
     import sys
@@ -99,12 +103,14 @@ def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys
     # suite started in the background (`cmd &` without job control) passes
     # SIGINT down as ignored, and Python then installs no KeyboardInterrupt
     # handler. Restore the default in the child so the test sees what a user does.
-    proc = subprocess.Popen([sys.executable, "-m", "foamgran", "run", str(case), "--quiet"],
+    proc = subprocess.Popen([sys.executable, "-m", "foamgran", "run", str(case), "--quiet", "--np", str(np_)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     log = case / "log.granularSimpleFoam"
+    # a parallel run writes its times in processor*/ first
+    written = case / "processor0" if np_ > 1 else case
     deadline = time.monotonic() + 60
-    while time.monotonic() < deadline and not any(p.name.isdigit() and p.name != "0" for p in case.iterdir()):
+    while time.monotonic() < deadline and not _written_times(written):
         time.sleep(0.2)
     # Ctrl-C, or `kill` / a batch system's stop: both stop the solver too
     proc.send_signal(getattr(signal, signame))
@@ -115,7 +121,10 @@ def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys
     run = json.loads((case / "run.json").read_text())
     assert run["status"] == "interrupted" and run["converged"] is False
     assert log.is_file() and "Time = " in log.read_text()
-    assert any(p.name.isdigit() and p.name != "0" for p in case.iterdir())
+    # the iterations it got to, and (parallel) its last written time
+    # reconstructed into the case, where post reads it
+    assert run["iterations"] >= max(_written_times(written)) >= 20
+    assert max(_written_times(case)) == max(_written_times(written))
 
 
 def test_stopped_sweep_stops_its_cases_and_starts_no_more(build, tmp_path):
@@ -145,3 +154,39 @@ def test_stopped_sweep_stops_its_cases_and_starts_no_more(build, tmp_path):
     assert json.loads((first / "run.json").read_text())["status"] == "interrupted"
     assert "Time = " in (first / "log.granularSimpleFoam").read_text()
     assert not (out / "cases" / "channel_phi20").exists() and not (out / "cases" / "channel_phi30").exists()
+
+
+def test_parallel_run_stopped_in_decompose_or_failing_reconstruct_records_run_json(build, tmp_path, capsys,
+                                                                                    monkeypatch):
+    # A stop while decomposePar runs, and a reconstructPar that fails after
+    # the solver ended: either way run.json says what happened
+    from foamgran import runner
+    from foamgran.errors import UserError
+
+    case = tmp_path / "c"
+    assert cli("setup", "channel", case, "--cells", "8x24", capsys=capsys)[0] == 0
+    _edit(case / "system" / "controlDict", r"^endTime\s+\d+;", "endTime         40;")
+    real = runner.run_utility
+
+    def stop_in_decompose(cmd, *args):
+        if cmd[0] == "decomposePar":
+            raise KeyboardInterrupt
+        return real(cmd, *args)
+
+    monkeypatch.setattr(runner, "run_utility", stop_in_decompose)
+    with pytest.raises(KeyboardInterrupt):
+        runner.run_case(case, np=2, show_progress=False)
+    run = json.loads((case / "run.json").read_text())
+    assert run["status"] == "interrupted" and run["iterations"] == 0
+    assert "decomposePar" in run["message"]
+
+    def fail_reconstruct(cmd, *args):
+        if cmd[0] == "reconstructPar":
+            raise UserError("reconstructPar failed: test")
+        return real(cmd, *args)
+
+    monkeypatch.setattr(runner, "run_utility", fail_reconstruct)
+    res = runner.run_case(case, np=2, show_progress=False)
+    run = json.loads((case / "run.json").read_text())
+    assert res.status == run["status"] == "failed" and run["iterations"] == 40
+    assert "not converged" in run["message"] and "processor*/" in run["message"]

@@ -88,8 +88,15 @@ def _max_iterations(case: Path) -> int:
     return int(m.group(1)) if m else 0
 
 
+def _written_times(folder: Path) -> list[str]:
+    """The time folders a run wrote in `folder` (not the initial 0)."""
+    if not folder.is_dir():
+        return []
+    return [p.name for p in folder.iterdir() if p.is_dir() and re.fullmatch(r"\d+(\.\d+)?", p.name) and p.name != "0"]
+
+
 def _latest_time(case: Path) -> str:
-    times = [p.name for p in case.iterdir() if p.is_dir() and re.fullmatch(r"\d+(\.\d+)?", p.name) and p.name != "0"]
+    times = _written_times(case)
     return max(times, key=float) if times else "0 (no iteration was written)"
 
 
@@ -226,8 +233,7 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
 def _reconstruct(case: Path, env: dict[str, str]) -> str:
     """Bring a parallel run's last written time into the case; "" when done
     (or nothing was written), else a note for the run's message."""
-    if not any(p.is_dir() and p.name != "0" and re.fullmatch(r"\d+(\.\d+)?", p.name)
-               for p in (case / "processor0").glob("*")):
+    if not _written_times(case / "processor0"):
         return ""
     try:
         run_utility(["reconstructPar", "-latestTime"], case, env, "log.reconstructPar")

@@ -86,7 +86,9 @@ def _solvers_in(folder: Path) -> list[int]:
 
 
 def _written_times(folder: Path) -> list[int]:
-    return [int(p.name) for p in folder.iterdir() if p.name.isdigit() and p.name != "0"] if folder.is_dir() else []
+    from foamgran.runner import _written_times as written
+
+    return [int(float(t)) for t in written(folder)]
 
 
 @pytest.mark.parametrize("signame,np_", [("SIGINT", 1), ("SIGTERM", 1), ("SIGTERM", 2)])

@@ -100,10 +100,11 @@ def _latest_time(case: Path) -> str:
     return max(times, key=float) if times else "0 (no iteration was written)"
 
 
-def _watch(proc: subprocess.Popen, logf: Path,
-           progress: Progress | None) -> tuple[int, str, str, list[list[float]], list[list[float]]]:
-    """Follow the log while the solver runs; returns (iterations, marker, detail, stages, drift)."""
-    it, conv, marker, detail, stage = 0, "", "", "", ""
+def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None,
+           start: int = 0) -> tuple[int, str, str, list[list[float]], list[list[float]]]:
+    """Follow the log while the solver runs (from iteration `start`); returns
+    (iterations, marker, detail, stages, drift)."""
+    it, conv, marker, detail, stage = start, "", "", "", ""
     stages: list[list[float]] = []
     drift: list[list[float]] = []
     with open(logf, errors="replace") as fh:
@@ -171,6 +172,10 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
             raise UserError("--np: mpirun not found; apt-get install openmpi-bin, or run with --np 1")
         cmd = ["mpirun", *(["--allow-run-as-root"] if os.geteuid() == 0 else []), "--oversubscribe", "-np", str(np), *cmd, "-parallel"]
     logf = case / f"log.{solver}"
+    # startFrom latestTime: a second run goes on from the last written time
+    # (and the continuation stage it had reached); the earlier log is kept
+    start = max((int(float(t)) for t in _written_times(case)), default=0)
+    _keep_previous(logf)
     progress = Progress(f"{case.name} {solver}", _max_iterations(case)) if show_progress else None
     t0 = time.monotonic()
     proc: subprocess.Popen | None = None
@@ -184,7 +189,7 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
             # its own session: only this runner stops it, and always does
             proc = subprocess.Popen(cmd, cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT,
                                     start_new_session=True)
-        it, marker, detail, stages, drift = _watch(proc, logf, progress)
+        it, marker, detail, stages, drift = _watch(proc, logf, progress, start)
         rc = proc.wait()
         wall = time.monotonic() - t0
         step = "reconstructPar"
@@ -228,6 +233,15 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg, stages, drift)
     (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
     return res
+
+
+def _keep_previous(logf: Path) -> None:
+    """Move an earlier run's log aside (log.<solver>.1, .2, ...)."""
+    if logf.is_file():
+        n = 1
+        while logf.with_name(f"{logf.name}.{n}").exists():
+            n += 1
+        logf.rename(logf.with_name(f"{logf.name}.{n}"))
 
 
 def _reconstruct(case: Path, env: dict[str, str]) -> str:

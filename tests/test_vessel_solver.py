@@ -221,6 +221,33 @@ def test_case3_viscous_bed_stress_correction_shortens_the_first_stage(vessel_run
     assert with_viscous is not None and with_viscous <= cap, (with_viscous, shipped)
 
 
+def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_runs, tmp_path):
+    # `foamgran run` on a case that has results goes on from its last written
+    # time (startFrom latestTime). The d0 continuation's stage goes with the
+    # fields (<time>/uniform/continuation): the second run must go on at
+    # d0 = 1e-3, not start again at 0.1; the first run's log is kept.
+    import re
+    from pathlib import Path
+
+    from foamgran.runner import run_case
+    from foamgran.vessel.setup import setup_vessel
+
+    shipped = json.loads((Path(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"]) / "run.json").read_text())
+    cap = int(shipped["stages"][1][1]) + 300  # 300 iterations into d0 = 1e-3
+    case = setup_vessel(tmp_path / "again", preset="paper-case3", grid="18x41", max_iterations=str(cap))
+    first = run_case(case, show_progress=False)
+    assert first.status == "not_converged" and [d for d, _ in first.stages] == [0.1, 0.001]
+    assert (case / str(cap) / "uniform" / "continuation").is_file()
+    cd = case / "system" / "controlDict"
+    cd.write_text(re.sub(r"^endTime\s+\d+;", f"endTime         {cap + 50};", cd.read_text(), flags=re.M))
+    again = run_case(case, show_progress=False)
+    assert again.iterations == cap + 50 and again.stages == [[0.001, cap]]
+    log = (case / "log.granularTwoPhaseFoam").read_text()
+    assert f"Continuation resumed at iteration {cap}: stage 1" in log
+    assert re.search(r"^Time = (\d+)", log, re.M).group(1) == str(cap + 1)
+    assert "Threshold continuation: d0 = 0.1 1/s" in (case / "log.granularTwoPhaseFoam.1").read_text()
+
+
 def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):
     # Every solid boundary velocity is imposed, so steady solid continuity
     # leaves how much solid the vessel holds free; inlet_load (paper-case3)

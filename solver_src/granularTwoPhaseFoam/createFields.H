@@ -347,6 +347,28 @@ if (d0Stage > 0 && (rheology->threshold() <= 0 || d0Factor <= 1))
         << " (MohrCoulomb) and factor > 1" << exit(FatalIOError);
 }
 
+// The continuation's state goes with every written time
+// (<time>/uniform/continuation): a run continued from its last written time
+// (controlDict startFrom latestTime) goes on in the stage it had reached,
+// instead of starting the continuation again at "from" on a bed already
+// converged at a smaller d0
+IOdictionary continuationState
+(
+    IOobject
+    (
+        "continuation", runTime.timeName(), "uniform", runTime,
+        IOobject::READ_IF_PRESENT,
+        d0Stage > 0 ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+    )
+);
+if (d0Stage > 0 && continuationState.found("d0"))
+{
+    d0Stage = max(continuationState.get<scalar>("d0"), rheology->threshold());
+    stageIndex = continuationState.get<label>("stage");
+    Info<< "Continuation resumed at iteration " << runTime.timeName()
+        << ": stage " << stageIndex << nl << endl;
+}
+
 // Divergence guard: a velocity this many times the largest boundary speed
 // means the iteration has blown up
 const scalar divergenceFactor

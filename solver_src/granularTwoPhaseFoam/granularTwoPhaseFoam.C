@@ -315,6 +315,12 @@ int main(int argc, char *argv[])
             #include "thresholdStage.H"
             nInside = 0;
         }
+        // (written with the fields: createFields.H)
+        if (d0Stage > 0)
+        {
+            continuationState.set("d0", d0Stage);
+            continuationState.set("stage", stageIndex);
+        }
 
         if (nInside >= nConverged || !runTime.run())
         {

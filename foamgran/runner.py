@@ -29,6 +29,7 @@ _TIME = re.compile(r"^Time = (\S+)")
 _CONV = re.compile(r"^Convergence: (.*)")
 _CONVERGED = re.compile(r"^CONVERGED in (\d+) iterations")
 _DIVERGED = re.compile(r"^DIVERGED: (.*)")
+_STOPPED = re.compile(r"^STOPPED at iteration (\d+)")
 _FATAL = re.compile(r"FOAM FATAL")
 _STAGE = re.compile(r"^Threshold continuation: d0 = (\S+)")
 _DRIFT = re.compile(r"^Drift over (\d+) iterations: P (\S+)")
@@ -49,6 +50,9 @@ class RunResult:
     # [iteration, window, max|P - P(window iterations before)|/max|P|]
     # (granularTwoPhaseFoam): a converged run can still drift slowly
     drift: list[list[float]] = field(default_factory=list)
+    # iteration this run went on from (0: from the start; run.json of a
+    # second run on the same case)
+    restart_from: int = 0
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -57,8 +61,8 @@ class RunResult:
 class Progress:
     """One status line, redrawn in place on a terminal, every few seconds otherwise."""
 
-    def __init__(self, label: str, cap: int, stream=sys.stderr) -> None:
-        self.label, self.cap, self.stream = label, cap, stream
+    def __init__(self, label: str, cap: int, start: int = 0, stream=sys.stderr) -> None:
+        self.label, self.cap, self.start, self.stream = label, cap, start, stream
         self.tty = stream.isatty()
         self.t0 = time.monotonic()
         self.last = 0.0
@@ -69,7 +73,7 @@ class Progress:
             return
         self.last = now
         el = now - self.t0
-        per = 1e3 * el / it if it else 0.0
+        per = 1e3 * el / (it - self.start) if it > self.start else 0.0
         line = f"[{self.label}] iteration {it}/{self.cap}  {conv}  {per:.1f} ms/iter  {el:.1f} s"
         if self.tty:
             self.stream.write("\r" + line[:150].ljust(150))
@@ -100,14 +104,23 @@ def _latest_time(case: Path) -> str:
     return max(times, key=float) if times else "0 (no iteration was written)"
 
 
-def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None,
-           start: int = 0) -> tuple[int, str, str, list[list[float]], list[list[float]]]:
-    """Follow the log while the solver runs (from iteration `start`); returns
-    (iterations, marker, detail, stages, drift)."""
-    it, conv, marker, detail, stage = start, "", "", "", ""
-    stages: list[list[float]] = []
-    drift: list[list[float]] = []
+@dataclass
+class _Seen:
+    """What the solver's log has shown so far; the stop path reads it too."""
+    it: int  # last iteration (the restart iteration before the first)
+    conv: str = ""
+    marker: str = ""
+    detail: str = ""
+    stage: str = ""
+    stages: list[list[float]] = field(default_factory=list)
+    drift: list[list[float]] = field(default_factory=list)
+    offset: int = 0  # where in the log to go on reading
+
+
+def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None, seen: _Seen) -> None:
+    """Follow the log from seen.offset until the solver has ended, updating `seen`."""
     with open(logf, errors="replace") as fh:
+        fh.seek(seen.offset)
         while True:
             line = fh.readline()
             if not line:
@@ -121,35 +134,54 @@ def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None,
                     continue
             else:
                 lines = [line]
+            seen.offset = fh.tell()
             for ln in lines:
                 if m := _TIME.match(ln):
                     try:
-                        it = int(float(m.group(1)))
+                        seen.it = int(float(m.group(1)))
                     except ValueError:
                         pass
                 elif m := _STAGE.match(ln):
-                    stage = f"d0 {m.group(1)}  "  # the continuation stage
-                    stages.append([float(m.group(1)), it])
+                    seen.stage = f"d0 {m.group(1)}  "  # the continuation stage
+                    seen.stages.append([float(m.group(1)), seen.it])
                 elif m := _DRIFT.match(ln):
-                    drift.append([it, int(m.group(1)), float(m.group(2))])
+                    seen.drift.append([seen.it, int(m.group(1)), float(m.group(2))])
                 elif m := _CONV.match(ln):
-                    conv = stage + m.group(1).split(" (")[0]
+                    seen.conv = seen.stage + m.group(1).split(" (")[0]
                     if progress:
-                        progress.update(it, conv)
+                        progress.update(seen.it, seen.conv)
                 elif m := _CONVERGED.match(ln):
-                    marker, it = "converged", int(m.group(1))
+                    seen.marker, seen.it = "converged", int(m.group(1))
+                elif m := _STOPPED.match(ln):
+                    seen.marker, seen.it = "stopped", int(m.group(1))
                 elif m := _DIVERGED.match(ln):
-                    marker, detail = "diverged", m.group(1).strip()
+                    seen.marker, seen.detail = "diverged", m.group(1).strip()
                 elif ln.startswith("NOT CONVERGED"):
-                    marker, detail = "not_converged", ln.strip()
-                elif _FATAL.search(ln) and not marker:
-                    marker = "failed"
-                elif marker == "failed" and not detail and ln.strip():
-                    detail = ln.strip()
+                    seen.marker, seen.detail = "not_converged", ln.strip()
+                elif _FATAL.search(ln) and not seen.marker:
+                    seen.marker = "failed"
+                elif seen.marker == "failed" and not seen.detail and ln.strip():
+                    seen.detail = ln.strip()
     if progress:
-        progress.update(it, conv, force=True)
+        progress.update(seen.it, seen.conv, force=True)
         progress.done()
-    return it, marker, detail, stages, drift
+
+
+def _stop(proc: subprocess.Popen | None) -> None:
+    """End the solver: SIGUSR2 first (controlDict's stopAtWriteNowSignal: it
+    writes its iterate at the end of the iteration and ends), then SIGTERM,
+    then SIGKILL."""
+    if proc is None or proc.poll() is not None:
+        return
+    for sig, grace in ((signal.SIGUSR2, 60), (signal.SIGTERM, 10)):
+        proc.send_signal(sig)
+        try:
+            proc.wait(timeout=grace)
+            return
+        except subprocess.TimeoutExpired:
+            pass
+    proc.kill()
+    proc.wait()
 
 
 def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
@@ -172,67 +204,83 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
             raise UserError("--np: mpirun not found; apt-get install openmpi-bin, or run with --np 1")
         cmd = ["mpirun", *(["--allow-run-as-root"] if os.geteuid() == 0 else []), "--oversubscribe", "-np", str(np), *cmd, "-parallel"]
     logf = case / f"log.{solver}"
+    if np > 1:
+        _reconstruct_newer(case, env)
     # startFrom latestTime: a second run goes on from the last written time
-    # (and the continuation stage it had reached); the earlier log is kept
+    # (and the continuation stage it had reached)
     start = max((int(float(t)) for t in _written_times(case)), default=0)
-    _keep_previous(logf)
-    progress = Progress(f"{case.name} {solver}", _max_iterations(case)) if show_progress else None
+    progress = Progress(f"{case.name} {solver}", _max_iterations(case), start) if show_progress else None
     t0 = time.monotonic()
     proc: subprocess.Popen | None = None
+    seen = _Seen(start)
     step = "decomposePar" if np > 1 else solver  # what a stop interrupts
     try:
         if np > 1:
             _write_decompose_dict(case, np)
             run_utility(["decomposePar", "-force"], case, env, "log.decomposePar")
             step = solver
+        _keep_previous(logf)
         with open(logf, "w") as out:
             # its own session: only this runner stops it, and always does
             proc = subprocess.Popen(cmd, cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT,
                                     start_new_session=True)
-        it, marker, detail, stages, drift = _watch(proc, logf, progress, start)
+        _watch(proc, logf, progress, seen)
         rc = proc.wait()
         wall = time.monotonic() - t0
         step = "reconstructPar"
         unreconstructed = _reconstruct(case, env) if np > 1 else ""
     except KeyboardInterrupt:
         with signals_held():  # a second Ctrl-C or SIGTERM must not cut this short
-            if proc is not None and proc.poll() is None:
-                proc.send_signal(signal.SIGTERM)
-                try:
-                    proc.wait(timeout=10)
-                except subprocess.TimeoutExpired:
-                    proc.kill()
-                    proc.wait()
+            _stop(proc)
             if progress:
                 progress.done()
-            if step == "decomposePar":
-                it, msg = 0, "interrupted in decomposePar, before the solver started"
-            else:
-                # a parallel run's last written time is brought into the case
-                note = _reconstruct(case, env) if np > 1 else ""
-                it = _last_iteration(logf)
-                msg = (f"interrupted{' in reconstructPar' if step == 'reconstructPar' else ''}; "
-                       f"log {logf.name} and last written time {_latest_time(case)} kept{note}")
-            res = RunResult("interrupted", False, it, time.monotonic() - t0, solver, np, logf.name, msg)
-            (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
+            _record_interrupted(case, env, np, step, seen, solver, logf.name, time.monotonic() - t0, start, proc)
         raise
-    if unreconstructed and marker in ("converged", "not_converged"):
+    except BaseException:
+        _stop(proc)  # never leave a solver running
+        raise
+    it, marker, detail = seen.it, seen.marker, seen.detail
+    since = f", from iteration {start}" if start else ""
+    if unreconstructed and marker in ("converged", "not_converged", "stopped"):
         # the solver's answer is only in processor*/: post cannot read it
         status, msg = "failed", f"solver ended {marker.replace('_', ' ')} after {it} iterations{unreconstructed}"
     elif marker == "converged" and rc == 0:
-        status, msg = "converged", f"converged in {it} iterations ({wall:.1f} s)"
+        status, msg = "converged", f"converged in {it} iterations ({wall:.1f} s{since})"
     elif marker == "not_converged":
-        status, msg = "not_converged", f"not converged after {it} iterations; last iteration written"
+        status, msg = "not_converged", f"not converged after {it} iterations{since}; last iteration written"
+    elif marker == "stopped":
+        status, msg = "interrupted", f"stopped by a signal at iteration {it}; last iterate written"
     elif marker == "diverged" or rc == 3:
         status, msg = "diverged", (f"diverged ({detail}); log {logf.name} and last good time "
                                    f"{_latest_time(case)} kept{unreconstructed}")
     else:
         status, msg = "failed", f"solver failed (exit {rc}: {detail or 'see log'}); log {logf.name} kept{unreconstructed}"
-    if status == "converged" and drift:
-        msg += f"; P moved {drift[-1][2]:.1e} of max P over the last {drift[-1][1]} iterations"
-    res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg, stages, drift)
+    if status == "converged" and seen.drift:
+        msg += f"; P moved {seen.drift[-1][2]:.1e} of max P over the last {seen.drift[-1][1]} iterations"
+    res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg, seen.stages, seen.drift,
+                    start)
     (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
     return res
+
+
+def _record_interrupted(case: Path, env: dict[str, str], np: int, step: str, seen: _Seen, solver: str,
+                        log: str, wall: float, start: int, proc: subprocess.Popen | None) -> None:
+    """run.json of a stopped run; a parallel run's last written time is then
+    brought into the case (run.json first: a batch system may not wait)."""
+    if step == "decomposePar":
+        msg = "interrupted in decomposePar, before the solver started"
+    else:
+        if proc is not None and step == solver:
+            _watch(proc, case / log, None, seen)  # the rest of the log
+        ended = f" after the solver ended {seen.marker.replace('_', ' ')}" if step == "reconstructPar" else ""
+        msg = f"interrupted at iteration {seen.it}{ended}; log {log} and last written time {_latest_time(case)} kept"
+    res = RunResult("interrupted", False, seen.it, wall, solver, np, log, msg, seen.stages, seen.drift, start)
+    (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
+    if np > 1 and step == solver:  # (not again after a stop in reconstructPar)
+        note = _reconstruct(case, env)
+        res.message = (f"interrupted at iteration {seen.it}; log {log} and last written time "
+                       f"{_latest_time(case)} kept{note}")
+        (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
 
 
 def _keep_previous(logf: Path) -> None:
@@ -256,15 +304,18 @@ def _reconstruct(case: Path, env: dict[str, str]) -> str:
     return ""
 
 
-def _last_iteration(logf: Path) -> int:
-    """The last `Time = N` of a solver log (read from its end: logs are long)."""
-    if not logf.is_file():
-        return 0
-    with open(logf, "rb") as fh:
-        fh.seek(max(0, fh.seek(0, os.SEEK_END) - 65536))
-        tail = fh.read().decode(errors="replace")
-    found = re.findall(r"^Time = (\d+)", tail, re.M)
-    return int(found[-1]) if found else 0
+def _reconstruct_newer(case: Path, env: dict[str, str]) -> None:
+    """Before decomposing again: a newer time in processor*/ (a reconstruct
+    that failed or was stopped) is brought into the case first, so that
+    decomposePar -force does not delete the newest results."""
+    newest = max(map(float, _written_times(case / "processor0")), default=0.0)
+    if newest <= max(map(float, _written_times(case)), default=0.0):
+        return
+    note = _reconstruct(case, env)
+    if note:
+        raise UserError(f"CASE: processor*/ hold a newer time ({newest:g}) than {case.name}/ and "
+                        f"reconstructPar failed ({note.split('(', 1)[-1].rstrip(')')}); reconstruct it by hand, "
+                        f"or remove processor*/ to go on from the case's own last time")
 
 
 def _write_decompose_dict(case: Path, np: int) -> None:

@@ -123,10 +123,11 @@ def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys
     run = json.loads((case / "run.json").read_text())
     assert run["status"] == "interrupted" and run["converged"] is False
     assert log.is_file() and "Time = " in log.read_text()
-    # the iterations it got to, and (parallel) its last written time
-    # reconstructed into the case, where post reads it
-    assert run["iterations"] >= max(_written_times(written)) >= 20
-    assert max(_written_times(case)) == max(_written_times(written))
+    # stopped by SIGUSR2 (controlDict stopAtWriteNowSignal), it wrote the
+    # iterate it got to, whole, and (parallel) that time is reconstructed
+    # into the case, where post reads it and a second run goes on from it
+    assert f"STOPPED at iteration {run['iterations']}" in log.read_text()
+    assert max(_written_times(case)) == max(_written_times(written)) == run["iterations"] > 20
 
 
 def test_stopped_sweep_stops_its_cases_and_starts_no_more(build, tmp_path):
@@ -192,3 +193,10 @@ def test_parallel_run_stopped_in_decompose_or_failing_reconstruct_records_run_js
     run = json.loads((case / "run.json").read_text())
     assert res.status == run["status"] == "failed" and run["iterations"] == 40
     assert "not converged" in run["message"] and "processor*/" in run["message"]
+    assert not (case / "40").exists() and (case / "processor0" / "40").is_dir()
+
+    # the next parallel run first brings that newer time into the case
+    # (decomposePar -force would delete it) and goes on from it
+    monkeypatch.setattr(runner, "run_utility", real)
+    res = runner.run_case(case, np=2, show_progress=False)
+    assert (case / "40").is_dir() and res.restart_from == 40 and res.iterations == 40

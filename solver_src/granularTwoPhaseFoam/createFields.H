@@ -361,7 +361,8 @@ IOdictionary continuationState
         d0Stage > 0 ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
     )
 );
-if (d0Stage > 0 && continuationState.found("d0"))
+const bool continuationResumed(d0Stage > 0 && continuationState.found("d0"));
+if (continuationResumed)
 {
     d0Stage = max(continuationState.get<scalar>("d0"), rheology->threshold());
     stageIndex = continuationState.get<label>("stage");

@@ -163,8 +163,12 @@ int main(int argc, char *argv[])
     if (d0Stage > 0)
     {
         #include "thresholdStage.H"
-        // the first stage starts from its own eta, as a run at that d0
-        #include "solidViscosity.H"
+        // the first stage starts from its own eta, as a run at that d0; a
+        // resumed run (createFields.H) from the relaxed eta it wrote
+        if (!continuationResumed)
+        {
+            #include "solidViscosity.H"
+        }
     }
 
     Info<< "\nStarting iteration loop\n" << endl;

@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
 Description
     The end-of-run protocol shared by the foamgran solvers: the log markers
-    that foamgran's runner parses (CONVERGED / NOT CONVERGED) and what is
+    that foamgran's runner parses (CONVERGED / NOT CONVERGED / STOPPED) and what is
     written with each. Both write the final iterate, so a capped run keeps
     its last state for inspection.
 \*---------------------------------------------------------------------------*/
@@ -25,11 +25,23 @@ inline void converged(Time& runTime)
     runTime.printExecutionTime(Info);
 }
 
-//- The iteration cap was reached first: write the last iterate and say so
+//- The iteration cap was reached first, or a stop signal ended the loop
+//  early (controlDict OptimisationSwitches stopAtWriteNowSignal): write the
+//  last iterate and say which
 inline void notConverged(Time& runTime)
 {
-    Info<< nl << "NOT CONVERGED: iteration limit "
-        << runTime.timeName() << " reached" << nl << endl;
+    // (a stop signal sets endTime to the current time: compare with the cap)
+    const scalar cap(runTime.controlDict().get<scalar>("endTime"));
+    if (runTime.value() < cap - 0.5*runTime.deltaTValue())
+    {
+        Info<< nl << "STOPPED at iteration " << runTime.timeName()
+            << " by a signal; last iterate written" << nl << endl;
+    }
+    else
+    {
+        Info<< nl << "NOT CONVERGED: iteration limit "
+            << runTime.timeName() << " reached" << nl << endl;
+    }
     runTime.writeNow();
 }
 

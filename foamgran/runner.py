@@ -217,7 +217,10 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     try:
         if np > 1:
             _write_decompose_dict(case, np)
-            run_utility(["decomposePar", "-force"], case, env, "log.decomposePar")
+            # -copyUniform: each processor its own <time>/uniform (the
+            # continuation state), not a link through which all ranks would
+            # write the case's at once
+            run_utility(["decomposePar", "-force", "-copyUniform"], case, env, "log.decomposePar")
             step = solver
         _keep_previous(logf)
         with open(logf, "w") as out:
@@ -267,19 +270,18 @@ def _record_interrupted(case: Path, env: dict[str, str], np: int, step: str, see
                         log: str, wall: float, start: int, proc: subprocess.Popen | None) -> None:
     """run.json of a stopped run; a parallel run's last written time is then
     brought into the case (run.json first: a batch system may not wait)."""
-    if step == "decomposePar":
-        msg = "interrupted in decomposePar, before the solver started"
-    else:
-        if proc is not None and step == solver:
-            _watch(proc, case / log, None, seen)  # the rest of the log
+    def message(note: str = "") -> str:
+        if step == "decomposePar":
+            return "interrupted in decomposePar, before the solver started"
         ended = f" after the solver ended {seen.marker.replace('_', ' ')}" if step == "reconstructPar" else ""
-        msg = f"interrupted at iteration {seen.it}{ended}; log {log} and last written time {_latest_time(case)} kept"
-    res = RunResult("interrupted", False, seen.it, wall, solver, np, log, msg, seen.stages, seen.drift, start)
+        return f"interrupted at iteration {seen.it}{ended}; log {log} and last written time {_latest_time(case)} kept{note}"
+
+    if proc is not None and step == solver:
+        _watch(proc, case / log, None, seen)  # the rest of the log
+    res = RunResult("interrupted", False, seen.it, wall, solver, np, log, message(), seen.stages, seen.drift, start)
     (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
     if np > 1 and step == solver:  # (not again after a stop in reconstructPar)
-        note = _reconstruct(case, env)
-        res.message = (f"interrupted at iteration {seen.it}; log {log} and last written time "
-                       f"{_latest_time(case)} kept{note}")
+        res.message = message(_reconstruct(case, env))
         (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
 
 

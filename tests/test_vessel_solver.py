@@ -221,11 +221,13 @@ def test_case3_viscous_bed_stress_correction_shortens_the_first_stage(vessel_run
     assert with_viscous is not None and with_viscous <= cap, (with_viscous, shipped)
 
 
-def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_runs, tmp_path):
+@pytest.mark.parametrize("np_", [1, 2])
+def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_runs, tmp_path, np_):
     # `foamgran run` on a case that has results goes on from its last written
     # time (startFrom latestTime). The d0 continuation's stage goes with the
     # fields (<time>/uniform/continuation): the second run must go on at
-    # d0 = 1e-3, not start again at 0.1; the first run's log is kept.
+    # d0 = 1e-3, not start again at 0.1; the first run's log is kept. In
+    # parallel the state goes through decomposePar -copyUniform and back.
     import re
     from pathlib import Path
 
@@ -235,12 +237,12 @@ def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_run
     shipped = json.loads((Path(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"]) / "run.json").read_text())
     cap = int(shipped["stages"][1][1]) + 300  # 300 iterations into d0 = 1e-3
     case = setup_vessel(tmp_path / "again", preset="paper-case3", grid="18x41", max_iterations=str(cap))
-    first = run_case(case, show_progress=False)
+    first = run_case(case, np=np_, show_progress=False)
     assert first.status == "not_converged" and [d for d, _ in first.stages] == [0.1, 0.001]
     assert (case / str(cap) / "uniform" / "continuation").is_file()
     cd = case / "system" / "controlDict"
     cd.write_text(re.sub(r"^endTime\s+\d+;", f"endTime         {cap + 50};", cd.read_text(), flags=re.M))
-    again = run_case(case, show_progress=False)
+    again = run_case(case, np=np_, show_progress=False)
     assert again.iterations == cap + 50 and again.stages == [[0.001, cap]] and again.restart_from == cap
     log = (case / "log.granularTwoPhaseFoam").read_text()
     assert f"Continuation resumed at iteration {cap}: stage 1" in log

@@ -203,9 +203,8 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         if shutil.which("mpirun") is None:
             raise UserError("--np: mpirun not found; apt-get install openmpi-bin, or run with --np 1")
         cmd = ["mpirun", *(["--allow-run-as-root"] if os.geteuid() == 0 else []), "--oversubscribe", "-np", str(np), *cmd, "-parallel"]
-    logf = case / f"log.{solver}"
-    if np > 1:
         _reconstruct_newer(case, env)
+    logf = case / f"log.{solver}"
     # startFrom latestTime: a second run goes on from the last written time
     # (and the continuation stage it had reached)
     start = max((int(float(t)) for t in _written_times(case)), default=0)
@@ -315,9 +314,8 @@ def _reconstruct_newer(case: Path, env: dict[str, str]) -> None:
         return
     note = _reconstruct(case, env)
     if note:
-        raise UserError(f"CASE: processor*/ hold a newer time ({newest:g}) than {case.name}/ and "
-                        f"reconstructPar failed ({note.split('(', 1)[-1].rstrip(')')}); reconstruct it by hand, "
-                        f"or remove processor*/ to go on from the case's own last time")
+        raise UserError(f"CASE: processor*/ hold a newer time ({newest:g}) than {case.name}/{note}; reconstruct "
+                        f"it by hand, or remove processor*/ to go on from the case's own last time")
 
 
 def _write_decompose_dict(case: Path, np: int) -> None:

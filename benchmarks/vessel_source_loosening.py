@@ -1,0 +1,80 @@
+"""How much bed stress the liquor of inlets 1 and 2 takes from the chips, by grid.
+
+    .venv/bin/python benchmarks/vessel_source_loosening.py
+
+For each grid the solver puts liquid inlets 1 and 2 into a zone of axis cells
+(radius a, one cell layer of height H; foamgran/vessel/mesh.py). The liquor
+leaves that zone through the chips and its drag pushes them off the axis; the
+bed stress Pi = r_s P at the zone's edge is lower than the column's by dPi
+(foamgran/vessel/source_loosening.py: potential flow from a uniform volume
+source, Table 1's drag, the chips at rest). Where dPi approaches the column's
+own Pi the axis cells go loose. The column's Pi at the inlets' depths is read
+from the benchmarks' converged runs on mid-radius (case 2: 72x164,
+vessel_case2_grids.json; case 3: 18x41, vessel_case3_speed.json), with r_s from
+the EOS inverse. The last rows are zones spread wider than any grid's, as in
+two hand runs on 36x82.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from foamgran.vessel.config import load_vessel_config
+from foamgran.vessel.mesh import vessel_mesh_context
+from foamgran.vessel.source_loosening import source_stress_drop
+
+HERE = Path(__file__).resolve().parent
+GRIDS = ((18, 41), (36, 82), (54, 123), (72, 164))
+SPREAD = ((0.05, 0.3), (0.1, 0.3))  # (radius, height) of the hand-run zones, m
+DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)  # of P_mid_Pa in both benchmark tables
+
+
+def column_pi(cfg, P_mid: list[float], depth: float) -> float:
+    """Bed stress r_s P on mid-radius at `depth` (linear between the table's depths)."""
+    P = float(np.interp(depth, DEPTHS, P_mid))
+    return cfg.eos.r_s(P) * P
+
+
+def main() -> int:
+    cfg = load_vessel_config(None, warn=lambda m: None)
+    c2 = [r for r in json.loads((HERE / "vessel_case2_grids.json").read_text())["rows"] if r["grid"] == "72x164"][0]
+    c3 = [r for r in json.loads((HERE / "vessel_case3_speed.json").read_text()) if r["grid"] == "18x41"][0]
+    inlets = {n: getattr(cfg.ports, n) for n in ("inlet1", "inlet2")}
+    col = {n: (column_pi(cfg, c2["P_mid_Pa"], s.depth), cfg.eos.r_s(float(np.interp(s.depth, DEPTHS, c2["P_mid_Pa"]))),
+               column_pi(cfg, c3["P_mid_Pa"], s.depth), cfg.eos.r_s(float(np.interp(s.depth, DEPTHS, c3["P_mid_Pa"]))))
+           for n, s in inlets.items()}
+    print("Bed stress Pi = r_s P of the column on mid-radius at the inlets' depths:")
+    for n, s in inlets.items():
+        pi2, rs2, pi3, rs3 = col[n]
+        print(f"  {n} ({s.depth:g} m, {s.velocity * s.area:.3e} m^3/s): case 2 (72x164) {pi2:.0f} Pa (r_s {rs2:.3f}), "
+              f"case 3 (18x41) {pi3:.0f} Pa (r_s {rs3:.3f})")
+    print()
+    print("| zone | inlet | radius a (mm) | height H (m) | dPi, case-2 packing (Pa) | / case-2 Pi | "
+          "dPi, case-3 packing (Pa) | / case-3 Pi |")
+    print("|---|---|---|---|---|---|---|---|")
+    rows = []
+    zones = [(f"{nr}x{nz}", vessel_mesh_context(cfg, nr, nz)["ports"]) for nr, nz in GRIDS]
+    for name, ports in zones:
+        for n, s in inlets.items():
+            p = ports[n]
+            a, (d0, d1) = p["cell_radius_m"], p["cell_depth_range_m"]
+            rows.append((name, n, a, d1 - d0))
+    rows += [(f"spread r < {a:g} m", n, a, H) for a, H in SPREAD for n in inlets]
+    out = []
+    for name, n, a, H in rows:
+        s = inlets[n]
+        pi2, rs2, pi3, rs3 = col[n]
+        d2 = source_stress_drop(s.velocity * s.area, a, H, rs2, cfg.drag)
+        d3 = source_stress_drop(s.velocity * s.area, a, H, rs3, cfg.drag)
+        print(f"| {name} | {n} | {a * 1e3:.1f} | {H:.3f} | {d2:.1f} | {d2 / pi2:.3f} | {d3:.1f} | {d3 / pi3:.2f} |")
+        out.append({"zone": name, "inlet": n, "radius_m": a, "height_m": H, "drop_case2_Pa": d2,
+                    "ratio_case2": d2 / pi2, "drop_case3_Pa": d3, "ratio_case3": d3 / pi3})
+    (HERE / "vessel_source_loosening.json").write_text(json.dumps({"column": col, "rows": out}, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -45,7 +45,8 @@ class RunResult:
     np: int
     log: str
     message: str
-    # d0 continuation (Mohr-Coulomb): [d0 1/s, iteration it started after]
+    # d0 continuation (Mohr-Coulomb): [d0 1/s, iteration it started after];
+    # this and drift hold the case's history when a run goes on from another
     stages: list[list[float]] = field(default_factory=list)
     # [iteration, window, max|P - P(window iterations before)|/max|P|]
     # (granularTwoPhaseFoam): a converged run can still drift slowly
@@ -259,10 +260,28 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         status, msg = "failed", f"solver failed (exit {rc}: {detail or 'see log'}); log {logf.name} kept{unreconstructed}"
     if status == "converged" and seen.drift:
         msg += f"; P moved {seen.drift[-1][2]:.1e} of max P over the last {seen.drift[-1][1]} iterations"
-    res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg, seen.stages, seen.drift,
-                    start)
+    stages, drift = _with_history(case, start, seen)
+    res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg, stages, drift, start)
     (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
     return res
+
+
+def _with_history(case: Path, start: int, seen: _Seen) -> tuple[list[list[float]], list[list[float]]]:
+    """Stages and drift reports of the case so far: a run that goes on from
+    iteration `start` adds its own to the earlier run.json's before `start`.
+    (The resumed stage is the earlier run's last one, not a new stage.)"""
+    if start <= 0:
+        return seen.stages, seen.drift
+    try:
+        prev = json.loads((case / RUN_META).read_text())
+        stages = [[float(s[0]), int(s[1])] for s in prev.get("stages", []) if s[1] < start]
+        drift = [[int(d[0]), int(d[1]), float(d[2])] for d in prev.get("drift", []) if d[0] <= start]
+    except (OSError, ValueError, TypeError, IndexError):
+        return seen.stages, seen.drift  # no readable history: this run's own
+    own = seen.stages
+    if stages and own and own[0][0] == stages[-1][0]:
+        own = own[1:]
+    return stages + own, drift + seen.drift
 
 
 def _record_interrupted(case: Path, env: dict[str, str], np: int, step: str, seen: _Seen, solver: str,
@@ -277,7 +296,8 @@ def _record_interrupted(case: Path, env: dict[str, str], np: int, step: str, see
 
     if proc is not None and step == solver:
         _watch(proc, case / log, None, seen)  # the rest of the log
-    res = RunResult("interrupted", False, seen.it, wall, solver, np, log, message(), seen.stages, seen.drift, start)
+    stages, drift = _with_history(case, start, seen)
+    res = RunResult("interrupted", False, seen.it, wall, solver, np, log, message(), stages, drift, start)
     (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
     if np > 1 and step == solver:  # (not again after a stop in reconstructPar)
         res.message = message(_reconstruct(case, env))

@@ -243,7 +243,12 @@ def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_run
     cd = case / "system" / "controlDict"
     cd.write_text(re.sub(r"^endTime\s+\d+;", f"endTime         {cap + 50};", cd.read_text(), flags=re.M))
     again = run_case(case, np=np_, show_progress=False)
-    assert again.iterations == cap + 50 and again.stages == [[0.001, cap]] and again.restart_from == cap
+    assert again.iterations == cap + 50 and again.restart_from == cap
+    # run.json keeps the case's history: the first run's stages, and the
+    # resumed d0 = 1e-3 stage is not a new one
+    assert again.stages == first.stages
+    assert json.loads((case / "run.json").read_text())["stages"] == first.stages
+    assert first.drift and again.drift[: len(first.drift)] == first.drift
     log = (case / "log.granularTwoPhaseFoam").read_text()
     assert f"Continuation resumed at iteration {cap}: stage 1" in log
     assert re.search(r"^Time = (\d+)", log, re.M).group(1) == str(cap + 1)

@@ -22,7 +22,7 @@ from pathlib import Path
 from . import toolchain
 from .casefiles import read_meta, run_utility
 from .errors import UserError
-from .signals import signals_held
+from .signals import signals_deferred, signals_held, unblock_stop_signals
 
 RUN_META = "run.json"
 _TIME = re.compile(r"^Time = (\S+)")
@@ -223,10 +223,11 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
             run_utility(["decomposePar", "-force", "-copyUniform"], case, env, "log.decomposePar")
             step = solver
         _keep_previous(logf)
-        with open(logf, "w") as out:
-            # its own session: only this runner stops it, and always does
+        with open(logf, "w") as out, signals_deferred():
+            # its own session: only this runner stops it, and always does (a
+            # stop while it starts is delivered once proc is known)
             proc = subprocess.Popen(cmd, cwd=case, env=env, stdout=out, stderr=subprocess.STDOUT,
-                                    start_new_session=True)
+                                    start_new_session=True, preexec_fn=unblock_stop_signals)
         _watch(proc, logf, progress, seen)
         rc = proc.wait()
         wall = time.monotonic() - t0

@@ -32,10 +32,11 @@ SPREAD = ((0.05, 0.3), (0.1, 0.3))  # (radius, height) of the hand-run zones, m
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)  # of P_mid_Pa in both benchmark tables
 
 
-def column_pi(cfg, P_mid: list[float], depth: float) -> float:
-    """Bed stress r_s P on mid-radius at `depth` (linear between the table's depths)."""
+def column_state(cfg, P_mid: list[float], depth: float) -> tuple[float, float]:
+    """Bed stress r_s P and r_s on mid-radius at `depth` (P linear between the table's depths)."""
     P = float(np.interp(depth, DEPTHS, P_mid))
-    return cfg.eos.r_s(P) * P
+    r_s = cfg.eos.r_s(P)
+    return r_s * P, r_s
 
 
 def main() -> int:
@@ -43,8 +44,7 @@ def main() -> int:
     c2 = [r for r in json.loads((HERE / "vessel_case2_grids.json").read_text())["rows"] if r["grid"] == "72x164"][0]
     c3 = [r for r in json.loads((HERE / "vessel_case3_speed.json").read_text()) if r["grid"] == "18x41"][0]
     inlets = {n: getattr(cfg.ports, n) for n in ("inlet1", "inlet2")}
-    col = {n: (column_pi(cfg, c2["P_mid_Pa"], s.depth), cfg.eos.r_s(float(np.interp(s.depth, DEPTHS, c2["P_mid_Pa"]))),
-               column_pi(cfg, c3["P_mid_Pa"], s.depth), cfg.eos.r_s(float(np.interp(s.depth, DEPTHS, c3["P_mid_Pa"]))))
+    col = {n: (*column_state(cfg, c2["P_mid_Pa"], s.depth), *column_state(cfg, c3["P_mid_Pa"], s.depth))
            for n, s in inlets.items()}
     print("Bed stress Pi = r_s P of the column on mid-radius at the inlets' depths:")
     for n, s in inlets.items():

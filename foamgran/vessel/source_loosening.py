@@ -41,20 +41,21 @@ def source_superficial_speed(
     """Radial superficial velocity [m/s] at radii x >= a on the mid-plane of a
     uniform volume source of rate Q [m^3/s] filling the cylinder r < a, |z| < H/2."""
     nr, nt = n
-    # Each point of the disc carries a vertical line source of length H, whose
-    # mid-plane field is known in closed form: lambda H / (4 pi d sqrt(d^2 + H^2/4)).
-    # The disc itself is a midpoint rule in (rho, theta), weighted by area.
+    # Each point of the disc carries a vertical line source of length H and rate
+    # q, whose mid-plane field at distance d is known in closed form:
+    # q / (4 pi d sqrt(d^2 + H^2/4)). The disc itself is a midpoint rule in
+    # (rho, theta), weighted by area.
     rho = (np.arange(nr) + 0.5) / nr * a
     th = (np.arange(nt) + 0.5) / nt * 2.0 * math.pi
     R, T = np.meshgrid(rho, th, indexing="ij")
     wgt = R.ravel()
-    lam = Q * wgt / wgt.sum() / H  # line strength [m^2/s]
+    q = Q * wgt / wgt.sum()
     px, py = (R * np.cos(T)).ravel(), (R * np.sin(T)).ravel()
     out = np.empty(np.shape(x), dtype=float)
     for i, xi in enumerate(np.asarray(x, dtype=float)):
         dx = xi - px
         d2 = dx * dx + py * py
-        out[i] = np.sum(lam * H * dx / (d2 * np.sqrt(d2 + 0.25 * H * H))) / (4.0 * math.pi)
+        out[i] = np.sum(q * dx / (d2 * np.sqrt(d2 + 0.25 * H * H))) / (4.0 * math.pi)
     return out
 
 

@@ -263,8 +263,12 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         msg += f"; P moved {seen.drift[-1][2]:.1e} of max P over the last {seen.drift[-1][1]} iterations"
     stages, drift = _with_history(case, start, seen)
     res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg, stages, drift, start)
-    (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
+    _write_run(case, res)
     return res
+
+
+def _write_run(case: Path, res: RunResult) -> None:
+    (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
 
 
 def _with_history(case: Path, start: int, seen: _Seen) -> tuple[list[list[float]], list[list[float]]]:
@@ -299,10 +303,10 @@ def _record_interrupted(case: Path, env: dict[str, str], np: int, step: str, see
         _watch(proc, case / log, None, seen)  # the rest of the log
     stages, drift = _with_history(case, start, seen)
     res = RunResult("interrupted", False, seen.it, wall, solver, np, log, message(), stages, drift, start)
-    (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
+    _write_run(case, res)
     if np > 1 and step == solver:  # (not again after a stop in reconstructPar)
         res.message = message(_reconstruct(case, env))
-        (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
+        _write_run(case, res)
 
 
 def _keep_previous(logf: Path) -> None:

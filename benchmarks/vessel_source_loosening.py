@@ -11,8 +11,9 @@ source, Table 1's drag, the chips at rest). Where dPi approaches the column's
 own Pi the axis cells go loose. The column's Pi at the inlets' depths is read
 from the benchmarks' converged runs on mid-radius (case 2: 72x164,
 vessel_case2_grids.json; case 3: 18x41, vessel_case3_speed.json), with r_s from
-the EOS inverse. The last rows are zones spread wider than any grid's, as in
-two hand runs on 36x82.
+the EOS inverse. The last rows are zones of a fixed size (the case file's
+`zone_radius` and `zone_height`), as meshed on each grid, and one wider zone as
+in a hand run on 36x82.
 """
 
 from __future__ import annotations
@@ -22,13 +23,16 @@ from pathlib import Path
 
 import numpy as np
 
+from dataclasses import replace
+
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.mesh import vessel_mesh_context
 from foamgran.vessel.source_loosening import source_stress_drop
 
 HERE = Path(__file__).resolve().parent
 GRIDS = ((18, 41), (36, 82), (54, 123), (72, 164))
-SPREAD = ((0.05, 0.3), (0.1, 0.3))  # (radius, height) of the hand-run zones, m
+FIXED = (0.05, 0.3)  # zone_radius, zone_height (m) of the fixed-size zones
+WIDE = (0.1, 0.3)  # radius, height (m) of the wider hand-run zone
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)  # of P_mid_Pa in both benchmark tables
 
 
@@ -56,13 +60,16 @@ def main() -> int:
           "dPi, case-3 packing (Pa) | / case-3 Pi |")
     print("|---|---|---|---|---|---|---|---|")
     rows = []
+    a, H = FIXED
+    fixed = replace(cfg, ports=replace(cfg.ports, **{n: replace(s, zone_radius=a, zone_height=H) for n, s in inlets.items()}))
     zones = [(f"{nr}x{nz}", vessel_mesh_context(cfg, nr, nz)["ports"]) for nr, nz in GRIDS]
+    zones += [(f"{nr}x{nz}, zone r < {a:g} m, {H:g} m", vessel_mesh_context(fixed, nr, nz)["ports"]) for nr, nz in GRIDS]
     for name, ports in zones:
         for n, s in inlets.items():
             p = ports[n]
             a, (d0, d1) = p["cell_radius_m"], p["cell_depth_range_m"]
             rows.append((name, n, a, d1 - d0))
-    rows += [(f"spread r < {a:g} m", n, a, H) for a, H in SPREAD for n in inlets]
+    rows += [(f"spread r < {WIDE[0]:g} m, {WIDE[1]:g} m", n, *WIDE) for n in inlets]
     out = []
     for name, n, a, H in rows:
         s = inlets[n]

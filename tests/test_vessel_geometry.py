@@ -158,6 +158,17 @@ BAD_INPUT = [
     ("axis sources coincide", {"ports.inlet2.depth": 3.0}, "ports.inlet2.depth"),
     ("axis sources 0.5 mm apart", {"ports.inlet2.depth": 3.0005}, "ports.inlet2.depth"),
     ("pipe wider than vessel", {"ports.inlet1.area": 0.5}, "ports.inlet1.area"),
+    ("source zone height 0", {"ports.inlet1.zone_height": 0.0}, "ports.inlet1.zone_height"),
+    ("source zone below the bottom", {"ports.inlet2.zone_height": 7.5}, "ports.inlet2.zone_height"),
+    ("source zones overlap", {"ports.inlet1.zone_height": 2.5}, "ports.inlet1.zone_height"),
+    ("source zone radius < 0", {"ports.inlet2.zone_radius": -0.05}, "ports.inlet2.zone_radius"),
+    ("source zone wider than vessel", {"ports.inlet1.zone_radius": 0.3}, "ports.inlet1.zone_radius"),
+    # 2.5-3.5 m deep spans the step from 0.1766 m to 0.185 m: the narrower counts
+    (
+        "source zone wider than a zone it spans",
+        {"ports.inlet1.depth": 2.5, "ports.inlet1.zone_height": 1.0, "ports.inlet1.zone_radius": 0.18},
+        "ports.inlet1.zone_radius",
+    ),
     ("screen band above its zone", {"ports.screen1.depth_bottom": 3.05}, "ports.screen1.area"),
     ("screen below its zone", {"ports.screen1.depth_bottom": 7.0}, "ports.screen1.depth_bottom"),
     ("screen on unknown zone", {"ports.screen2.zone": "drying"}, "ports.screen2.zone"),
@@ -284,6 +295,29 @@ def test_port_velocities_give_table1_flow_rates():
         assert p["mass_source_kg_m3_s"] * p["zone_volume_m3"] == pytest.approx(1000 * v * 2.5e-4, rel=EXACT)
 
 
+@pytest.mark.parametrize("grid, rings, layers", [((18, 41), 4, 1), ((36, 82), 9, 2), ((72, 164), 17, 4)])
+def test_fixed_size_source_zones(grid, rings, layers):
+    # zone_radius 0.05 m, zone_height 0.3 m: the cells with centres within 0.05 m
+    # of the axis and 3.0-3.3 m (5.0-5.3 m) deep, the same liquor flow in each.
+    data = default_data()
+    for name in ("inlet1", "inlet2"):
+        data["ports"][name] |= {"zone_radius": 0.05, "zone_height": 0.3}
+    cfg = parse_vessel_config(data)
+    ports = vessel_mesh_context(cfg, *grid)["ports"]
+    for name, depth, v in (("inlet1", 3.0, 1.27), ("inlet2", 5.0, 0.95)):
+        p = ports[name]
+        assert (p["n_rings"], p["n_layers"], p["n_cells"]) == (rings, layers, rings * layers)
+        c0, c1 = p["cell_depth_range_m"]
+        dz = (c1 - c0) / layers
+        assert c0 == pytest.approx(depth, abs=1e-9)  # starts at the pipe outlet
+        assert c0 + (layers - 0.5) * dz <= depth + 0.3 < c1 + 0.5 * dz  # last centre in, next out
+        dr = p["cell_radius_m"] / rings
+        assert (rings - 0.5) * dr < 0.05 <= (rings + 0.5) * dr
+        assert p["volume_source_1_s"] * p["zone_volume_wedge_m3"] == pytest.approx(v * 2.5e-4 * 5 / 360, rel=EXACT)
+    default = vessel_mesh_context(load_vessel_config(None, warn=lambda _: None), *grid)["ports"]
+    assert default["inlet1"]["n_layers"] == 1 and default["inlet1"]["n_cells"] == default["inlet1"]["n_rings"]
+
+
 @pytest.mark.parametrize("grid, rings", [((18, 41), 1), ((36, 82), 2), ((54, 123), 2), ((72, 164), 3)])
 def test_axis_sources_cover_the_pipe_radius(grid, rings):
     # The source zone takes the cells from the axis whose centres lie within the
@@ -293,8 +327,8 @@ def test_axis_sources_cover_the_pipe_radius(grid, rings):
     r_pipe = math.sqrt(2.5e-4 / math.pi)
     for name in ("inlet1", "inlet2"):
         p = ports[name]
-        dr = p["cell_radius_m"] / p["n_cells"]
-        assert p["n_cells"] == rings
+        dr = p["cell_radius_m"] / p["n_rings"]
+        assert p["n_cells"] == p["n_rings"] == rings
         assert (rings - 0.5) * dr < r_pipe or rings == 1  # last ring's centre inside the pipe
         assert (rings + 0.5) * dr >= r_pipe  # the next ring's centre outside
     assert source_rings(0.001, 0.01, 18) == 1 and source_rings(0.05, 0.01, 3) == 3
@@ -436,8 +470,12 @@ def meshed(request, tmp_path_factory):
         pytest.skip("OpenFOAM (blockMesh, topoSet, checkMesh) not on PATH")
     nr, nz = request.param
     cfg = load_vessel_config(None, warn=lambda _: None)
+    return _mesh(cfg, nr, nz, tmp_path_factory.mktemp(f"vessel_{nr}x{nz}"))
+
+
+def _mesh(cfg, nr: int, nz: int, case: Path):
+    """blockMesh, topoSet and checkMesh of the vessel cfg at NR x NZ in case."""
     ctx = vessel_mesh_context(cfg, nr, nz)
-    case = tmp_path_factory.mktemp(f"vessel_{nr}x{nz}")
     (case / "system").mkdir()
     for rel, text in render_mesh_dicts(ctx).items():
         (case / rel).write_text(text)
@@ -550,6 +588,31 @@ def test_axis_source_zones(meshed):
         assert pts[:, 0].min() == pytest.approx(0.0, abs=1e-12)
         assert pts[:, 0].max() == pytest.approx(port["cell_radius_m"] * math.cos(a), rel=EXACT)
         assert float(mesh.V[cells].sum()) == pytest.approx(port["zone_volume_wedge_m3"], rel=EXACT)
+
+
+@needs_openfoam
+def test_fixed_size_source_zones_mesh(tmp_path):
+    # topoSet picks exactly the cells of the zone the context describes.
+    data = default_data()
+    for name in ("inlet1", "inlet2"):
+        data["ports"][name] |= {"zone_radius": 0.05, "zone_height": 0.3}
+    cfg = parse_vessel_config(data)
+    _, ctx, mesh, _ = _mesh(cfg, 36, 82, tmp_path)
+    a = math.radians(cfg.wedge_angle) / 2
+    centres = mesh.cell_centres()
+    for name in ("inlet1", "inlet2"):
+        cells = mesh.zones[name]
+        port = ctx["ports"][name]
+        assert len(cells) == port["n_cells"] == 18
+        pts = np.vstack([mesh.cell_points(c) for c in cells])
+        assert [cfg.height - pts[:, 1].max(), cfg.height - pts[:, 1].min()] == pytest.approx(port["cell_depth_range_m"], abs=1e-9)
+        assert pts[:, 0].max() == pytest.approx(port["cell_radius_m"] * math.cos(a), rel=EXACT)
+        assert float(mesh.V[cells].sum()) == pytest.approx(port["zone_volume_wedge_m3"], rel=EXACT)
+        # and no cell left out: every centroid in the zone's box is in the zone
+        d = cfg.height - centres[:, 1]
+        c0, c1 = port["cell_depth_range_m"]
+        inside = (d > c0) & (d < c1) & (centres[:, 0] < port["cell_radius_m"] * math.cos(a))
+        assert sorted(np.where(inside)[0]) == sorted(cells)
 
 
 # A vessel unlike the default: widest in the middle (a step out and a step in), an

@@ -80,6 +80,42 @@ def test_case2_liquor_path_closes(vessel_runs):
         assert total == pytest.approx(1.0, abs=0.01), (name, d)
 
 
+def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_runs, tmp_path):
+    # The liquor leaving an axis source pushes the chips off the axis; the bed
+    # stress at the zone's edge drops by the drag integrated along the radius,
+    # more the smaller the zone (foamgran/vessel/source_loosening.py). Spread
+    # over r < 0.05 m and 0.3 m of height (4 cells instead of 1 on 18x41), the
+    # same liquor flow must dip the axis P below inlets 1 and 2 far less.
+    from foamgran.post.dispatch import post_case
+    from foamgran.runner import run_case
+    from foamgran.vessel.config import DEFAULT_CONFIG
+    from foamgran.vessel.setup import setup_vessel
+
+    text = DEFAULT_CONFIG.read_text()
+    for v in ("1.27", "0.95"):
+        line = next(ln for ln in text.splitlines() if ln.startswith(f"velocity = {v} "))
+        text = text.replace(line, f"{line}\nzone_radius = 0.05\nzone_height = 0.3")
+    config = tmp_path / "spread.toml"
+    config.write_text(text)
+    point = vessel_runs(preset="paper-case2", grid="18x41")
+    case = setup_vessel(tmp_path / "spread", preset="paper-case2", grid="18x41", config=config)
+    run_case(case, show_progress=False)
+    spread = post_case(case)
+    assert spread["converged"] is True
+    for phase in ("solid", "liquid"):
+        assert abs(spread["mass_balance"][phase]["imbalance"]) < 1e-3
+    # Table 1: (1.27 + 0.95) m/s x 2.5e-4 m^2 of liquor, 1000 kg/m^3
+    assert spread["ports"]["sources"]["liquid_kg_s"] == pytest.approx(-0.555, rel=1e-6)
+
+    def dip(s: dict, depth: float) -> float:
+        ax, mid = s["axis"], s["axial"]
+        return 1 - float(np.interp(depth, ax["depth_m"], ax["P_Pa"]) / np.interp(depth, mid["depth_m"], mid["P_Pa"]))
+
+    for depth in (3.2, 5.2):  # the first cell row below each inlet on 18x41
+        assert 0 < dip(point, depth)
+        assert abs(dip(spread, depth)) < 0.5 * dip(point, depth), depth
+
+
 def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
     from foamgran.post.foamdata import read_latest
     from foamgran.runner import run_case

@@ -87,6 +87,38 @@ def _check_area(field: str, area: float, geometric: float, shape: str) -> None:
         )
 
 
+def _check_source_zones(cfg: VesselConfig) -> None:
+    """The optional fixed-size zones of the axis sources: inside the vessel, apart."""
+    p = cfg.ports
+    for name in ("inlet1", "inlet2"):
+        s: AxisSource = getattr(p, name)
+        bottom = s.depth + (s.zone_height or 0.0)
+        if s.zone_height is not None:
+            _positive(f"ports.{name}.zone_height", s.zone_height, " m", "the zone's height in metres, or leave it out")
+            if bottom > cfg.height - LENGTH_TOL:
+                raise UserError(
+                    f"ports.{name}.zone_height: {s.zone_height:g} m reaches below the bottom ({s.depth:g} + "
+                    f"{s.zone_height:g} > {cfg.height:g} m); give less than {cfg.height - s.depth:g} m"
+                )
+        if s.zone_radius is not None:
+            _positive(f"ports.{name}.zone_radius", s.zone_radius, " m", "the zone's radius in metres, or leave it out")
+            # The zone starts at the depth and goes down (at least into the cell below).
+            below = max(bottom, s.depth + MIN_FEATURE_GAP)
+            narrowest = min(z.radius for z in cfg.zones if z.depth_top < below and z.depth_bottom > s.depth)
+            if s.zone_radius >= narrowest:
+                raise UserError(
+                    f"ports.{name}.zone_radius: {s.zone_radius:g} m is not inside the vessel (radius {narrowest:g} m "
+                    "over the zone's height); give a smaller radius"
+                )
+    upper, lower = sorted((p.inlet1, p.inlet2), key=lambda s: s.depth)
+    if lower.depth < upper.depth + (upper.zone_height or 0.0) - LENGTH_TOL:
+        name = "inlet1" if upper is p.inlet1 else "inlet2"
+        raise UserError(
+            f"ports.{name}.zone_height: {upper.zone_height:g} m reaches the other axis source at {lower.depth:g} m; "
+            f"give less than {lower.depth - upper.depth:g} m"
+        )
+
+
 def _check_ports(cfg: VesselConfig) -> None:
     p = cfg.ports
     eos = cfg.eos
@@ -128,6 +160,7 @@ def _check_ports(cfg: VesselConfig) -> None:
             f"ports.inlet2.depth: {p.inlet2.depth:g} m is within {1000 * MIN_FEATURE_GAP:g} mm of ports.inlet1.depth "
             f"({p.inlet1.depth:g} m); give the two axis sources different depths"
         )
+    _check_source_zones(cfg)
 
     # Bottom ports: inside the bottom disc and apart from each other.
     for name, port, shape in (("inlet3", p.inlet3, "annulus"), ("outlet", p.outlet, "disc")):

@@ -53,7 +53,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..errors import UserError
-from .model import LENGTH_TOL, VesselConfig
+from .model import LENGTH_TOL, AxisSource, VesselConfig
 
 MAX_CELLS = 5_000_000  # beyond this a 2-D wedge case is a typo, not a study
 
@@ -184,13 +184,43 @@ def _source_cell(layout: Layout, depth: float) -> int:
     raise AssertionError("unreachable: the rows cover the height")
 
 
+def _source_layers(layout: Layout, s: AxisSource) -> range:
+    """Cell layers (from the top) of an axis source's zone: the layer holding its
+    depth, and with a zone_height every layer whose centre lies in [depth, depth + height]."""
+    k0 = _source_cell(layout, s.depth)
+    if s.zone_height is None:
+        return range(k0, k0 + 1)
+    edges = layout.cell_depth_edges()
+    inside = [k for k in range(len(edges) - 1) if s.depth <= 0.5 * (edges[k] + edges[k + 1]) <= s.depth + s.zone_height]
+    return range(min([k0] + inside), max([k0] + inside) + 1)
+
+
+def _radial_faces(layout: Layout) -> list[float]:
+    """Radii of all radial cell faces from the axis to the widest column."""
+    out = [layout.r_edges[0]]
+    for i, n in enumerate(layout.r_cells):
+        r0, r1 = layout.r_edges[i], layout.r_edges[i + 1]
+        out += [r0 + (r1 - r0) * (k + 1) / n for k in range(n)]
+    return out
+
+
+def _source_rings(layout: Layout, s: AxisSource) -> int:
+    """Cells from the axis in an axis source's zone: centres within zone_radius, or
+    within the pipe radius when it is not given (at least the axis cell)."""
+    if s.zone_radius is None:
+        dr = layout.r_edges[1] / layout.r_cells[0]  # radial cell size next to the axis
+        return source_rings(math.sqrt(s.area / math.pi), dr, layout.r_cells[0])
+    faces = _radial_faces(layout)
+    return max(1, sum(1 for a, b in zip(faces, faces[1:]) if 0.5 * (a + b) < s.zone_radius - LENGTH_TOL))
+
+
 def _fits(cfg: VesselConfig, nr: int, nz: int) -> bool:
     n_cols = len(column_edges(cfg)) - 1
     n_rows = len(row_edges(cfg)) - 1
     if nr < n_cols or nz < n_rows:
         return False
     lay = _layout(cfg, nr, nz)
-    return _source_cell(lay, cfg.ports.inlet1.depth) != _source_cell(lay, cfg.ports.inlet2.depth)
+    return not set(_source_layers(lay, cfg.ports.inlet1)) & set(_source_layers(lay, cfg.ports.inlet2))
 
 
 def _next_fitting_nz(cfg: VesselConfig, nr: int, nz: int) -> int | None:
@@ -399,19 +429,18 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
         d |= {"radius_m": r, "depth_range_m": [d0, d1], "band_height_m": d1 - d0, "cell_layers": n_faces[name]}
         ports[name] = _with_flow(d, s.velocity, s.area, [1.0, 0.0, 0.0], factor)
 
-    # Liquid inlets 1 and 2: the axis-adjacent cells within the pipe radius, as
-    # mass and momentum sources.
+    # Liquid inlets 1 and 2: the axis-adjacent cells within the pipe radius (or the
+    # zone_radius) in one cell layer (or zone_height), as mass and momentum sources.
     cell_edges = lay.cell_depth_edges()
-    dr = lay.r_edges[1] / lay.r_cells[0]  # radial cell size next to the axis
+    faces = _radial_faces(lay)
     cell_sets = []
     for name in ("inlet1", "inlet2"):
         s = getattr(p, name)
-        n_ring = source_rings(math.sqrt(s.area / math.pi), dr, lay.r_cells[0])
-        r1 = n_ring * dr  # outer radius of the source zone
-        k = _source_cell(lay, s.depth)
-        c0, c1 = cell_edges[k], cell_edges[k + 1]
-        dz = c1 - c0
-        vol_w = r1 * r1 * sc * dz  # prism of the axis cell and the rings beside it
+        n_ring = _source_rings(lay, s)
+        layers = _source_layers(lay, s)
+        r1 = faces[n_ring]  # outer radius of the source zone
+        c0, c1 = cell_edges[layers[0]], cell_edges[layers[-1] + 1]
+        vol_w = r1 * r1 * sc * (c1 - c0)  # prism of the axis cells and the rings beside them
         flow = s.velocity * s.area
         flow_w = flow / factor
         ports[name] = {
@@ -420,7 +449,9 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
             "depth_m": s.depth,
             "cell_depth_range_m": [c0, c1],
             "cell_radius_m": r1,
-            "n_cells": n_ring,
+            "n_rings": n_ring,
+            "n_layers": len(layers),
+            "n_cells": n_ring * len(layers),
             "zone_volume_wedge_m3": vol_w,
             "zone_volume_m3": vol_w * factor,
             "area_m2": s.area,
@@ -432,14 +463,16 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
             "mass_source_kg_m3_s": cfg.rho_f * flow_w / vol_w,
             "momentum_source_N_m3": cfg.rho_f * s.velocity * flow_w / vol_w,  # rho v^2 A / V, along direction
         }
-        yc = cfg.height - 0.5 * (c0 + c1)
+        # A box for boxToCell (cell centroids): a quarter layer inside the zone's top
+        # and bottom faces, and radially on the outer face of the last ring (ring
+        # centroids lie strictly between their faces).
+        top_dz = cell_edges[layers[0] + 1] - c0
+        bottom_dz = c1 - cell_edges[layers[-1]]
         cell_sets.append(
             {
                 "name": name,
-                # The centroid of ring n (n = 1 is the axis cell) lies below
-                # (n - 1/6) dr cos a and that of ring n + 1 above it.
-                "box_min": [-r1, yc - 0.25 * dz, -r1],
-                "box_max": [(n_ring - 1.0 / 6.0) * dr * math.cos(a), yc + 0.25 * dz, r1],
+                "box_min": [-r1, cfg.height - c1 + 0.25 * bottom_dz, -r1],
+                "box_max": [r1 * math.cos(a), cfg.height - c0 - 0.25 * top_dz, r1],
             }
         )
 

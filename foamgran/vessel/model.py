@@ -61,6 +61,11 @@ class AxisSource:
     depth: float  # m
     area: float  # m^2, pipe area (Table 1)
     velocity: float  # m/s downward
+    # Optional source zone of fixed size, so that it does not shrink with the grid:
+    # the cells with centres within zone_radius of the axis and between depth and
+    # depth + zone_height. None: the cells within the pipe radius / one cell layer.
+    zone_radius: float | None = None  # m
+    zone_height: float | None = None  # m
 
 
 @dataclass(frozen=True)

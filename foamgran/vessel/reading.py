@@ -32,7 +32,7 @@ KEYS: dict[str, tuple[str, ...]] = {
     "zone": ("name", "depth", "radius"),
     "ports": PORT_NAMES,
     "inlet": ("area", "velocity", "r_s", "solid_pressure"),
-    "axis_source": ("depth", "area", "velocity"),
+    "axis_source": ("depth", "area", "velocity", "zone_radius", "zone_height"),
     "inlet3": ("r", "area", "velocity"),
     "screen": ("zone", "depth_bottom", "area", "velocity"),
     "outlet": ("r", "area", "pressure"),
@@ -71,6 +71,10 @@ class _Table:
     def optional_number(self, key: str, what: str) -> float:
         """The number, or NaN when absent (filled in by _fill_defaults)."""
         return self.number(key, what) if key in self.data else math.nan
+
+    def number_or_none(self, key: str, what: str) -> float | None:
+        """The number, or None when absent (an optional field without a default)."""
+        return self.number(key, what) if key in self.data else None
 
     def string(self, key: str, what: str) -> str:
         v = self._get(key, what)
@@ -147,6 +151,8 @@ def _read_ports(t: _Table) -> Ports:
             depth=ta.number("depth", "the source depth on the axis in metres below the top"),
             area=ta.number("area", "the pipe area in m^2 (Table 1: 2.5e-4)"),
             velocity=ta.number("velocity", f"the downward liquid velocity in m/s (Table 1: {example})"),
+            zone_radius=ta.number_or_none("zone_radius", "the source zone's radius in metres, e.g. 0.05"),
+            zone_height=ta.number_or_none("zone_height", "the source zone's height below the depth in metres, e.g. 0.3"),
         )
         return s
 

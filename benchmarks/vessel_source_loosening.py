@@ -19,11 +19,10 @@ in a hand run on 36x82.
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-
-from dataclasses import replace
 
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.mesh import vessel_mesh_context
@@ -60,10 +59,10 @@ def main() -> int:
           "dPi, case-3 packing (Pa) | / case-3 Pi |")
     print("|---|---|---|---|---|---|---|---|")
     rows = []
-    a, H = FIXED
-    fixed = replace(cfg, ports=replace(cfg.ports, **{n: replace(s, zone_radius=a, zone_height=H) for n, s in inlets.items()}))
+    zr, zh = FIXED
+    fixed = replace(cfg, ports=replace(cfg.ports, **{n: replace(s, zone_radius=zr, zone_height=zh) for n, s in inlets.items()}))
     zones = [(f"{nr}x{nz}", vessel_mesh_context(cfg, nr, nz)["ports"]) for nr, nz in GRIDS]
-    zones += [(f"{nr}x{nz}, zone r < {a:g} m, {H:g} m", vessel_mesh_context(fixed, nr, nz)["ports"]) for nr, nz in GRIDS]
+    zones += [(f"{nr}x{nz}, zone r < {zr:g} m, {zh:g} m", vessel_mesh_context(fixed, nr, nz)["ports"]) for nr, nz in GRIDS]
     for name, ports in zones:
         for n, s in inlets.items():
             p = ports[n]

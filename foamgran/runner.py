@@ -319,12 +319,13 @@ def _keep_previous(logf: Path) -> None:
 
 
 def _reconstruct(case: Path, env: dict[str, str]) -> str:
-    """Bring a parallel run's last written time into the case; "" when done
-    (or nothing was written), else a note for the run's message."""
+    """Bring a parallel run's written times that the case lacks (the last
+    one, and the continuation stages the solver keeps) into the case; ""
+    when done (or nothing was written), else a note for the run's message."""
     if not _written_times(case / "processor0"):
         return ""
     try:
-        run_utility(["reconstructPar", "-latestTime"], case, env, "log.reconstructPar")
+        run_utility(["reconstructPar", "-newTimes"], case, env, "log.reconstructPar")
     except UserError as e:
         return f"; reconstructPar failed, the results are in processor*/ ({e})"
     return ""

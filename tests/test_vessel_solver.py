@@ -187,6 +187,22 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     depth, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
     below = depth > 0.5
     assert P[0] == pytest.approx(5000.0, rel=0.05)  # the inlet load
+    # each converged stage before the last is kept in its iteration's folder
+    # (the purge of old writes must not remove it: on the finer grids it can
+    # be the only converged state), with its d0, and post reports its column
+    case = Path(s["case_dir"])
+    kept = s["stages"]
+    assert [k["d0_1_s"] for k in kept] == pytest.approx([0.1, 1e-3])
+    for (d0, _), (_, end), k in zip(run["stages"], run["stages"][1:], kept):
+        assert k["converged_at"] == end < s["iterations"]
+        assert f"Continuation stage d0 = {d0:g} 1/s converged: kept in {end}" in log
+        cont = (case / str(end) / "uniform" / "continuation").read_text()
+        assert float(re.search(r"^d0\s+(\S+);", cont, re.M).group(1)) == pytest.approx(d0)
+        assert all((case / str(end) / f).is_file() for f in ("P", "alpha.solid", "U.solid", "U.liquid", "p"))
+        Pk = np.array(k["axial"]["P_Pa"])
+        assert Pk[0] == pytest.approx(5000.0, rel=0.05)  # the inlet load holds in every stage
+        # a state of its own, not a copy of the last
+        assert np.abs(Pk - P).max() > 1e-3 * P.max()
     assert min(a["v_s_m_s"]) > 0
     # the walls carry the column: P below 0.5 m above the fully mobilised
     # slice balance (the 2-D wall shear is at most that) and far below the
@@ -276,6 +292,8 @@ def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_run
     first = run_case(case, np=np_, show_progress=False)
     assert first.status == "not_converged" and [d for d, _ in first.stages] == [0.1, 0.001]
     assert (case / str(cap) / "uniform" / "continuation").is_file()
+    # the converged d0 = 0.1 stage is kept, in parallel reconstructed too
+    assert (case / str(first.stages[1][1]) / "P").is_file()
     cd = case / "system" / "controlDict"
     cd.write_text(re.sub(r"^endTime\s+\d+;", f"endTime         {cap + 50};", cd.read_text(), flags=re.M))
     again = run_case(case, np=np_, show_progress=False)

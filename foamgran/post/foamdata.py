@@ -24,6 +24,12 @@ class CellData:
 
 def read_latest(case: Path) -> CellData:
     """Cell-centre fields and patch face values at the latest written time."""
+    return read_time(case, None)
+
+
+def read_time(case: Path, time: float | None) -> CellData:
+    """Cell-centre fields and patch face values at written time `time` (None:
+    the latest)."""
     foam = case / "case.foam"
     if not foam.exists():
         foam.touch()
@@ -31,7 +37,9 @@ def read_latest(case: Path) -> CellData:
     times = [t for t in r.time_values if t > 0]
     if not times:
         raise UserError(f"CASE: {case} has no results yet; run `foamgran run {case}` first")
-    r.set_active_time_value(times[-1])
+    if time is not None and time not in times:
+        raise UserError(f"CASE: {case} has no written time {time:g}")
+    r.set_active_time_value(times[-1] if time is None else time)
     r.cell_to_point_creation = False
     r.enable_all_patch_arrays()
     data = r.read()
@@ -48,7 +56,7 @@ def read_latest(case: Path) -> CellData:
             pcentres[name] = np.asarray(blk.cell_centers().points)
             pareas[name] = np.asarray(blk.compute_cell_sizes(length=False, volume=False)["Area"])
     vols = np.asarray(internal.compute_cell_sizes(length=False, area=False)["Volume"])
-    return CellData(float(times[-1]), np.asarray(internal.cell_centers().points), fields, patches, pcentres, pareas,
+    return CellData(float(r.active_time_value), np.asarray(internal.cell_centers().points), fields, patches, pcentres, pareas,
                     vols)
 
 

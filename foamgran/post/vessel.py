@@ -18,7 +18,7 @@ import numpy as np  # noqa: E402
 
 from .channel import convergence_figure  # noqa: E402
 from .summary import summary_header, write_summary  # noqa: E402
-from .foamdata import CellData, read_latest  # noqa: E402
+from .foamdata import CellData, read_latest, read_time  # noqa: E402
 from .logs import VESSEL_CONVERGENCE  # noqa: E402
 from .plotting import finish_depth  # noqa: E402
 
@@ -152,6 +152,20 @@ def operator_view(data: CellData, meta: dict, ports: dict, wall: dict) -> dict:
     }
 
 
+def kept_stages(case: Path, run: dict, height: float, zones: list[dict]) -> list[dict]:
+    """The converged continuation stages before the last, each with its
+    mid-radius profile, from the folders the solver keeps (keepStage.H): a
+    stage that converged at iteration N is the one the next stage started
+    from. On the finer grids it can be the only converged state of a run."""
+    stages = run.get("stages") or []
+    out = []
+    for (d0, _), (_, end) in zip(stages, stages[1:]):
+        if (case / str(int(end)) / "P").is_file():
+            out.append({"d0_1_s": float(d0), "converged_at": int(end),
+                        "axial": axial_profile(read_time(case, float(end)), height, zones)})
+    return out
+
+
 def vessel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
     p = meta["parameters"]
     cfg = p["config"]
@@ -164,6 +178,7 @@ def vessel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
         "mass_balance": mass_balance(ports) if ports else None,
         "ports": ports,
         "operator": operator_view(data, meta, ports, wall),
+        "stages": kept_stages(case, run, cfg["height"], cfg["zones"]),
     }
 
 

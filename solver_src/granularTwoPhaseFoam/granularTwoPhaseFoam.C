@@ -63,7 +63,8 @@ Description
     ({from D; factor F; stageTolerance T; relaxU RU; relaxAlpha RA;}: d0
     lowered from D by F at each convergence down to the case's d0, the
     stages before the last with their own relaxation factors if given,
-    createFields.H); relaxationFactors
+    createFields.H; each converged stage is kept in its iteration's folder,
+    keepStage.H); relaxationFactors
     fields p_rgh, alpha.solid, eta.solid, K; equations U.solid, U.liquid.
 \*---------------------------------------------------------------------------*/
 
@@ -311,9 +312,12 @@ int main(int argc, char *argv[])
 
         nInside = inside ? nInside + 1 : 0;
 
-        // A continuation stage converged: next, smaller d0
+        // A continuation stage converged: kept, then the next, smaller d0
+        bool stageKept = false;
         if (nInside >= nConverged && intermediateStage)
         {
+            #include "keepStage.H"
+            stageKept = true;
             d0Stage = max(d0Stage/d0Factor, rheology->threshold());
             ++stageIndex;
             #include "thresholdStage.H"
@@ -345,7 +349,12 @@ int main(int argc, char *argv[])
             break;
         }
 
-        runTime.write();
+        // (a regular write of a kept stage's iteration would put its folder
+        // on the purge list)
+        if (!(stageKept && runTime.writeTime()))
+        {
+            runTime.write();
+        }
 
         runTime.printExecutionTime(Info);
     }

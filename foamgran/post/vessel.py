@@ -249,6 +249,10 @@ def vessel_figures(case: Path, s: dict, data: CellData) -> list[str]:
     fig, ax = plt.subplots(figsize=(5, 5))
     ax.plot(np.array(a["P_Pa"]) / 1e3, a["depth_m"], "-", lw=2, label="P at mid-radius")
     ax.plot(np.array(w["P_Pa"]) / 1e3, w["depth_m"], ":", lw=1.5, label="P in the wall cells")
+    # the converged continuation stages before the last (kept by the solver)
+    for k in s.get("stages") or []:
+        ax.plot(np.array(k["axial"]["P_Pa"]) / 1e3, k["axial"]["depth_m"], "--", lw=0.9,
+                label=f"mid-radius, stage $d_0$ = {k['d0_1_s']:g} 1/s (converged, it. {k['converged_at']})")
     for z in cfg["zones"][1:]:
         ax.axhline(z["depth_top"], color="0.7", lw=0.8)
     files.append(finish_depth(fig, ax, "P (kPa)", f"Solid pressure, {label}",

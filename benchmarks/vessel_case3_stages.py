@@ -1,0 +1,135 @@
+"""paper-case3: the d0 continuation stages that converge, per grid, with their column.
+
+    .venv/bin/python benchmarks/vessel_case3_stages.py [--grid 36x82] [--factor 2] [--cap N] [--json FILE]
+    .venv/bin/python benchmarks/vessel_case3_stages.py --case DIR [--case DIR ...]
+
+Set-up (the one that converges the d0 = 0.1 stage on 36x82 and 72x164,
+README case 3): liquid inlets 1 and 2 in source zones of a fixed size
+(`zone_radius` 0.05 m, `zone_height` 0.3 m), the stages before the last
+relaxed (thresholdContinuation relaxU 0.9, relaxAlpha 0.6) with the
+Uzawa step viscous 0.1, and d0 divided by `--factor` at each convergence.
+The solver keeps every converged stage in its iteration's folder; this
+prints, per stage, where it converged (or "not converged" for the stage a
+run ended in), P on mid-radius at DEPTHS and the mean below 0.5 m. A stall
+runs to the cap, so on 36x82 and finer give one (the runs behind README's
+table were stopped by hand and tabulated with --case). One run each.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from foamgran.post.foamdata import read_time
+from foamgran.post.vessel import axial_profile
+from foamgran.vessel.setup import setup_vessel
+from vessel_case3_attempts import DEPTHS, _edit, case3_arguments, mid_radius_columns
+
+DEFAULT_CONFIG = Path(__file__).resolve().parents[1] / "foamgran" / "data" / "vessel_default.toml"
+ZONES = "zone_radius = 0.05\nzone_height = 0.3\n"
+
+
+def zones_config(out: Path) -> Path:
+    """The default case file with fixed-size source zones for inlets 1 and 2."""
+    text = DEFAULT_CONFIG.read_text()
+    for port in ("[ports.inlet1]\n", "[ports.inlet2]\n"):
+        head, sep, rest = text.partition(port)
+        if not sep:
+            raise SystemExit(f"benchmark: {port.strip()} not found in {DEFAULT_CONFIG}")
+        text = head + sep + ZONES + rest
+    out.write_text(text)
+    return out
+
+
+def set_up(case: Path, grid: str, factor: float, cap: int) -> None:
+    setup_vessel(case, preset="paper-case3", grid=grid, config=zones_config(case.with_suffix(".toml")),
+                 max_iterations=str(cap), force=True)
+    fv = case / "system" / "fvSolution"
+    for key, value in (("relaxU", 0.9), ("relaxAlpha", 0.6), ("viscous", 0.1), ("factor", factor)):
+        _edit(fv, rf"^(\s*{key}\s+)\S+;", rf"\g<1>{value:g};")
+
+
+def last_medians(case: Path, window: int = 5000) -> tuple[float, float] | None:
+    """Median dU_s/U_ref and dP over the last `window` iterations of the log:
+    how fast a stage that does not converge still moves."""
+    dus, dp = [], []
+    for ln in (case / "log.granularTwoPhaseFoam").read_text(errors="replace").splitlines():
+        if ln.startswith("Convergence:"):
+            f = ln.split()
+            dp.append(float(f[3]))
+            dus.append(float(f[12]))
+    if not dus:
+        return None
+    return float(np.median(dus[-window:])), float(np.median(dp[-window:]))
+
+
+def stage_rows(case: Path) -> list[dict]:
+    """Per continuation stage of a run case: d0, the iteration it converged at
+    (None: the run ended in it) and its mid-radius P."""
+    run = json.loads((case / "run.json").read_text())
+    cfg = json.loads((case / "foamgran.json").read_text())["parameters"]["config"]
+    stages = run.get("stages") or []
+    rows = []
+    for k, (d0, start) in enumerate(stages):
+        end = stages[k + 1][1] if k + 1 < len(stages) else None
+        row = {"d0_1_s": d0, "started_after": int(start), "converged_at": None if end is None else int(end)}
+        if end is None:
+            row["status"], row["iterations"] = run["status"], int(run["iterations"])
+            row["last_5000_median_dUs_dP"] = last_medians(case)
+        elif (case / str(int(end)) / "P").is_file():
+            row |= mid_radius_columns(axial_profile(read_time(case, float(end)), cfg["height"], cfg["zones"]))
+        rows.append(row)
+    return rows
+
+
+def print_table(case: Path, rows: list[dict]) -> None:
+    par = json.loads((case / "foamgran.json").read_text())["parameters"]
+    print(f"\n{case.name}: grid {par['nr']}x{par['nz']}")
+    print("| d0 (1/s) | converged at iteration | " + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS)
+          + " | mean P below 0.5 m |")
+    print("|---" * (3 + len(DEPTHS)) + "|")
+    for r in rows:
+        if r["converged_at"] is None:
+            ran = r["iterations"] - r["started_after"]
+            m = r["last_5000_median_dUs_dP"]
+            moving = f" (last 5000: median dU_s {m[0]:.1e} U_ref, dP {m[1]:.1e})" if m else ""
+            print(f"| {r['d0_1_s']:g} | {r['status'].replace('_', ' ')} after {ran} iterations of it{moving} |"
+                  + " - |" * (len(DEPTHS) + 1))
+        elif "P_mid_Pa" in r:
+            P = " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"])
+            print(f"| {r['d0_1_s']:g} | {r['converged_at']} | {P} | {r['mean_P_below_0_5_m_Pa']:.0f} |")
+        else:
+            print(f"| {r['d0_1_s']:g} | {r['converged_at']} (not kept: an older solver) |" + " - |" * (len(DEPTHS) + 1))
+
+
+def main() -> int:
+    from foamgran.runner import run_case
+
+    ap = case3_arguments(__doc__)
+    ap.set_defaults(grid="36x82", cap=200000)
+    ap.add_argument("--factor", type=float, default=2.0)
+    ap.add_argument("--case", type=Path, action="append", help="tabulate a case already run (repeatable)")
+    a = ap.parse_args()
+    out = {}
+    if a.case:
+        for case in a.case:
+            out[str(case)] = stage_rows(case)
+            print_table(case, out[str(case)])
+    else:
+        with tempfile.TemporaryDirectory(prefix="foamgran-case3-stages-") as t:
+            case = Path(t) / f"stages_{a.grid}"
+            set_up(case, a.grid, a.factor, a.cap)
+            run_case(case, show_progress=sys.stderr.isatty())
+            out[a.grid] = stage_rows(case)
+            print_table(case, out[a.grid])
+    if a.json:
+        a.json.write_text(json.dumps(out, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

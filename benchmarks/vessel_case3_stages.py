@@ -24,8 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from foamgran.post.foamdata import read_time
-from foamgran.post.vessel import axial_profile
+from foamgran.post.vessel import kept_stages
 from foamgran.vessel.setup import setup_vessel
 from vessel_case3_attempts import DEPTHS, _edit, case3_arguments, mid_radius_columns
 
@@ -73,15 +72,18 @@ def stage_rows(case: Path) -> list[dict]:
     run = json.loads((case / "run.json").read_text())
     cfg = json.loads((case / "foamgran.json").read_text())["parameters"]["config"]
     stages = run.get("stages") or []
+    kept = {k["converged_at"]: k for k in kept_stages(case, run, cfg["height"], cfg["zones"])}
     rows = []
     for k, (d0, start) in enumerate(stages):
         end = stages[k + 1][1] if k + 1 < len(stages) else None
         row = {"d0_1_s": d0, "started_after": int(start), "converged_at": None if end is None else int(end)}
         if end is None:
             row["status"], row["iterations"] = run["status"], int(run["iterations"])
-            row["last_5000_median_dUs_dP"] = last_medians(case)
-        elif (case / str(int(end)) / "P").is_file():
-            row |= mid_radius_columns(axial_profile(read_time(case, float(end)), cfg["height"], cfg["zones"]))
+            # (only this stage's iterations of this run's log)
+            row["window"] = min(5000, row["iterations"] - max(int(start), int(run.get("restart_from") or 0)))
+            row["last_median_dUs_dP"] = last_medians(case, row["window"]) if row["window"] > 0 else None
+        elif int(end) in kept:
+            row |= mid_radius_columns(kept[int(end)]["axial"])
         rows.append(row)
     return rows
 
@@ -95,8 +97,8 @@ def print_table(case: Path, rows: list[dict]) -> None:
     for r in rows:
         if r["converged_at"] is None:
             ran = r["iterations"] - r["started_after"]
-            m = r["last_5000_median_dUs_dP"]
-            moving = f" (last 5000: median dU_s {m[0]:.1e} U_ref, dP {m[1]:.1e})" if m else ""
+            m = r["last_median_dUs_dP"]
+            moving = f" (last {r['window']}: median dU_s {m[0]:.1e} U_ref, dP {m[1]:.1e})" if m else ""
             print(f"| {r['d0_1_s']:g} | {r['status'].replace('_', ' ')} after {ran} iterations of it{moving} |"
                   + " - |" * (len(DEPTHS) + 1))
         elif "P_mid_Pa" in r:

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from foamgran.post.logs import VESSEL_CONVERGENCE, convergence_history
 from foamgran.post.vessel import kept_stages
 from foamgran.vessel.setup import setup_vessel
 from vessel_case3_attempts import DEPTHS, _edit, case3_arguments, mid_radius_columns
@@ -55,13 +56,9 @@ def set_up(case: Path, grid: str, factor: float, cap: int) -> None:
 def last_medians(case: Path, window: int = 5000) -> tuple[float, float] | None:
     """Median dU_s/U_ref and dP over the last `window` iterations of the log:
     how fast a stage that does not converge still moves."""
-    dus, dp = [], []
-    for ln in (case / "log.granularTwoPhaseFoam").read_text(errors="replace").splitlines():
-        if ln.startswith("Convergence:"):
-            f = ln.split()
-            dp.append(float(f[3]))
-            dus.append(float(f[12]))
-    if not dus:
+    h = convergence_history(case / "log.granularTwoPhaseFoam", VESSEL_CONVERGENCE)
+    dus, dp = h.get("dUs"), h.get("dP")
+    if dus is None or not len(dus):
         return None
     return float(np.median(dus[-window:])), float(np.median(dp[-window:]))
 

@@ -1,16 +1,20 @@
 """paper-case3: the d0 continuation stages that converge, per grid, with their column.
 
-    .venv/bin/python benchmarks/vessel_case3_stages.py [--grid 36x82] [--factor 2] [--cap N] [--json FILE]
+    .venv/bin/python benchmarks/vessel_case3_stages.py [--grid 36x82] [--factor 2] [--cap N]
+        [--viscous C] [--regularisation max|smooth] [--json FILE]
     .venv/bin/python benchmarks/vessel_case3_stages.py --case DIR [--case DIR ...]
 
 Set-up (the one that converges the d0 = 0.1 stage on 36x82 and 72x164,
 README case 3): liquid inlets 1 and 2 in source zones of a fixed size
 (`zone_radius` 0.05 m, `zone_height` 0.3 m), the stages before the last
 relaxed (thresholdContinuation relaxU 0.9, relaxAlpha 0.6) with the
-Uzawa step viscous 0.1, and d0 divided by `--factor` at each convergence.
+Uzawa step viscous 0.1 (`--viscous`), and d0 divided by `--factor` at each
+convergence; `--regularisation smooth` sets the kink-free Mohr-Coulomb
+threshold (setup's `--regularisation`).
 The solver keeps every converged stage in its iteration's folder; this
 prints, per stage, where it converged (or "not converged" for the stage a
-run ended in), P on mid-radius at DEPTHS and the mean below 0.5 m. A stall
+run ended in), P on mid-radius at DEPTHS and the mean below 0.5 m (for the
+last stage of a converged run, from `foamgran post`). A stall
 runs to the cap, so on 36x82 and finer give one (the runs behind README's
 table were stopped by hand and tabulated with --case). One run each.
 """
@@ -45,11 +49,12 @@ def zones_config(out: Path) -> Path:
     return out
 
 
-def set_up(case: Path, grid: str, factor: float, cap: int) -> None:
+def set_up(case: Path, grid: str, factor: float, cap: int, viscous: float = 0.1,
+           regularisation: str = "max") -> None:
     setup_vessel(case, preset="paper-case3", grid=grid, config=zones_config(case.with_suffix(".toml")),
-                 max_iterations=str(cap), force=True)
+                 max_iterations=str(cap), force=True, regularisation=regularisation)
     fv = case / "system" / "fvSolution"
-    for key, value in (("relaxU", 0.9), ("relaxAlpha", 0.6), ("viscous", 0.1), ("factor", factor)):
+    for key, value in (("relaxU", 0.9), ("relaxAlpha", 0.6), ("viscous", viscous), ("factor", factor)):
         _edit(fv, rf"^(\s*{key}\s+)\S+;", rf"\g<1>{value:g};")
 
 
@@ -76,6 +81,10 @@ def stage_rows(case: Path) -> list[dict]:
         row = {"d0_1_s": d0, "started_after": int(start), "converged_at": None if end is None else int(end)}
         if end is None:
             row["status"], row["iterations"] = run["status"], int(run["iterations"])
+            if run["status"] == "converged":
+                from foamgran.post.dispatch import post_case
+
+                row |= mid_radius_columns(post_case(case).get("axial"))
             # (only this stage's iterations of this run's log)
             row["window"] = min(5000, row["iterations"] - max(int(start), int(run.get("restart_from") or 0)))
             row["last_median_dUs_dP"] = last_medians(case, row["window"]) if row["window"] > 0 else None
@@ -92,7 +101,10 @@ def print_table(case: Path, rows: list[dict]) -> None:
           + " | mean P below 0.5 m |")
     print("|---" * (3 + len(DEPTHS)) + "|")
     for r in rows:
-        if r["converged_at"] is None:
+        if r["converged_at"] is None and "P_mid_Pa" in r:
+            P = " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"])
+            print(f"| {r['d0_1_s']:g} | {r['iterations']} (the run converged) | {P} | {r['mean_P_below_0_5_m_Pa']:.0f} |")
+        elif r["converged_at"] is None:
             ran = r["iterations"] - r["started_after"]
             m = r["last_median_dUs_dP"]
             moving = f" (last {r['window']}: median dU_s {m[0]:.1e} U_ref, dP {m[1]:.1e})" if m else ""
@@ -111,6 +123,8 @@ def main() -> int:
     ap = case3_arguments(__doc__)
     ap.set_defaults(grid="36x82", cap=200000)
     ap.add_argument("--factor", type=float, default=2.0)
+    ap.add_argument("--viscous", type=float, default=0.1, help="Uzawa step c of the stages before the last")
+    ap.add_argument("--regularisation", choices=("max", "smooth"), default="max")
     ap.add_argument("--case", type=Path, action="append", help="tabulate a case already run (repeatable)")
     a = ap.parse_args()
     out = {}
@@ -121,7 +135,7 @@ def main() -> int:
     else:
         with tempfile.TemporaryDirectory(prefix="foamgran-case3-stages-") as t:
             case = Path(t) / f"stages_{a.grid}"
-            set_up(case, a.grid, a.factor, a.cap)
+            set_up(case, a.grid, a.factor, a.cap, a.viscous, a.regularisation)
             run_case(case, show_progress=sys.stderr.isatty())
             out[a.grid] = stage_rows(case)
             print_table(case, out[a.grid])

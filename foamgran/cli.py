@@ -12,6 +12,9 @@ from pathlib import Path
 
 from .errors import RunError, UserError
 from .params import parse_count
+
+REG_HELP = ("Mohr-Coulomb threshold: max (default, the paper's Delta = max(rate, d0)) "
+            "or smooth (Delta = sqrt(rate^2 + d0^2), no kink at d0)")
 from .signals import stop_on_signals
 
 
@@ -37,6 +40,7 @@ def _parser() -> argparse.ArgumentParser:
     ch.add_argument("--cells", metavar="NXxNY", help="grid, cells across x along (default 48x144)")
     ch.add_argument("--outflow-velocity", metavar="M_S", help="bulk velocity at the bottom (default 0.001)")
     ch.add_argument("--d0", metavar="PER_S", help="Mohr-Coulomb threshold rate (default 1e-5)")
+    ch.add_argument("--regularisation", metavar="FORM", help=REG_HELP)
     ch.add_argument("--force", action="store_true", help="replace an existing case")
 
     ve = kinds.add_parser("vessel", help="paper cases 2/3: two-phase digester vessel")
@@ -45,6 +49,7 @@ def _parser() -> argparse.ArgumentParser:
     ve.add_argument("--phi", metavar="DEG", help="angle of internal friction (Mohr-Coulomb preset)")
     ve.add_argument("--phi-wall", metavar="DEG", help="wall friction angle, <= phi (default phi)")
     ve.add_argument("--d0", metavar="PER_S", help="Mohr-Coulomb threshold rate (default 1e-5)")
+    ve.add_argument("--regularisation", metavar="FORM", help=REG_HELP)
     ve.add_argument("--max-iterations", metavar="N", help="iteration cap of the run (default 20000; paper-case3 200000, its d0 continuation included)")
     ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
@@ -83,11 +88,12 @@ def _validate_setup(a: argparse.Namespace) -> None:
     if a.kind == "channel":
         from .channel.spec import channel_spec_from_args
 
-        channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0)
+        channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0, a.regularisation)
     else:
         from .vessel.setup import vessel_spec_from_args
 
-        vessel_spec_from_args(a.preset, a.phi, a.phi_wall, a.grid, a.config, a.d0, a.max_iterations)
+        vessel_spec_from_args(a.preset, a.phi, a.phi_wall, a.grid, a.config, a.d0, a.max_iterations,
+                              a.regularisation)
 
 
 def _cmd_setup(a: argparse.Namespace) -> int:
@@ -95,13 +101,14 @@ def _cmd_setup(a: argparse.Namespace) -> int:
         from .channel.setup import setup_channel
         from .channel.spec import channel_spec_from_args
 
-        spec = channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0)
+        spec = channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0, a.regularisation)
         case = setup_channel(a.case, spec, force=a.force)
     else:
         from .vessel.setup import setup_vessel
 
         case = setup_vessel(a.case, preset=a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid,
-                            config=a.config, force=a.force, d0=a.d0, max_iterations=a.max_iterations)
+                            config=a.config, force=a.force, d0=a.d0, max_iterations=a.max_iterations,
+                            regularisation=a.regularisation)
     print(f"foamgran: case written to {case}; next: foamgran run {case}")
     return 0
 

@@ -37,6 +37,20 @@ def parse_cells(name: str, text: str) -> tuple[int, int]:
     return int(m.group(1)), int(m.group(2))
 
 
+# Mohr-Coulomb regularisations of the threshold (MohrCoulomb.H): the paper's
+# Delta = max(rate, d0), or the kink-free sqrt(rate^2 + d0^2)
+REGULARISATIONS = ("max", "smooth")
+
+
+def parse_regularisation(name: str, text: str | None) -> str:
+    """--regularisation max|smooth (None = max, the paper's)."""
+    if text is None:
+        return "max"
+    if text not in REGULARISATIONS:
+        raise UserError(f"{name}: '{text}' is not a regularisation; use max (the paper's) or smooth")
+    return str(text)
+
+
 def require_positive(name: str, v: float, what: str) -> None:
     if v <= 0:
         raise UserError(f"{name}: {v:g} must be > 0; give {what}")

@@ -68,6 +68,22 @@ def test_pressure_decreases_with_friction(channel_runs):
     assert all(a > b for a, b in zip(p9, p9[1:])), p9
 
 
+def test_smooth_regularisation_gives_the_same_column(channel_runs):
+    # Delta = sqrt(rate^2 + d0^2) instead of the paper's max(rate, d0): no
+    # kink at d0, the same rigid-plastic limit, so the Janssen column must be
+    # the paper's (measured: P(3 / 9 m) 17636 / 22082 Pa against 17854 /
+    # 22016 Pa)
+    paper = channel_runs(phi="30", cells="16x48")
+    smooth = channel_runs(phi="30", cells="16x48", regularisation="smooth")
+    assert smooth["converged"] is True
+    log = (Path(smooth["case_dir"]) / "log.granularSimpleFoam").read_text()
+    assert "regularisation smooth" in log
+    for depth in (1.0, 3.0, 6.0, 9.0):
+        assert p_at(smooth, depth) == pytest.approx(p_at(paper, depth), rel=0.02)
+    sat = RHO * G * 2.0 / (2 * np.sin(np.radians(30)))
+    assert p_at(smooth, 9.0) == pytest.approx(sat * (1 - np.exp(-2 * 0.5 * 9.0 / 2.0)), rel=0.1)
+
+
 def test_plug_flow_and_outflow(channel_runs):
     s = channel_runs(phi="20", cells="16x48")
     assert s["converged"] is True

@@ -36,6 +36,7 @@ def assert_one_line_error(r: subprocess.CompletedProcess, needle: str) -> None:
         (["--height", "-12"], "--height"),
         (["--cells", "48-144"], "--cells"),
         (["--cells", "2x8"], "--cells"),
+        (["--regularisation", "soft"], "--regularisation"),
         (["--bogus"], "unrecognized arguments"),
     ],
 )
@@ -103,6 +104,8 @@ def test_run_and_post_on_missing_case(tmp_path):
         (["--phi", "95"], "--phi"),
         (["--phi", "30", "--phi-wall", "40"], "--phi-wall"),
         (["--preset", "paper-case2", "--d0", "1e-3"], "--d0"),
+        (["--preset", "paper-case2", "--regularisation", "smooth"], "--regularisation"),
+        (["--regularisation", "Smooth"], "--regularisation"),
         (["--d0", "0"], "--d0"),
         (["--d0", "fast"], "--d0"),
         (["--max-iterations", "0"], "--max-iterations"),

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 
 from ..errors import UserError
-from ..params import friction_angles, parse_cells, parse_float, require_positive
+from ..params import friction_angles, parse_cells, parse_float, parse_regularisation, require_positive
 
 # Coarsest grid that still has a plug core between the two wall cells and
 # resolves the Janssen length D/(2 sin phi) along the height.
@@ -23,6 +23,7 @@ class ChannelSpec:
     ny: int = 144  # cells along the height
     outflow_velocity: float = 1e-3  # bulk velocity at the bottom [m/s]
     d0: float = 1e-5  # Mohr-Coulomb threshold rate [1/s]
+    regularisation: str = "max"  # of the threshold: max (the paper's) | smooth
     rho: float = 1132.4  # bulk density [kg/m^3]
     # Numerics (not on the CLI): SIMPLE relaxation and stopping rule
     max_iterations: int = 20000
@@ -47,6 +48,7 @@ def channel_spec_from_args(
     cells: str | None = None,
     outflow_velocity: str | float | None = None,
     d0: str | float | None = None,
+    regularisation: str | None = None,
     **numerics: float,
 ) -> ChannelSpec:
     """Validated spec from CLI strings (None = default); UserError names the flag."""
@@ -71,7 +73,8 @@ def channel_spec_from_args(
     require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
     return ChannelSpec(
         width=w, height=h, phi=ph, phi_wall=pw, nx=nx, ny=ny,
-        outflow_velocity=v, d0=dd, **numerics,
+        outflow_velocity=v, d0=dd, regularisation=parse_regularisation("--regularisation", regularisation),
+        **numerics,
     )
 
 

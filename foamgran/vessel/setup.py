@@ -22,7 +22,7 @@ from typing import Any
 from .. import toolchain
 from ..casefiles import create_case, render_tree, run_utility
 from ..errors import UserError
-from ..params import friction_angles, parse_count, parse_float, require_positive
+from ..params import friction_angles, parse_count, parse_float, parse_regularisation, require_positive
 from ..paths import TEMPLATES_DIR
 from .config import DEFAULT_CONFIG, load_vessel_config, with_inlet_solid_pressure
 from .mesh import vessel_mesh_context
@@ -105,6 +105,7 @@ class VesselSpec:
     nz: int
     config: VesselConfig
     config_file: Path  # where the vessel was read from
+    regularisation: str = "max"  # of the Mohr-Coulomb threshold: max (the paper's) | smooth
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -130,17 +131,20 @@ def vessel_spec_from_args(
     config: Path | None = None,
     d0: str | float | None = None,
     max_iterations: str | int | None = None,
+    regularisation: str | None = None,
 ) -> VesselSpec:
     """Validated spec from CLI values (None = default); UserError names the flag or field."""
     if preset not in PRESETS:
         raise UserError(f"--preset: '{preset}' is not a preset; use one of: {', '.join(PRESETS)}")
     p = PRESETS[preset]
-    if p.rheology != "MohrCoulomb" and (phi is not None or phi_wall is not None or d0 is not None):
-        flag = "--phi" if phi is not None else "--phi-wall" if phi_wall is not None else "--d0"
-        raise UserError(f"{flag}: {preset} is viscous and has no friction angle; drop {flag} or use --preset paper-case3")
+    given = {"--phi": phi, "--phi-wall": phi_wall, "--d0": d0, "--regularisation": regularisation}
+    if p.rheology != "MohrCoulomb" and any(v is not None for v in given.values()):
+        flag = next(k for k, v in given.items() if v is not None)
+        raise UserError(f"{flag}: {preset} is viscous and takes no Mohr-Coulomb parameter; drop {flag} or use --preset paper-case3")
     ph, pw = friction_angles(phi, phi_wall, p.phi)
     dd = D0 if d0 is None else parse_float("--d0", d0, "the threshold rate in 1/s, e.g. 1e-5")
     require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
+    reg = parse_regularisation("--regularisation", regularisation)
     cap = (p.max_iterations if max_iterations is None
            else parse_count("--max-iterations", max_iterations, "the iteration cap, e.g. 5000"))
     nr, nz = parse_grid(grid)
@@ -153,14 +157,14 @@ def vessel_spec_from_args(
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
     for w in warnings:
         print(w, file=sys.stderr)
-    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG)
+    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg)
 
 
 def template_context(spec: VesselSpec) -> dict[str, Any]:
     """jinja2 variables for the whole of templates/vessel (without the build paths)."""
     ctx = vessel_mesh_context(spec.config, spec.nr, spec.nz)
     physics = {"rheology": spec.rheology, "phi": spec.phi, "phi_wall": spec.phi_wall, "nu_s": spec.nu_s, "d0": spec.d0,
-               "max_iterations": spec.max_iterations}
+               "regularisation": spec.regularisation, "max_iterations": spec.max_iterations}
     return (ctx | solver_template_values(spec.config, ctx) | physics | dict(PRESETS[spec.preset].numerics)
             | threshold_continuation(spec))
 
@@ -185,8 +189,9 @@ def setup_vessel(
     force: bool = False,
     d0: str | float | None = None,
     max_iterations: str | int | None = None,
+    regularisation: str | None = None,
 ) -> Path:
-    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0, max_iterations)
+    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0, max_iterations, regularisation)
     toolchain.require_runtime()
     build = toolchain.require_build()
     env = toolchain.run_env(build)

@@ -1,4 +1,5 @@
 #include "MohrCoulomb.H"
+#include "thresholdRegularisation.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
 #include "unitConversion.H"
@@ -23,7 +24,8 @@ Foam::granularRheologies::MohrCoulomb::MohrCoulomb
     granularRheology(typeName, dict, U, P, rho),
     phi_(degToRad(coeffs_.get<scalar>("phi"))),
     d0_("d0", dimless/dimTime, coeffs_.getOrDefault<scalar>("d0", 1e-5)),
-    d0Floor_(0)
+    d0Floor_(0),
+    smooth_(readSmoothRegularisation(coeffs_, "MohrCoulomb"))
 {
     if (phi_ < 0 || phi_ >= constant::mathematical::piByTwo)
     {
@@ -42,10 +44,18 @@ Foam::tmp<Foam::volScalarField>
 Foam::granularRheologies::MohrCoulomb::eta() const
 {
     const dimensionedScalar Pmin("Pmin", dimPressure, 0);
+    const dimensionedScalar d
+    (
+        "d", d0_.dimensions(), max(d0_.value(), d0Floor_)
+    );
+    const volScalarField rate(strainRate());
+    // max: the paper's switch; smooth: no kink at rate = d0, so the
+    // viscosity of a cell does not flip between two branches
     tmp<volScalarField> tEta
     (
-        max(P_, Pmin)*Foam::sin(phi_)
-       /max(strainRate(), max(d0_, dimensionedScalar("d0Floor", d0_.dimensions(), d0Floor_)))
+        smooth_
+      ? max(P_, Pmin)*Foam::sin(phi_)/sqrt(sqr(rate) + sqr(d))
+      : max(P_, Pmin)*Foam::sin(phi_)/max(rate, d)
     );
     tEta.ref().rename("eta.MohrCoulomb");
     return tEta;
@@ -54,5 +64,6 @@ Foam::granularRheologies::MohrCoulomb::eta() const
 void Foam::granularRheologies::MohrCoulomb::describe(Ostream& os) const
 {
     os  << "MohrCoulomb: phi = " << radToDeg(phi_) << " deg, d0 = "
-        << d0_.value() << " 1/s" << endl;
+        << d0_.value() << " 1/s, regularisation "
+        << (smooth_ ? "smooth" : "max") << endl;
 }

@@ -1,4 +1,5 @@
 #include "granularFrictionWallFvPatchScalarField.H"
+#include "thresholdRegularisation.H"
 #include "addToRunTimeSelectionTable.H"
 #include "volFields.H"
 #include "mathematicalConstants.H"
@@ -15,6 +16,7 @@ granularFrictionWallFvPatchScalarField
     phiWall_(0),
     d0_(1e-5),
     d0Floor_(0),
+    smooth_(false),
     PName_("P"),
     UName_("U")
 {}
@@ -31,6 +33,7 @@ granularFrictionWallFvPatchScalarField
     phiWall_(degToRad(dict.get<scalar>("phiWall"))),
     d0_(dict.getOrDefault<scalar>("d0", 1e-5)),
     d0Floor_(0),
+    smooth_(readSmoothRegularisation(dict, "patch " + p.name())),
     PName_(dict.getOrDefault<word>("P", "P")),
     UName_(dict.getOrDefault<word>("U", "U"))
 {
@@ -61,6 +64,7 @@ granularFrictionWallFvPatchScalarField
     phiWall_(ptf.phiWall_),
     d0_(ptf.d0_),
     d0Floor_(ptf.d0Floor_),
+    smooth_(ptf.smooth_),
     PName_(ptf.PName_),
     UName_(ptf.UName_)
 {}
@@ -75,6 +79,7 @@ granularFrictionWallFvPatchScalarField
     phiWall_(ptf.phiWall_),
     d0_(ptf.d0_),
     d0Floor_(ptf.d0Floor_),
+    smooth_(ptf.smooth_),
     PName_(ptf.PName_),
     UName_(ptf.UName_)
 {}
@@ -90,6 +95,7 @@ granularFrictionWallFvPatchScalarField
     phiWall_(ptf.phiWall_),
     d0_(ptf.d0_),
     d0Floor_(ptf.d0Floor_),
+    smooth_(ptf.smooth_),
     PName_(ptf.PName_),
     UName_(ptf.UName_)
 {}
@@ -118,7 +124,13 @@ void Foam::granularFrictionWallFvPatchScalarField::updateCoeffs()
     const vectorField dUt(dU - n*(n & dU));
     const scalarField rate(mag(dUt)*patch().deltaCoeffs());
 
-    operator==(max(Pp, scalar(0))*Foam::sin(phiWall_)/max(rate, max(d0_, d0Floor_)));
+    const scalar d = max(d0_, d0Floor_);
+    operator==
+    (
+        smooth_
+      ? max(Pp, scalar(0))*Foam::sin(phiWall_)/sqrt(sqr(rate) + sqr(d))
+      : max(Pp, scalar(0))*Foam::sin(phiWall_)/max(rate, d)
+    );
 
     fixedValueFvPatchScalarField::updateCoeffs();
 }
@@ -128,6 +140,10 @@ void Foam::granularFrictionWallFvPatchScalarField::write(Ostream& os) const
     fvPatchScalarField::write(os);
     os.writeEntry("phiWall", radToDeg(phiWall_));
     os.writeEntry("d0", d0_);
+    if (smooth_)
+    {
+        os.writeEntry<word>("regularisation", "smooth");
+    }
     os.writeEntryIfDifferent<word>("P", "P", PName_);
     os.writeEntryIfDifferent<word>("U", "U", UName_);
     writeEntry("value", os);

@@ -5,7 +5,8 @@ Class
 Description
     Wall value of the solid shear viscosity eta implementing the frictional
     wall law (Djebbar, Beale & Sayed 2000, Eq. 18):
-        tau_w = P sin(phi_w)/Delta du/dn,   Delta = max(|du_t/dn|, d0).
+        tau_w = P sin(phi_w)/Delta du/dn,   Delta = max(|du_t/dn|, d0),
+    or with regularisation smooth Delta = sqrt(|du_t/dn|^2 + d0^2).
     Used together with a no-slip (no-penetration) velocity condition, the
     wall shear stress eta_w du/dn equals the fully mobilised Coulomb value
     P sin(phi_w) wherever the material slides faster than d0 across the
@@ -17,6 +18,7 @@ Usage
         type        granularFrictionWall;
         phiWall     30;     // wall friction angle [deg], 0 <= phiWall < 90
         d0          1e-5;   // threshold rate [1/s]
+        regularisation max; // max (default) | smooth (optional)
         P           P;      // name of the solid-pressure field (optional)
         U           U;      // name of the solid-velocity field (optional)
         value       uniform 0;
@@ -43,6 +45,9 @@ class granularFrictionWallFvPatchScalarField
 
     //- Continuation floor on d0 (setThresholdFloor), not written [1/s]
     scalar d0Floor_;
+
+    //- Smooth regularisation instead of the paper's max
+    bool smooth_;
 
     word PName_;
     word UName_;

@@ -12,10 +12,10 @@ from pathlib import Path
 
 from .errors import RunError, UserError
 from .params import parse_count
+from .signals import stop_on_signals
 
 REG_HELP = ("Mohr-Coulomb threshold: max (default, the paper's Delta = max(rate, d0)) "
             "or smooth (Delta = sqrt(rate^2 + d0^2), no kink at d0)")
-from .signals import stop_on_signals
 
 
 class _Parser(argparse.ArgumentParser):

@@ -307,6 +307,13 @@ def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_run
     assert f"Continuation resumed at iteration {cap}: stage 1" in log
     assert re.search(r"^Time = (\d+)", log, re.M).group(1) == str(cap + 1)
     assert "Threshold continuation: d0 = 0.1 1/s" in (case / "log.granularTwoPhaseFoam.1").read_text()
+    # the velocity scale of the criterion is the first start's, not
+    # recomputed from the boundary speeds the solver has since set (the
+    # discharge: 2.3x larger, a looser criterion)
+    scale = re.compile(r"^Velocity scale U_ref = (\S+) m/s", re.M)
+    first_scale = scale.search((case / "log.granularTwoPhaseFoam.1").read_text()).group(1)
+    assert scale.search(log).group(1) == first_scale
+    assert "(kept from the first start)" in log
 
 
 def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):

@@ -48,14 +48,10 @@ Foam::granularRheologies::MohrCoulomb::eta() const
     (
         "d", d0_.dimensions(), max(d0_.value(), d0Floor_)
     );
-    const volScalarField rate(strainRate());
-    // max: the paper's switch; smooth: no kink at rate = d0, so the
-    // viscosity of a cell does not flip between two branches
     tmp<volScalarField> tEta
     (
-        smooth_
-      ? max(P_, Pmin)*Foam::sin(phi_)/sqrt(sqr(rate) + sqr(d))
-      : max(P_, Pmin)*Foam::sin(phi_)/max(rate, d)
+        max(P_, Pmin)*Foam::sin(phi_)
+       /regularisedRate<volScalarField>(strainRate()(), d, smooth_)
     );
     tEta.ref().rename("eta.MohrCoulomb");
     return tEta;

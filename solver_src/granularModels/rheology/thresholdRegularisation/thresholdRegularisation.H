@@ -13,6 +13,7 @@ Description
 
 #include "dictionary.H"
 #include "error.H"
+#include "tmp.H"
 
 namespace Foam
 {
@@ -34,6 +35,19 @@ inline bool readSmoothRegularisation
             << exit(FatalIOError);
     }
     return form == "smooth";
+}
+
+//- Delta of the threshold: max(rate, d) or, smooth, sqrt(rate^2 + d^2); for
+//  the cell field (dimensioned d) and for a patch field (scalar d)
+template<class RateField, class Threshold>
+inline tmp<RateField> regularisedRate
+(
+    const RateField& rate,
+    const Threshold& d,
+    const bool smooth
+)
+{
+    return smooth ? sqrt(sqr(rate) + sqr(d)) : max(rate, d);
 }
 
 } // End namespace Foam

@@ -124,12 +124,10 @@ void Foam::granularFrictionWallFvPatchScalarField::updateCoeffs()
     const vectorField dUt(dU - n*(n & dU));
     const scalarField rate(mag(dUt)*patch().deltaCoeffs());
 
-    const scalar d = max(d0_, d0Floor_);
     operator==
     (
-        smooth_
-      ? max(Pp, scalar(0))*Foam::sin(phiWall_)/sqrt(sqr(rate) + sqr(d))
-      : max(Pp, scalar(0))*Foam::sin(phiWall_)/max(rate, d)
+        max(Pp, scalar(0))*Foam::sin(phiWall_)
+       /regularisedRate<scalarField>(rate, max(d0_, d0Floor_), smooth_)
     );
 
     fixedValueFvPatchScalarField::updateCoeffs();

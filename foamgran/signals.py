@@ -58,11 +58,22 @@ def signals_deferred() -> Iterator[None]:
     if threading.current_thread() is not threading.main_thread():
         yield
         return
+    # The mask holds a signal only on this thread: one sent to the process
+    # goes to any other thread that does not block it (numpy's BLAS threads,
+    # for one), and Python then runs its handler here at once. So the
+    # handlers inside only note the signal, and it is raised again after.
+    noted: list[int] = []
+    handlers = {sig: signal.signal(sig, lambda signum, frame: noted.append(signum))
+                for sig in STOP_SIGNALS if signal.getsignal(sig) is not signal.SIG_IGN}
     previous = signal.pthread_sigmask(signal.SIG_BLOCK, STOP_SIGNALS)
     try:
         yield
     finally:
         signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        for sig, handler in handlers.items():
+            signal.signal(sig, handler)
+        if noted:
+            signal.raise_signal(noted[0])
 
 
 def unblock_stop_signals() -> None:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import os
 import signal
 import subprocess
+import threading
 
 import pytest
 
@@ -20,7 +21,21 @@ def _blocked(pid: int) -> int:
     raise AssertionError("no SigBlk line")
 
 
-def test_a_stop_while_starting_arrives_after_the_child_is_known():
+@pytest.mark.parametrize("other_thread", [False, True])
+def test_a_stop_while_starting_arrives_after_the_child_is_known(other_thread):
+    # other_thread: a second thread that does not block the signals (as
+    # numpy's BLAS threads do not), to which the kernel can hand a signal
+    # sent to the process; without it the hold is in the mask alone
+    done = threading.Event()
+    if other_thread:
+        threading.Thread(target=done.wait, daemon=True).start()
+    try:
+        _stop_while_starting()
+    finally:
+        done.set()
+
+
+def _stop_while_starting() -> None:
     proc = None
     with pytest.raises(KeyboardInterrupt), stop_on_signals():
         with signals_deferred():

@@ -1,7 +1,8 @@
 """paper-case3: the d0 continuation stages that converge, per grid, with their column.
 
     .venv/bin/python benchmarks/vessel_case3_stages.py [--grid 36x82] [--factor 2] [--cap N]
-        [--viscous C] [--regularisation max|smooth] [--last-stage-relaxed] [--json FILE]
+        [--viscous C] [--regularisation max|smooth] [--last-stage-relaxed]
+        [--averaging WINDOW,AFTER] [--json FILE]
     .venv/bin/python benchmarks/vessel_case3_stages.py --case DIR [--case DIR ...]
 
 Set-up (the one that converges the d0 = 0.1 stage on 36x82 and 72x164,
@@ -12,7 +13,9 @@ Uzawa step viscous 0.1 (`--viscous`), and d0 divided by `--factor` at each
 convergence; `--regularisation smooth` sets the kink-free Mohr-Coulomb
 threshold (setup's `--regularisation`), `--last-stage-relaxed` gives the
 last stage the stages' relaxation too (the preset's last stage takes
-U 0.7 / r_s 0.3).
+U 0.7 / r_s 0.3), `--averaging 1500,5000` the solver's window averaging
+(SIMPLE.stateAveraging: once a stage has run 5000 iterations, every 1500
+it goes on from the window's mean).
 The solver keeps every converged stage in its iteration's folder; this
 prints, per stage, where it converged (or "not converged" for the stage a
 run ended in), P on mid-radius at DEPTHS and the mean below 0.5 m (for the
@@ -52,7 +55,8 @@ def zones_config(out: Path) -> Path:
 
 
 def set_up(case: Path, grid: str, factor: float, cap: int, viscous: float = 0.1,
-           regularisation: str = "max", last_stage_relaxed: bool = False) -> None:
+           regularisation: str = "max", last_stage_relaxed: bool = False,
+           averaging: tuple[int, int] = (0, 0)) -> None:
     setup_vessel(case, preset="paper-case3", grid=grid, config=zones_config(case.with_suffix(".toml")),
                  max_iterations=str(cap), force=True, regularisation=regularisation)
     fv = case / "system" / "fvSolution"
@@ -61,6 +65,9 @@ def set_up(case: Path, grid: str, factor: float, cap: int, viscous: float = 0.1,
     if last_stage_relaxed:
         _edit(fv, r'^(\s*alpha\.solid\s+)\S+;', r"\g<1>0.6;")
         _edit(fv, r'^(\s*"U\.\(solid\|liquid\)"\s+)\S+;', r"\g<1>0.9;")
+    window, after = averaging
+    _edit(fv, r"^(\s*window\s+)\S+;", rf"\g<1>{window};")
+    _edit(fv, r"^(\s*after\s+)\S+;", rf"\g<1>{after};")
 
 
 def last_medians(case: Path, window: int = 5000) -> tuple[float, float] | None:
@@ -132,8 +139,11 @@ def main() -> int:
     ap.add_argument("--regularisation", choices=("max", "smooth"), default="max")
     ap.add_argument("--last-stage-relaxed", action="store_true",
                     help="the last stage with the stages' relaxation (U 0.9, r_s 0.6)")
+    ap.add_argument("--averaging", default="0,0", metavar="WINDOW,AFTER",
+                    help="SIMPLE.stateAveraging: window and after (0,0 = off)")
     ap.add_argument("--case", type=Path, action="append", help="tabulate a case already run (repeatable)")
     a = ap.parse_args()
+    window, _, after = a.averaging.partition(",")
     out = {}
     if a.case:
         for case in a.case:
@@ -142,7 +152,8 @@ def main() -> int:
     else:
         with tempfile.TemporaryDirectory(prefix="foamgran-case3-stages-") as t:
             case = Path(t) / f"stages_{a.grid}"
-            set_up(case, a.grid, a.factor, a.cap, a.viscous, a.regularisation, a.last_stage_relaxed)
+            set_up(case, a.grid, a.factor, a.cap, a.viscous, a.regularisation, a.last_stage_relaxed,
+                   (int(window), int(after or 0)))
             run_case(case, show_progress=sys.stderr.isatty())
             out[a.grid] = stage_rows(case)
             print_table(case, out[a.grid])

@@ -27,6 +27,7 @@ RUNS = {
     "r36c0": "36x82, max, c = 0",
     "r18s_last": "18x41, smooth, c = 0, last stage relaxed as the stages",
     "r36s_c0": "36x82, smooth, c = 0.1 to d0 = 0.0125, then 0 (resumed: looser criterion below 0.0125)",
+    "r36avg": "36x82, smooth, c = 0.1, window averaging (one run)",
 }
 SLICE_BALANCE_PA = 180.0  # fully mobilised wall friction (README, slice balance)
 

@@ -116,6 +116,37 @@ def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_run
         assert abs(dip(spread, depth)) < 0.5 * dip(point, depth), depth
 
 
+def test_state_averaging_keeps_the_fixed_point(vessel_runs, tmp_path):
+    # SIMPLE.stateAveraging: once a stage has run `after` iterations, every
+    # `window` iterations the next iteration starts from the window's mean
+    # (case 3's limit cycles, README). It must not move the answer: case 2
+    # converges with the mean taken every 50 iterations from iteration 200,
+    # through the same test, to the plain run's state (measured: 6e-8 of max
+    # P apart; the test of convergence is a 1e-5 change per iteration).
+    import re
+
+    from foamgran.post.dispatch import post_case
+    from foamgran.runner import run_case
+    from foamgran.vessel.setup import setup_vessel
+
+    plain = vessel_runs(preset="paper-case2", grid="18x41")
+    case = tmp_path / "averaged"
+    setup_vessel(case, preset="paper-case2", grid="18x41")
+    fv = case / "system" / "fvSolution"
+    text, n = re.subn(r"(stateAveraging\s*\{\s*window\s+)0;(\s*after\s+)0;", r"\g<1>50;\g<2>200;", fv.read_text())
+    assert n == 1
+    fv.write_text(text)
+    run_case(case, show_progress=False)
+    s = post_case(case)
+    assert s["converged"] is True
+    log = (case / "log.granularTwoPhaseFoam").read_text()
+    resets = log.count("State averaged over 50 iterations")
+    assert resets >= 1 and s["iterations"] >= 200 + 50 * resets
+    for key in ("P_Pa", "r_s"):
+        got, ref = np.array(s["axial"][key]), np.array(plain["axial"][key])
+        assert np.max(np.abs(got - ref)) < 1e-5 * np.max(np.abs(ref)), key
+
+
 def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
     from foamgran.post.foamdata import read_latest
     from foamgran.runner import run_case

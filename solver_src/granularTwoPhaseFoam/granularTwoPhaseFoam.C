@@ -64,7 +64,9 @@ Description
     lowered from D by F at each convergence down to the case's d0, the
     stages before the last with their own relaxation factors if given,
     createFields.H; each converged stage is kept in its iteration's folder,
-    keepStage.H); relaxationFactors
+    keepStage.H), stateAveraging ({window N; after M;}: once a stage has
+    run M iterations, every N iterations go on from the mean of the last N
+    iterates, createStateAveraging.H); relaxationFactors
     fields p_rgh, alpha.solid, eta.solid, K; equations U.solid, U.liquid.
 \*---------------------------------------------------------------------------*/
 
@@ -128,6 +130,7 @@ int main(int argc, char *argv[])
     #include "readGravitationalAcceleration.H"
     #include "createFields.H"
     #include "createSources.H"
+    #include "createStateAveraging.H"
 
     // Largest boundary speed of either phase at the first start: scale of
     // the velocity changes and of the divergence bound. Kept with the
@@ -370,6 +373,8 @@ int main(int argc, char *argv[])
             granularIteration::converged(runTime);
             break;
         }
+
+        #include "stateAveraging.H"
 
         // (a regular write of a kept stage's iteration would put its folder
         // on the purge list)

@@ -44,6 +44,20 @@ def _p(s: dict, depth: float) -> float:
     return float(np.interp(depth, s["axial"]["depth_m"], s["axial"]["P_Pa"]))
 
 
+def _edited_case(case, pattern: str, repl: str, preset: str = "paper-case3", **flags):
+    """A set-up 18x41 case of `preset` whose fvSolution has one entry edited."""
+    import re
+
+    from foamgran.vessel.setup import setup_vessel
+
+    setup_vessel(case, preset=preset, grid="18x41", **flags)
+    fv = case / "system" / "fvSolution"
+    text, n = re.subn(pattern, repl, fv.read_text(), flags=re.M)
+    assert n == 1, pattern
+    fv.write_text(text)
+    return case
+
+
 def test_case2_converges_with_mass_balance(vessel_runs):
     s = vessel_runs(preset="paper-case2", grid="18x41")
     assert s["converged"] is True
@@ -123,19 +137,12 @@ def test_state_averaging_keeps_the_fixed_point(vessel_runs, tmp_path):
     # converges with the mean taken every 50 iterations from iteration 200,
     # through the same test, to the plain run's state (measured: 6e-8 of max
     # P apart; the test of convergence is a 1e-5 change per iteration).
-    import re
-
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
 
     plain = vessel_runs(preset="paper-case2", grid="18x41")
-    case = tmp_path / "averaged"
-    setup_vessel(case, preset="paper-case2", grid="18x41")
-    fv = case / "system" / "fvSolution"
-    text, n = re.subn(r"(stateAveraging\s*\{\s*window\s+)0;(\s*after\s+)0;", r"\g<1>50;\g<2>200;", fv.read_text())
-    assert n == 1
-    fv.write_text(text)
+    case = _edited_case(tmp_path / "averaged", r"(stateAveraging\s*\{\s*window\s+)0;(\s*after\s+)0;",
+                        r"\g<1>50;\g<2>200;", preset="paper-case2")
     run_case(case, show_progress=False)
     s = post_case(case)
     assert s["converged"] is True
@@ -243,20 +250,6 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     assert slice_mean < P[below].mean() < 0.2 * 5.3e3
 
 
-def _case3_edited(case, pattern: str, repl: str, **flags):
-    """A set-up 18x41 paper-case3 case whose fvSolution has one line edited."""
-    import re
-
-    from foamgran.vessel.setup import setup_vessel
-
-    setup_vessel(case, preset="paper-case3", grid="18x41", **flags)
-    fv = case / "system" / "fvSolution"
-    text, n = re.subn(pattern, repl, fv.read_text(), flags=re.M)
-    assert n == 1, pattern
-    fv.write_text(text)
-    return case
-
-
 def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):
     # In the Mohr-Coulomb plug the momentum interpolation that would hold r_s P
     # smooth is weighted by 1/A_s, which the plug viscosity makes tiny: the
@@ -268,7 +261,7 @@ def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):
     from foamgran.runner import run_case
 
     plain = vessel_runs(preset="paper-case3", grid="18x41")
-    case = _case3_edited(tmp_path / "damped", r"^(\s*bedStressDamping\s+)0;", r"\g<1>1;")
+    case = _edited_case(tmp_path / "damped", r"^(\s*bedStressDamping\s+)0;", r"\g<1>1;")
     run_case(case, show_progress=False)
     s = post_case(case)
     assert s["converged"] is True
@@ -298,7 +291,7 @@ def test_case3_viscous_bed_stress_correction_shortens_the_first_stage(vessel_run
     shipped = first_stage(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"])
     assert shipped is not None
     cap = int(0.85 * shipped)  # the first stage must end within it
-    case = _case3_edited(tmp_path / "viscous", r"^(\s*viscous\s+)-1;", r"\g<1>0.1;", max_iterations=str(cap))
+    case = _edited_case(tmp_path / "viscous", r"^(\s*viscous\s+)-1;", r"\g<1>0.1;", max_iterations=str(cap))
     run_case(case, show_progress=False)
     with_viscous = first_stage(case)
     assert with_viscous is not None and with_viscous <= cap, (with_viscous, shipped)

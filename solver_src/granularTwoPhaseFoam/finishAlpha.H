@@ -14,10 +14,4 @@ if (maxStepAlpha < 1)
     }
 }
 
-alphaS.primitiveFieldRef() =
-    max(min(alphaS.primitiveField(), alphaMax), scalar(0));
-alphaS.correctBoundaryConditions();
-alphaF = 1 - alphaS;
-
-#include "updateP.H"
-Pi = alphaS*P;
+#include "boundAlpha.H"

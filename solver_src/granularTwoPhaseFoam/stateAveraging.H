@@ -35,10 +35,7 @@ if (averagingWindow > 0)
         p_rgh.correctBoundaryConditions();
         p = p_rgh + rhoF*gh;
         alphaS.primitiveFieldRef() = w*alphaSSum.primitiveField();
-        alphaS.correctBoundaryConditions();
-        alphaF = 1 - alphaS;
-        #include "updateP.H"
-        Pi = alphaS*P;
+        #include "boundAlpha.H"
         eta.primitiveFieldRef() = w*etaSum.primitiveField();
         eta.correctBoundaryConditions();
         K.primitiveFieldRef() = w*KSum.primitiveField();

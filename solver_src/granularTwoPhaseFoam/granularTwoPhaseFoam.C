@@ -139,6 +139,7 @@ int main(int argc, char *argv[])
     #include "createSources.H"
     #include "createStateAveraging.H"
     #include "createAndersonMixing.H"
+    #include "createNewtonKrylov.H"
 
     // Largest boundary speed of either phase at the first start: scale of
     // the velocity changes and of the divergence bound. Kept with the
@@ -229,39 +230,7 @@ int main(int argc, char *argv[])
             intermediateStage
          && (stageRelaxCount < 0 || stageIndex < stageRelaxCount);
 
-        // Drag coefficient
-        K.storePrevIter();
-        K = drag->K(alphaS, Uf, Us);
-        K.relax();
-
-        // Face volume fractions of the momentum and pressure equations
-        // (interpolate(alpha.solid) in fvSchemes, linear by default): an
-        // upwind value would flip with the sign of the solid flux where the
-        // bed recirculates and lock the iteration in a two-cycle. The solid
-        // continuity itself stays upwind (bounded); both agree on every
-        // boundary face, so the per-phase balances are exact at convergence.
-        const surfaceScalarField alphaSf
-        (
-            "alphaSf", fvc::interpolate(alphaS, "interpolate(alpha.solid)")
-        );
-        const surfaceScalarField alphaFf("alphaFf", 1 - alphaSf);
-
-        #include "liquidPorts.H"
-        #include "solidDischarge.H"
-        #include "UEqns.H"
-        #include "pEqn.H"
-        if (bedStressCorrection)
-        {
-            #include "bedStressEqn.H"
-        }
-        else
-        {
-            #include "alphaEqn.H"
-        }
-
-        eta.storePrevIter();
-        #include "solidViscosity.H"
-        eta.relax();
+        #include "outerMap.H"
 
         const scalar Umax =
             max(gMax(mag(Us)().primitiveField()), gMax(mag(Uf)().primitiveField()));
@@ -384,6 +353,7 @@ int main(int argc, char *argv[])
 
         #include "stateAveraging.H"
         #include "andersonMixing.H"
+        #include "newtonKrylov.H"
 
         // (a regular write of a kept stage's iteration would put its folder
         // on the purge list)

@@ -1,0 +1,37 @@
+// Newton-Krylov steps on the outer iteration (SIMPLE.newtonKrylov {
+// krylov m; after M; every k; epsilon e; maxStepAlpha s; innerRelTol t; },
+// default krylov 0 = off). The outer iteration is a map x -> G(x) of the
+// state whose fixed point is the steady solution (outerMap.H). Where it
+// circles that point or creeps towards it (case 3 at small d0), every k
+// iterations once a stage has run M, the state is moved by the Newton step
+// of F(x) = G(x) - x, (J - I) dx = -F, solved by m steps of GMRES (Arnoldi)
+// whose products with J are finite differences of G along each Krylov
+// vector (size e in units of the convergence tolerances). The map used
+// for the step takes eta and K from its own input state, so that the state
+// is (U of both phases, p_rgh, r_s); its fixed points are the plain
+// iteration's. The inner solves of the differenced maps go to innerRelTol,
+// so that the differences are not those of the solvers' stopping points.
+// The step is scaled so that no r_s changes by more than s.
+const dictionary nkDict(simple.dict().subOrEmptyDict("newtonKrylov"));
+const label nkKrylov(nkDict.getOrDefault<label>("krylov", 0));
+const label nkAfter(nkDict.getOrDefault<label>("after", 0));
+const label nkEvery(nkDict.getOrDefault<label>("every", 1));
+const scalar nkEpsilon(nkDict.getOrDefault<scalar>("epsilon", 10));
+const scalar nkMaxStepAlpha(nkDict.getOrDefault<scalar>("maxStepAlpha", 0.01));
+const scalar nkInnerRelTol(nkDict.getOrDefault<scalar>("innerRelTol", 1e-8));
+// dump yes: each step's Arnoldi matrix to <case>/newtonKrylov_H_<time>.txt
+const bool nkDump(nkDict.getOrDefault<bool>("dump", false));
+if (nkKrylov < 0 || nkAfter < 0 || nkEvery < 1 || nkEpsilon <= 0)
+{
+    FatalIOErrorInFunction(nkDict)
+        << "SIMPLE.newtonKrylov: krylov >= 0, after >= 0, every >= 1 and"
+        << " epsilon > 0" << exit(FatalIOError);
+}
+if (nkKrylov > 0)
+{
+    Info<< "Newton-Krylov: " << nkKrylov << " Krylov vectors every "
+        << nkEvery << " iterations once a stage has run " << nkAfter
+        << ", epsilon " << nkEpsilon << ", r_s step <= " << nkMaxStepAlpha
+        << nl << endl;
+}
+label nkStageIterations = 0;

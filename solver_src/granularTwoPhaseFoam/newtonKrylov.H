@@ -1,0 +1,209 @@
+// Newton-Krylov step (createNewtonKrylov.H), from the state the next
+// iteration would start from
+if (nkKrylov > 0)
+{
+    if (stageKept)
+    {
+        nkStageIterations = 0;
+    }
+    else if
+    (
+        ++nkStageIterations > nkAfter
+     && (nkStageIterations - nkAfter) % nkEvery == 0
+    )
+    {
+        const label nkN = mesh.nCells();
+        const label nkNv = 6*nkN;
+
+        // Scaled state: each value in units of its tolerance, weighted by
+        // the cell's share of the volume (as Anderson's norm)
+        const scalarField nkW(sqrt(mesh.V().field()/gSum(mesh.V().field())));
+        const scalar wU = 1/(tolU*Uref);
+        const scalar wp = 1/(tolp*max(gMax(mag(p)().primitiveField()), VSMALL));
+        const scalar wAlpha = 1/tolAlpha;
+
+        const surfaceScalarField phiS1("phiSNK", phiS);
+        const surfaceScalarField phiF1("phiFNK", phiF);
+
+        auto pack = [&](scalarField& x)
+        {
+            x.setSize(nkNv);
+            forAll(nkW, i)
+            {
+                scalar* xi = &x[6*i];
+                xi[0] = nkW[i]*wU*Us[i].x();
+                xi[1] = nkW[i]*wU*Us[i].y();
+                xi[2] = nkW[i]*wU*Uf[i].x();
+                xi[3] = nkW[i]*wU*Uf[i].y();
+                xi[4] = nkW[i]*wp*p_rgh[i];
+                xi[5] = nkW[i]*wAlpha*alphaS[i];
+            }
+        };
+        auto unpack = [&](const scalarField& x)
+        {
+            forAll(nkW, i)
+            {
+                const scalar* xi = &x[6*i];
+                Us[i] = vector(xi[0], xi[1], 0)/(nkW[i]*wU);
+                Uf[i] = vector(xi[2], xi[3], 0)/(nkW[i]*wU);
+                p_rgh[i] = xi[4]/(nkW[i]*wp);
+                alphaS[i] = xi[5]/(nkW[i]*wAlpha);
+            }
+            Us.correctBoundaryConditions();
+            Uf.correctBoundaryConditions();
+            p_rgh.correctBoundaryConditions();
+            p = p_rgh + rhoF*gh;
+            #include "boundAlpha.H"
+            phiS = phiS1;
+            phiF = phiF1;
+            // eta and K of this state
+            K = drag->K(alphaS, Uf, Us);
+            #include "solidViscosity.H"
+        };
+
+        // Inner solves of the differenced maps to innerRelTol, quietly
+        const wordList solved({"p_rgh", "U.solid", "U.liquid", "PiCorr", "alpha.solid"});
+        List<scalar> relTol0(solved.size());
+        auto setRelTol = [&](bool tight)
+        {
+            forAll(solved, k)
+            {
+                dictionary& d =
+                    const_cast<dictionary&>(mesh.solverDict(solved[k]));
+                if (tight)
+                {
+                    relTol0[k] = d.getOrDefault<scalar>("relTol", 0);
+                    d.set("relTol", nkInnerRelTol);
+                }
+                else
+                {
+                    d.set("relTol", relTol0[k]);
+                }
+            }
+            SolverPerformance<scalar>::debug = tight ? 0 : 1;
+            SolverPerformance<vector>::debug = tight ? 0 : 1;
+        };
+
+        // G(x) with eta and K from x
+        auto evaluate = [&](const scalarField& x, scalarField& nkOut)
+        {
+            unpack(x);
+            p_rgh.storePrevIter();
+            {
+                #include "outerMap.H"
+            }
+            pack(nkOut);
+        };
+
+        setRelTol(true);
+
+        scalarField x1;
+        pack(x1);
+        scalarField g1;
+        evaluate(x1, g1);
+        const scalarField f1(g1 - x1);
+        const scalar beta = Foam::sqrt(scalar(gSumSqr(f1)));
+
+        // Arnoldi (modified Gram-Schmidt) on J - I
+        const label m = nkKrylov;
+        List<scalarField> V(m + 1);
+        V[0] = f1/max(beta, VSMALL);
+        scalarRectangularMatrix H(m + 1, m, Zero);
+        label k = 0;
+        scalarField gp;
+        for (; k < m; ++k)
+        {
+            evaluate(x1 + nkEpsilon*V[k], gp);
+            scalarField v((gp - g1)/nkEpsilon - V[k]);
+            for (label i = 0; i <= k; ++i)
+            {
+                H(i, k) = gSumProd(v, V[i]);
+                v -= H(i, k)*V[i];
+            }
+            H(k + 1, k) = Foam::sqrt(scalar(gSumSqr(v)));
+            if (H(k + 1, k) < 1e-12*beta)
+            {
+                ++k;
+                break;
+            }
+            V[k + 1] = v/H(k + 1, k);
+        }
+
+        // The Arnoldi matrix, for its Ritz values (eigenvalues of J - I on
+        // the Krylov space) outside the solver: one file per step
+        if (nkDump && Pstream::master())
+        {
+            OFstream os
+            (
+                runTime.path()/("newtonKrylov_H_" + runTime.timeName() + ".txt")
+            );
+            os.precision(12);
+            for (label i = 0; i <= k; ++i)
+            {
+                for (label j = 0; j < k; ++j)
+                {
+                    os << H(i, j) << (j + 1 < k ? " " : "");
+                }
+                os << nl;
+            }
+        }
+
+        // least |-beta e1 - H y| over y (normal equations, k unknowns)
+        scalarSquareMatrix A(k, Zero);
+        scalarField y(k, Zero);
+        for (label i = 0; i < k; ++i)
+        {
+            for (label j = 0; j < k; ++j)
+            {
+                scalar s = 0;
+                for (label l = 0; l <= k; ++l)
+                {
+                    s += H(l, i)*H(l, j);
+                }
+                A(i, j) = s;
+            }
+            y[i] = -beta*H(0, i);
+        }
+        scalar trace = 0;
+        for (label i = 0; i < k; ++i) trace += A(i, i);
+        for (label i = 0; i < k; ++i) A(i, i) += 1e-12*trace/max(k, 1) + VSMALL;
+        if (k > 0)
+        {
+            LUsolve(A, y);
+        }
+        // residual of the linear model, relative to beta
+        scalar res2 = 0;
+        for (label l = 0; l <= k; ++l)
+        {
+            scalar s = (l == 0 ? beta : 0);
+            for (label j = 0; j < k; ++j)
+            {
+                s += H(l, j)*y[j];
+            }
+            res2 += sqr(s);
+        }
+
+        scalarField dx(nkNv, Zero);
+        for (label j = 0; j < k; ++j)
+        {
+            dx += y[j]*V[j];
+        }
+        // trust region on r_s
+        scalar maxDAlpha = 0;
+        forAll(nkW, i)
+        {
+            maxDAlpha = max(maxDAlpha, mag(dx[6*i + 5])/(nkW[i]*wAlpha));
+        }
+        reduce(maxDAlpha, maxOp<scalar>());
+        const scalar scale =
+            maxDAlpha > nkMaxStepAlpha ? nkMaxStepAlpha/maxDAlpha : 1;
+
+        setRelTol(false);
+        unpack(x1 + scale*dx);
+
+        Info<< "Newton-Krylov: |F| " << beta << ", " << k
+            << " Krylov vectors, linear residual "
+            << Foam::sqrt(res2)/max(beta, VSMALL) << ", step scaled by "
+            << scale << " (max r_s step " << scale*maxDAlpha << ")" << endl;
+    }
+}

@@ -2,7 +2,8 @@
 
     .venv/bin/python benchmarks/vessel_case3_stages.py [--grid 36x82] [--factor 2] [--cap N]
         [--viscous C] [--regularisation max|smooth] [--last-stage-relaxed]
-        [--averaging WINDOW,AFTER] [--json FILE]
+        [--averaging WINDOW,AFTER] [--newton-krylov KRYLOV,EVERY,AFTER] [--volume-stress]
+        [--keep DIR] [--json FILE]
     .venv/bin/python benchmarks/vessel_case3_stages.py --case DIR [--case DIR ...]
 
 Set-up (the one that converges the d0 = 0.1 stage on 36x82 and 72x164,
@@ -15,7 +16,11 @@ threshold (setup's `--regularisation`), `--last-stage-relaxed` gives the
 last stage the stages' relaxation too (the preset's last stage takes
 U 0.7 / r_s 0.3), `--averaging 1500,5000` the solver's window averaging
 (SIMPLE.stateAveraging: once a stage has run 5000 iterations, every 1500
-it goes on from the window's mean).
+it goes on from the window's mean), `--newton-krylov 60,100,4000` the
+solver's Newton-Krylov steps (SIMPLE.newtonKrylov: 60 GMRES vectors every
+100 iterations once a stage has run 4000), `--volume-stress` the paper's
+2 eta d (solid.volumeStress yes). `--keep DIR` runs in DIR (kept) instead
+of a temporary folder.
 The solver keeps every converged stage in its iteration's folder; this
 prints, per stage, where it converged (or "not converged" for the stage a
 run ended in), P on mid-radius at DEPTHS and the mean below 0.5 m (for the
@@ -56,7 +61,8 @@ def zones_config(out: Path) -> Path:
 
 def set_up(case: Path, grid: str, factor: float, cap: int, viscous: float = 0.1,
            regularisation: str = "max", last_stage_relaxed: bool = False,
-           averaging: tuple[int, int] = (0, 0)) -> None:
+           averaging: tuple[int, int] = (0, 0), newton_krylov: tuple[int, int, int] = (0, 100, 0),
+           volume_stress: bool = False) -> None:
     setup_vessel(case, preset="paper-case3", grid=grid, config=zones_config(case.with_suffix(".toml")),
                  max_iterations=str(cap), force=True, regularisation=regularisation)
     fv = case / "system" / "fvSolution"
@@ -68,6 +74,12 @@ def set_up(case: Path, grid: str, factor: float, cap: int, viscous: float = 0.1,
     window, after = averaging
     _edit(fv, r"^(\s*window\s+)\S+;", rf"\g<1>{window};")
     _edit(fv, r"^(\s*after\s+)\S+;", rf"\g<1>{after};")
+    krylov, every, nk_after = newton_krylov
+    _edit(fv, r"^(\s*krylov\s+)\S+;", rf"\g<1>{krylov};")
+    _edit(fv, r"^(\s*every\s+)\S+;", rf"\g<1>{every};")
+    _edit(fv, r"(newtonKrylov\s*\{[^}]*?after\s+)\S+;", rf"\g<1>{nk_after};")
+    if volume_stress:
+        _edit(case / "constant" / "twoPhaseProperties", r"^(\s*volumeStress\s+)no;", r"\g<1>yes;")
 
 
 def last_medians(case: Path, window: int = 5000) -> tuple[float, float] | None:
@@ -141,6 +153,10 @@ def main() -> int:
                     help="the last stage with the stages' relaxation (U 0.9, r_s 0.6)")
     ap.add_argument("--averaging", default="0,0", metavar="WINDOW,AFTER",
                     help="SIMPLE.stateAveraging: window and after (0,0 = off)")
+    ap.add_argument("--newton-krylov", default="0,100,0", metavar="KRYLOV,EVERY,AFTER",
+                    help="SIMPLE.newtonKrylov: GMRES vectors, every, after (0,... = off)")
+    ap.add_argument("--volume-stress", action="store_true", help="solid.volumeStress yes (2 eta d)")
+    ap.add_argument("--keep", type=Path, help="run in this folder (kept) instead of a temporary one")
     ap.add_argument("--case", type=Path, action="append", help="tabulate a case already run (repeatable)")
     a = ap.parse_args()
     window, _, after = a.averaging.partition(",")
@@ -150,10 +166,14 @@ def main() -> int:
             out[str(case)] = stage_rows(case)
             print_table(case, out[str(case)])
     else:
+        nk = tuple(int(v) for v in a.newton_krylov.split(","))
+        if len(nk) != 3:
+            raise SystemExit("benchmark: --newton-krylov: give KRYLOV,EVERY,AFTER, e.g. 60,100,4000")
         with tempfile.TemporaryDirectory(prefix="foamgran-case3-stages-") as t:
-            case = Path(t) / f"stages_{a.grid}"
+            case = (a.keep or Path(t)) / f"stages_{a.grid}"
+            case.parent.mkdir(parents=True, exist_ok=True)
             set_up(case, a.grid, a.factor, a.cap, a.viscous, a.regularisation, a.last_stage_relaxed,
-                   (int(window), int(after or 0)))
+                   (int(window), int(after or 0)), nk, a.volume_stress)
             run_case(case, show_progress=sys.stderr.isatty())
             out[a.grid] = stage_rows(case)
             print_table(case, out[a.grid])

@@ -62,12 +62,14 @@ if (simple.momentumPredictor())
     (
         UsEqn
      == fvc::reconstruct(fixedFluxZero(forceSf - alphaSf*gradpFlux0))
-      + K*Uf
+      + K*Uf,
+        innerSolverDict(Us.name())
     );
     solve
     (
         UfEqn
      == fvc::reconstruct(fixedFluxZero(-alphaFf*gradpFlux0))
-      + K*Us
+      + K*Us,
+        innerSolverDict(Uf.name())
     );
 }

@@ -35,7 +35,7 @@
     // relax the field instead (relaxationFactors.fields.alpha.solid)
     alphaS.storePrevIter();
     alphaEqn.relax();
-    alphaEqn.solve();
+    alphaEqn.solve(innerSolverDict(alphaS.name()));
     alphaS.relax();
 
     // Trust region maxDeltaAlpha, off by default (1): case 2 needs large

@@ -108,7 +108,7 @@
         // set in inletLoadLevel.H
         PiEqn.setReference(Pstream::master() ? 0 : -1, 0);
     }
-    PiEqn.solve();
+    PiEqn.solve(innerSolverDict(PiCorr.name()));
 
     // Corrected fluxes on the internal faces (boundary fluxes are imposed):
     // the solid moves relative to the liquid, the mixture flux is kept

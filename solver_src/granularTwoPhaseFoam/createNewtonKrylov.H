@@ -21,6 +21,8 @@ const scalar nkMaxStepAlpha(nkDict.getOrDefault<scalar>("maxStepAlpha", 0.01));
 const scalar nkInnerRelTol(nkDict.getOrDefault<scalar>("innerRelTol", 1e-8));
 // dump yes: each step's Arnoldi matrix to <case>/newtonKrylov_H_<time>.txt
 const bool nkDump(nkDict.getOrDefault<bool>("dump", false));
+// backtrack N: halvings of the step tried before none is taken
+const label nkBacktrack(nkDict.getOrDefault<label>("backtrack", 4));
 if (nkKrylov < 0 || nkAfter < 0 || nkEvery < 1 || nkEpsilon <= 0)
 {
     FatalIOErrorInFunction(nkDict)
@@ -35,3 +37,16 @@ if (nkKrylov > 0)
         << nl << endl;
 }
 label nkStageIterations = 0;
+
+// Controls of an inner solve: fvSolution's, or, while a Newton-Krylov step
+// differences the iteration, the same with relTol innerRelTol
+bool nkEvaluating = false;
+auto innerSolverDict = [&](const word& fieldName)
+{
+    dictionary d(mesh.solverDict(fieldName));
+    if (nkEvaluating)
+    {
+        d.set("relTol", nkInnerRelTol);
+    }
+    return d;
+};

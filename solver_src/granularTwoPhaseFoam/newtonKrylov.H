@@ -24,6 +24,9 @@ if (nkKrylov > 0)
 
         const surfaceScalarField phiS1("phiSNK", phiS);
         const surfaceScalarField phiF1("phiFNK", phiF);
+        // eta and K as the plain iteration left them, for a step not taken
+        const volScalarField eta1("etaNK", eta);
+        const volScalarField K1("KNK", K);
 
         auto pack = [&](scalarField& x)
         {
@@ -62,24 +65,9 @@ if (nkKrylov > 0)
         };
 
         // Inner solves of the differenced maps to innerRelTol, quietly
-        const wordList solved({"p_rgh", "U.solid", "U.liquid", "PiCorr", "alpha.solid"});
-        List<scalar> relTol0(solved.size());
         auto setRelTol = [&](bool tight)
         {
-            forAll(solved, k)
-            {
-                dictionary& d =
-                    const_cast<dictionary&>(mesh.solverDict(solved[k]));
-                if (tight)
-                {
-                    relTol0[k] = d.getOrDefault<scalar>("relTol", 0);
-                    d.set("relTol", nkInnerRelTol);
-                }
-                else
-                {
-                    d.set("relTol", relTol0[k]);
-                }
-            }
+            nkEvaluating = tight;
             SolverPerformance<scalar>::debug = tight ? 0 : 1;
             SolverPerformance<vector>::debug = tight ? 0 : 1;
         };
@@ -195,15 +183,46 @@ if (nkKrylov > 0)
             maxDAlpha = max(maxDAlpha, mag(dx[6*i + 5])/(nkW[i]*wAlpha));
         }
         reduce(maxDAlpha, maxOp<scalar>());
-        const scalar scale =
+        // Backtracking on |F|: from the step (scaled so that no r_s moves by
+        // more than maxStepAlpha) halve it until |G(x) - x| falls below
+        // |F| of the start; if none of nkBacktrack tries does, no step is
+        // taken and the plain iteration goes on
+        scalar scale =
             maxDAlpha > nkMaxStepAlpha ? nkMaxStepAlpha/maxDAlpha : 1;
+        scalar normTried = beta;
+        label tries = 0;
+        bool accepted = false;
+        for (; tries < nkBacktrack; ++tries)
+        {
+            const scalarField xt(x1 + scale*dx);
+            evaluate(xt, gp);
+            normTried = Foam::sqrt(scalar(gSumSqr(gp - xt)));
+            if (normTried < (1 - 1e-4*scale)*beta)
+            {
+                accepted = true;
+                break;
+            }
+            scale *= 0.5;
+        }
+        const bool rejected = !accepted;
 
         setRelTol(false);
-        unpack(x1 + scale*dx);
+        if (rejected)
+        {
+            unpack(x1);
+            eta == eta1;
+            K == K1;
+            scale = 0;
+        }
+        else
+        {
+            unpack(x1 + scale*dx);
+        }
 
         Info<< "Newton-Krylov: |F| " << beta << ", " << k
             << " Krylov vectors, linear residual "
             << Foam::sqrt(res2)/max(beta, VSMALL) << ", step scaled by "
-            << scale << " (max r_s step " << scale*maxDAlpha << ")" << endl;
+            << scale << " (max r_s step " << scale*maxDAlpha << "), |F| there "
+            << normTried << " after " << tries + 1 << " tries" << endl;
     }
 }

@@ -97,7 +97,7 @@ while (simple.correctNonOrthogonal())
         pEqn.setReference(pRefCell, pRefValue);
     }
 
-    pEqn.solve();
+    pEqn.solve(innerSolverDict(p_rgh.name()));
 
     if (simple.finalNonOrthogonalIter())
     {

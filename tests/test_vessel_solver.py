@@ -179,6 +179,46 @@ def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
         assert np.max(np.abs(got - ref)) < 1e-5 * np.max(np.abs(ref)), key
 
 
+def test_newton_krylov_steps_reach_the_plain_fixed_point_sooner(tmp_path):
+    # SIMPLE.newtonKrylov (off in the presets): every 50 iterations from
+    # iteration 100, the Newton step of G(x) - x from 30 GMRES vectors of
+    # finite differences of the outer iteration G. On paper-case2 without
+    # Anderson mixing it must reach the plain run's state (the step keeps
+    # its fixed points) in fewer iterations (measured on 18x41: 312 against
+    # 982, |G(x) - x| from 7039 to 1.1 tolerance units over its 4 steps).
+    # The criterion, a small change per iteration, holds sooner after the
+    # steps than the state is as close: measured against a run converged
+    # 1000x tighter, P of the stepped run is 3.9e-5 of max P off, the plain
+    # run's 5.7e-8 (the steps leave the error in the slow modes, whose
+    # change per iteration is smallest). Hence 1e-4 here, not the 1e-5 of
+    # the Anderson check.
+    import re
+
+    from foamgran.post.dispatch import post_case
+    from foamgran.runner import run_case
+
+    no_mixing = (r"(anderson\s*\{\s*depth\s+)5;", r"\g<1>0;")
+    plain_case = _edited_case(tmp_path / "plain", *no_mixing, preset="paper-case2")
+    nk_case = _edited_case(tmp_path / "nk", *no_mixing, preset="paper-case2")
+    fv = nk_case / "system" / "fvSolution"
+    text = fv.read_text()
+    for key, value in (("krylov", 30), ("after", 100), ("every", 50)):
+        text, n = re.subn(rf"(newtonKrylov\s*\{{[^}}]*?{key}\s+)\S+;", rf"\g<1>{value};", text)
+        assert n == 1, key
+    fv.write_text(text)
+    for case in (plain_case, nk_case):
+        run_case(case, show_progress=False)
+    plain, nk = post_case(plain_case), post_case(nk_case)
+    assert plain["converged"] is True and nk["converged"] is True
+    log = (nk_case / "log.granularTwoPhaseFoam").read_text()
+    steps = [float(v) for v in re.findall(r"^Newton-Krylov: \|F\| (\S+)", log, re.M)]
+    assert len(steps) >= 3 and steps[-1] < 1e-2 * steps[0]
+    assert nk["iterations"] < 0.7 * plain["iterations"]
+    for key in ("P_Pa", "r_s"):
+        got, ref = np.array(nk["axial"][key]), np.array(plain["axial"][key])
+        assert np.max(np.abs(got - ref)) < 1e-4 * np.max(np.abs(ref)), key
+
+
 def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
     from foamgran.post.foamdata import read_latest
     from foamgran.runner import run_case

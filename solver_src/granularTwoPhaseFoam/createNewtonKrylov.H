@@ -9,8 +9,12 @@
 // vector (size e in units of the convergence tolerances). The map used
 // for the step takes eta and K from its own input state, so that the state
 // is (U of both phases, p_rgh, r_s); its fixed points are the plain
-// iteration's. The inner solves of the differenced maps go to innerRelTol,
-// so that the differences are not those of the solvers' stopping points.
+// iteration's. innerRelTol > 0 takes the inner solves of the differenced
+// maps to that relTol instead of fvSolution's; 0, the default, keeps
+// fvSolution's, so that the step aims at the plain iteration's own fixed
+// point (with tighter solves than the plain iteration's its "converged"
+// state is not one: case 2 on 18x41, |G(x) - x| 5.4 tolerance units at
+// 1e-8 against 0.07 at its own 1e-2).
 // The step is scaled so that no r_s changes by more than s.
 const dictionary nkDict(simple.dict().subOrEmptyDict("newtonKrylov"));
 const label nkKrylov(nkDict.getOrDefault<label>("krylov", 0));
@@ -18,11 +22,13 @@ const label nkAfter(nkDict.getOrDefault<label>("after", 0));
 const label nkEvery(nkDict.getOrDefault<label>("every", 1));
 const scalar nkEpsilon(nkDict.getOrDefault<scalar>("epsilon", 10));
 const scalar nkMaxStepAlpha(nkDict.getOrDefault<scalar>("maxStepAlpha", 0.01));
-const scalar nkInnerRelTol(nkDict.getOrDefault<scalar>("innerRelTol", 1e-8));
+const scalar nkInnerRelTol(nkDict.getOrDefault<scalar>("innerRelTol", 0));
 // dump yes: each step's Arnoldi matrix to <case>/newtonKrylov_H_<time>.txt
 const bool nkDump(nkDict.getOrDefault<bool>("dump", false));
-// backtrack N: halvings of the step tried before none is taken
-const label nkBacktrack(nkDict.getOrDefault<label>("backtrack", 4));
+// backtrack N > 0: the step (scaled into maxStepAlpha) is halved up to N
+// times until |G(x) - x| falls, else none is taken; 0 (default): the whole
+// step if it moves no r_s by more than maxStepAlpha, else none
+const label nkBacktrack(nkDict.getOrDefault<label>("backtrack", 0));
 if (nkKrylov < 0 || nkAfter < 0 || nkEvery < 1 || nkEpsilon <= 0)
 {
     FatalIOErrorInFunction(nkDict)
@@ -44,7 +50,7 @@ bool nkEvaluating = false;
 auto innerSolverDict = [&](const word& fieldName)
 {
     dictionary d(mesh.solverDict(fieldName));
-    if (nkEvaluating)
+    if (nkEvaluating && nkInnerRelTol > 0)
     {
         d.set("relTol", nkInnerRelTol);
     }

@@ -13,7 +13,20 @@ if (nkKrylov > 0)
     )
     {
         const label nkN = mesh.nCells();
-        const label nkNv = 6*nkN;
+        // the face fluxes of both phases are state too (the momentum
+        // interpolation makes them more than the interpolated velocities):
+        // internal faces, then the faces of the non-constraint patches
+        labelList nkPatches;
+        label nkNf = mesh.nInternalFaces();
+        forAll(mesh.boundary(), patchi)
+        {
+            if (!polyPatch::constraintType(mesh.boundary()[patchi].type()))
+            {
+                nkPatches.append(patchi);
+                nkNf += mesh.boundary()[patchi].size();
+            }
+        }
+        const label nkNv = 6*nkN + 2*nkNf;
 
         // Scaled state: each value in units of its tolerance, weighted by
         // the cell's share of the volume (as Anderson's norm)
@@ -22,8 +35,6 @@ if (nkKrylov > 0)
         const scalar wp = 1/(tolp*max(gMax(mag(p)().primitiveField()), VSMALL));
         const scalar wAlpha = 1/tolAlpha;
 
-        const surfaceScalarField phiS1("phiSNK", phiS);
-        const surfaceScalarField phiF1("phiFNK", phiF);
         // eta and K as the plain iteration left them, for a step not taken
         const volScalarField eta1("etaNK", eta);
         const volScalarField K1("KNK", K);
@@ -41,6 +52,25 @@ if (nkKrylov > 0)
                 xi[4] = nkW[i]*wp*p_rgh[i];
                 xi[5] = nkW[i]*wAlpha*alphaS[i];
             }
+            label j = 6*nkN;
+            const labelUList& own = mesh.owner();
+            for (label facei = 0; facei < mesh.nInternalFaces(); ++facei)
+            {
+                const scalar c = nkW[own[facei]]*wU/mesh.magSf()[facei];
+                x[j++] = c*phiS[facei];
+                x[j++] = c*phiF[facei];
+            }
+            for (const label patchi : nkPatches)
+            {
+                const labelUList& fc = mesh.boundary()[patchi].faceCells();
+                const scalarField& mag = mesh.magSf().boundaryField()[patchi];
+                forAll(fc, facei)
+                {
+                    const scalar c = nkW[fc[facei]]*wU/mag[facei];
+                    x[j++] = c*phiS.boundaryField()[patchi][facei];
+                    x[j++] = c*phiF.boundaryField()[patchi][facei];
+                }
+            }
         };
         auto unpack = [&](const scalarField& x)
         {
@@ -57,8 +87,25 @@ if (nkKrylov > 0)
             p_rgh.correctBoundaryConditions();
             p = p_rgh + rhoF*gh;
             #include "boundAlpha.H"
-            phiS = phiS1;
-            phiF = phiF1;
+            label j = 6*nkN;
+            const labelUList& own = mesh.owner();
+            for (label facei = 0; facei < mesh.nInternalFaces(); ++facei)
+            {
+                const scalar c = nkW[own[facei]]*wU/mesh.magSf()[facei];
+                phiS[facei] = x[j++]/c;
+                phiF[facei] = x[j++]/c;
+            }
+            for (const label patchi : nkPatches)
+            {
+                const labelUList& fc = mesh.boundary()[patchi].faceCells();
+                const scalarField& mag = mesh.magSf().boundaryField()[patchi];
+                forAll(fc, facei)
+                {
+                    const scalar c = nkW[fc[facei]]*wU/mag[facei];
+                    phiS.boundaryFieldRef()[patchi][facei] = x[j++]/c;
+                    phiF.boundaryFieldRef()[patchi][facei] = x[j++]/c;
+                }
+            }
             // eta and K of this state
             K = drag->K(alphaS, Uf, Us);
             #include "solidViscosity.H"
@@ -91,6 +138,24 @@ if (nkKrylov > 0)
         evaluate(x1, g1);
         const scalarField f1(g1 - x1);
         const scalar beta = Foam::sqrt(scalar(gSumSqr(f1)));
+        // its share by component (Us x y, Uf x y, p_rgh, r_s, fluxes)
+        FixedList<scalar, 7> fParts(Zero);
+        forAll(nkW, i)
+        {
+            for (direction c = 0; c < 6; ++c)
+            {
+                fParts[c] += sqr(f1[6*i + c]);
+            }
+        }
+        for (label j = 6*nkN; j < nkNv; ++j)
+        {
+            fParts[6] += sqr(f1[j]);
+        }
+        for (direction c = 0; c < 7; ++c)
+        {
+            reduce(fParts[c], sumOp<scalar>());
+            fParts[c] = Foam::sqrt(fParts[c]);
+        }
 
         // Arnoldi (modified Gram-Schmidt) on J - I
         const label m = nkKrylov;
@@ -187,12 +252,17 @@ if (nkKrylov > 0)
         // more than maxStepAlpha) halve it until |G(x) - x| falls below
         // |F| of the start; if none of nkBacktrack tries does, no step is
         // taken and the plain iteration goes on
+        // (backtrack 0, the default: the whole step if no r_s moves by more
+        // than maxStepAlpha, else none. |G(x) - x| is a poor measure of the
+        // step here: the map with eta from its input has an eigenvalue near
+        // -1.16 on case 3, and on 36x82 backtracking refused the steps that
+        // the plain rule took to convergence; README, case 3)
         scalar scale =
             maxDAlpha > nkMaxStepAlpha ? nkMaxStepAlpha/maxDAlpha : 1;
         scalar normTried = beta;
         label tries = 0;
-        bool accepted = false;
-        for (; tries < nkBacktrack; ++tries)
+        bool accepted = nkBacktrack == 0 && maxDAlpha <= nkMaxStepAlpha;
+        for (; !accepted && tries < nkBacktrack; ++tries)
         {
             const scalarField xt(x1 + scale*dx);
             evaluate(xt, gp);
@@ -219,10 +289,18 @@ if (nkKrylov > 0)
             unpack(x1 + scale*dx);
         }
 
-        Info<< "Newton-Krylov: |F| " << beta << ", " << k
+        Info<< "Newton-Krylov: |F| " << beta << " (Us " << fParts[0] << " "
+            << fParts[1] << ", Uf " << fParts[2] << " " << fParts[3]
+            << ", p_rgh " << fParts[4] << ", r_s " << fParts[5] << ", phi "
+            << fParts[6] << "), " << k
             << " Krylov vectors, linear residual "
             << Foam::sqrt(res2)/max(beta, VSMALL) << ", step scaled by "
-            << scale << " (max r_s step " << scale*maxDAlpha << "), |F| there "
-            << normTried << " after " << tries + 1 << " tries" << endl;
+            << scale << " (max r_s step " << scale*maxDAlpha << ")";
+        if (nkBacktrack > 0)
+        {
+            Info<< ", |F| there " << normTried << " after " << tries + 1
+                << " tries";
+        }
+        Info<< endl;
     }
 }

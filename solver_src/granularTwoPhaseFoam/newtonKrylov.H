@@ -1,0 +1,306 @@
+// Newton-Krylov step (createNewtonKrylov.H), from the state the next
+// iteration would start from
+if (nkKrylov > 0)
+{
+    if (stageKept)
+    {
+        nkStageIterations = 0;
+    }
+    else if
+    (
+        ++nkStageIterations > nkAfter
+     && (nkStageIterations - nkAfter) % nkEvery == 0
+    )
+    {
+        const label nkN = mesh.nCells();
+        // the face fluxes of both phases are state too (the momentum
+        // interpolation makes them more than the interpolated velocities):
+        // internal faces, then the faces of the non-constraint patches
+        labelList nkPatches;
+        label nkNf = mesh.nInternalFaces();
+        forAll(mesh.boundary(), patchi)
+        {
+            if (!polyPatch::constraintType(mesh.boundary()[patchi].type()))
+            {
+                nkPatches.append(patchi);
+                nkNf += mesh.boundary()[patchi].size();
+            }
+        }
+        const label nkNv = 6*nkN + 2*nkNf;
+
+        // Scaled state: each value in units of its tolerance, weighted by
+        // the cell's share of the volume (as Anderson's norm)
+        const scalarField nkW(sqrt(mesh.V().field()/gSum(mesh.V().field())));
+        const scalar wU = 1/(tolU*Uref);
+        const scalar wp = 1/(tolp*max(gMax(mag(p)().primitiveField()), VSMALL));
+        const scalar wAlpha = 1/tolAlpha;
+
+        // eta and K as the plain iteration left them, for a step not taken
+        const volScalarField eta1("etaNK", eta);
+        const volScalarField K1("KNK", K);
+
+        auto pack = [&](scalarField& x)
+        {
+            x.setSize(nkNv);
+            forAll(nkW, i)
+            {
+                scalar* xi = &x[6*i];
+                xi[0] = nkW[i]*wU*Us[i].x();
+                xi[1] = nkW[i]*wU*Us[i].y();
+                xi[2] = nkW[i]*wU*Uf[i].x();
+                xi[3] = nkW[i]*wU*Uf[i].y();
+                xi[4] = nkW[i]*wp*p_rgh[i];
+                xi[5] = nkW[i]*wAlpha*alphaS[i];
+            }
+            label j = 6*nkN;
+            const labelUList& own = mesh.owner();
+            for (label facei = 0; facei < mesh.nInternalFaces(); ++facei)
+            {
+                const scalar c = nkW[own[facei]]*wU/mesh.magSf()[facei];
+                x[j++] = c*phiS[facei];
+                x[j++] = c*phiF[facei];
+            }
+            for (const label patchi : nkPatches)
+            {
+                const labelUList& fc = mesh.boundary()[patchi].faceCells();
+                const scalarField& mag = mesh.magSf().boundaryField()[patchi];
+                forAll(fc, facei)
+                {
+                    const scalar c = nkW[fc[facei]]*wU/mag[facei];
+                    x[j++] = c*phiS.boundaryField()[patchi][facei];
+                    x[j++] = c*phiF.boundaryField()[patchi][facei];
+                }
+            }
+        };
+        auto unpack = [&](const scalarField& x)
+        {
+            forAll(nkW, i)
+            {
+                const scalar* xi = &x[6*i];
+                Us[i] = vector(xi[0], xi[1], 0)/(nkW[i]*wU);
+                Uf[i] = vector(xi[2], xi[3], 0)/(nkW[i]*wU);
+                p_rgh[i] = xi[4]/(nkW[i]*wp);
+                alphaS[i] = xi[5]/(nkW[i]*wAlpha);
+            }
+            Us.correctBoundaryConditions();
+            Uf.correctBoundaryConditions();
+            p_rgh.correctBoundaryConditions();
+            p = p_rgh + rhoF*gh;
+            #include "boundAlpha.H"
+            label j = 6*nkN;
+            const labelUList& own = mesh.owner();
+            for (label facei = 0; facei < mesh.nInternalFaces(); ++facei)
+            {
+                const scalar c = nkW[own[facei]]*wU/mesh.magSf()[facei];
+                phiS[facei] = x[j++]/c;
+                phiF[facei] = x[j++]/c;
+            }
+            for (const label patchi : nkPatches)
+            {
+                const labelUList& fc = mesh.boundary()[patchi].faceCells();
+                const scalarField& mag = mesh.magSf().boundaryField()[patchi];
+                forAll(fc, facei)
+                {
+                    const scalar c = nkW[fc[facei]]*wU/mag[facei];
+                    phiS.boundaryFieldRef()[patchi][facei] = x[j++]/c;
+                    phiF.boundaryFieldRef()[patchi][facei] = x[j++]/c;
+                }
+            }
+            // eta and K of this state
+            K = drag->K(alphaS, Uf, Us);
+            #include "solidViscosity.H"
+        };
+
+        // Inner solves of the differenced maps to innerRelTol, quietly
+        auto setRelTol = [&](bool tight)
+        {
+            nkEvaluating = tight;
+            SolverPerformance<scalar>::debug = tight ? 0 : 1;
+            SolverPerformance<vector>::debug = tight ? 0 : 1;
+        };
+
+        // G(x) with eta and K from x
+        auto evaluate = [&](const scalarField& x, scalarField& nkOut)
+        {
+            unpack(x);
+            p_rgh.storePrevIter();
+            {
+                #include "outerMap.H"
+            }
+            pack(nkOut);
+        };
+
+        setRelTol(true);
+
+        scalarField x1;
+        pack(x1);
+        scalarField g1;
+        evaluate(x1, g1);
+        const scalarField f1(g1 - x1);
+        const scalar beta = Foam::sqrt(scalar(gSumSqr(f1)));
+        // its share by component (Us x y, Uf x y, p_rgh, r_s, fluxes)
+        FixedList<scalar, 7> fParts(Zero);
+        forAll(nkW, i)
+        {
+            for (direction c = 0; c < 6; ++c)
+            {
+                fParts[c] += sqr(f1[6*i + c]);
+            }
+        }
+        for (label j = 6*nkN; j < nkNv; ++j)
+        {
+            fParts[6] += sqr(f1[j]);
+        }
+        for (direction c = 0; c < 7; ++c)
+        {
+            reduce(fParts[c], sumOp<scalar>());
+            fParts[c] = Foam::sqrt(fParts[c]);
+        }
+
+        // Arnoldi (modified Gram-Schmidt) on J - I
+        const label m = nkKrylov;
+        List<scalarField> V(m + 1);
+        V[0] = f1/max(beta, VSMALL);
+        scalarRectangularMatrix H(m + 1, m, Zero);
+        label k = 0;
+        scalarField gp;
+        for (; k < m; ++k)
+        {
+            evaluate(x1 + nkEpsilon*V[k], gp);
+            scalarField v((gp - g1)/nkEpsilon - V[k]);
+            for (label i = 0; i <= k; ++i)
+            {
+                H(i, k) = gSumProd(v, V[i]);
+                v -= H(i, k)*V[i];
+            }
+            H(k + 1, k) = Foam::sqrt(scalar(gSumSqr(v)));
+            if (H(k + 1, k) < 1e-12*beta)
+            {
+                ++k;
+                break;
+            }
+            V[k + 1] = v/H(k + 1, k);
+        }
+
+        // The Arnoldi matrix, for its Ritz values (eigenvalues of J - I on
+        // the Krylov space) outside the solver: one file per step
+        if (nkDump && Pstream::master())
+        {
+            OFstream os
+            (
+                runTime.path()/("newtonKrylov_H_" + runTime.timeName() + ".txt")
+            );
+            os.precision(12);
+            for (label i = 0; i <= k; ++i)
+            {
+                for (label j = 0; j < k; ++j)
+                {
+                    os << H(i, j) << (j + 1 < k ? " " : "");
+                }
+                os << nl;
+            }
+        }
+
+        // least |-beta e1 - H y| over y (normal equations, k unknowns)
+        scalarSquareMatrix A(k, Zero);
+        scalarField y(k, Zero);
+        for (label i = 0; i < k; ++i)
+        {
+            for (label j = 0; j < k; ++j)
+            {
+                scalar s = 0;
+                for (label l = 0; l <= k; ++l)
+                {
+                    s += H(l, i)*H(l, j);
+                }
+                A(i, j) = s;
+            }
+            y[i] = -beta*H(0, i);
+        }
+        scalar trace = 0;
+        for (label i = 0; i < k; ++i) trace += A(i, i);
+        for (label i = 0; i < k; ++i) A(i, i) += 1e-12*trace/max(k, 1) + VSMALL;
+        if (k > 0)
+        {
+            LUsolve(A, y);
+        }
+        // residual of the linear model, relative to beta
+        scalar res2 = 0;
+        for (label l = 0; l <= k; ++l)
+        {
+            scalar s = (l == 0 ? beta : 0);
+            for (label j = 0; j < k; ++j)
+            {
+                s += H(l, j)*y[j];
+            }
+            res2 += sqr(s);
+        }
+
+        scalarField dx(nkNv, Zero);
+        for (label j = 0; j < k; ++j)
+        {
+            dx += y[j]*V[j];
+        }
+        // trust region on r_s
+        scalar maxDAlpha = 0;
+        forAll(nkW, i)
+        {
+            maxDAlpha = max(maxDAlpha, mag(dx[6*i + 5])/(nkW[i]*wAlpha));
+        }
+        reduce(maxDAlpha, maxOp<scalar>());
+        // Backtracking on |F|: from the step (scaled so that no r_s moves by
+        // more than maxStepAlpha) halve it until |G(x) - x| falls below
+        // |F| of the start; if none of nkBacktrack tries does, no step is
+        // taken and the plain iteration goes on
+        // (backtrack 0, the default: the whole step if no r_s moves by more
+        // than maxStepAlpha, else none. |G(x) - x| is a poor measure of the
+        // step here: the map with eta from its input has an eigenvalue near
+        // -1.16 on case 3, and on 36x82 backtracking refused the steps that
+        // the plain rule took to convergence; README, case 3)
+        scalar scale =
+            maxDAlpha > nkMaxStepAlpha ? nkMaxStepAlpha/maxDAlpha : 1;
+        scalar normTried = beta;
+        label tries = 0;
+        bool accepted = nkBacktrack == 0 && maxDAlpha <= nkMaxStepAlpha;
+        for (; !accepted && tries < nkBacktrack; ++tries)
+        {
+            const scalarField xt(x1 + scale*dx);
+            evaluate(xt, gp);
+            normTried = Foam::sqrt(scalar(gSumSqr(gp - xt)));
+            if (normTried < (1 - 1e-4*scale)*beta)
+            {
+                accepted = true;
+                break;
+            }
+            scale *= 0.5;
+        }
+        const bool rejected = !accepted;
+
+        setRelTol(false);
+        if (rejected)
+        {
+            unpack(x1);
+            eta == eta1;
+            K == K1;
+            scale = 0;
+        }
+        else
+        {
+            unpack(x1 + scale*dx);
+        }
+
+        Info<< "Newton-Krylov: |F| " << beta << " (Us " << fParts[0] << " "
+            << fParts[1] << ", Uf " << fParts[2] << " " << fParts[3]
+            << ", p_rgh " << fParts[4] << ", r_s " << fParts[5] << ", phi "
+            << fParts[6] << "), " << k
+            << " Krylov vectors, linear residual "
+            << Foam::sqrt(res2)/max(beta, VSMALL) << ", step scaled by "
+            << scale << " (max r_s step " << scale*maxDAlpha << ")";
+        if (nkBacktrack > 0)
+        {
+            Info<< ", |F| there " << normTried << " after " << tries + 1
+                << " tries";
+        }
+        Info<< endl;
+    }
+}

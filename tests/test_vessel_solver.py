@@ -184,11 +184,11 @@ def test_newton_krylov_steps_reach_the_plain_fixed_point_sooner(tmp_path):
     # iteration 100, the Newton step of G(x) - x from 30 GMRES vectors of
     # finite differences of the outer iteration G. On paper-case2 without
     # Anderson mixing it must reach the plain run's state (the step keeps
-    # its fixed points) in fewer iterations (measured on 18x41: 312 against
-    # 982, |G(x) - x| from 7039 to 1.1 tolerance units over its 4 steps).
+    # its fixed points) in fewer iterations (measured on 18x41: 362 against
+    # 982, |G(x) - x| from 7039 to 0.35 tolerance units over its 5 steps).
     # The criterion, a small change per iteration, holds sooner after the
     # steps than the state is as close: measured against a run converged
-    # 1000x tighter, P of the stepped run is 3.9e-5 of max P off, the plain
+    # 1000x tighter, P of the stepped run is 3.5e-5 of max P off, the plain
     # run's 5.7e-8 (the steps leave the error in the slow modes, whose
     # change per iteration is smallest). Hence 1e-4 here, not the 1e-5 of
     # the Anderson check.

@@ -87,6 +87,7 @@ Description
 #include "scalarMatrices.H"
 
 #include <deque>
+#include <functional>
 #include <memory>
 
 // SIMPLE.<key>: a coefficient that is off at 0 (the default) and must not

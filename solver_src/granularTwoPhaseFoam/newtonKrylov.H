@@ -29,8 +29,8 @@ if (nkKrylov > 0)
         const label nkNv = 6*nkN + 2*nkNf;
 
         // Scaled state: each value in units of its tolerance, weighted by
-        // the cell's share of the volume (as Anderson's norm)
-        const scalarField nkW(sqrt(mesh.V().field()/gSum(mesh.V().field())));
+        // the cell's share of the volume (Anderson's weights)
+        const scalarField& nkW = andersonCellWeight;
         const scalar wU = 1/(tolU*Uref);
         const scalar wp = 1/(tolp*max(gMax(mag(p)().primitiveField()), VSMALL));
         const scalar wAlpha = 1/tolAlpha;
@@ -39,26 +39,25 @@ if (nkKrylov > 0)
         const volScalarField eta1("etaNK", eta);
         const volScalarField K1("KNK", K);
 
-        auto pack = [&](scalarField& x)
+        // Every entry of the state vector in its order, with its scale:
+        // per cell Us x y, Uf x y, p_rgh, r_s, then the fluxes per face
+        auto forEachEntry = [&](const std::function<void(scalar&, scalar)>& fn)
         {
-            x.setSize(nkNv);
             forAll(nkW, i)
             {
-                scalar* xi = &x[6*i];
-                xi[0] = nkW[i]*wU*Us[i].x();
-                xi[1] = nkW[i]*wU*Us[i].y();
-                xi[2] = nkW[i]*wU*Uf[i].x();
-                xi[3] = nkW[i]*wU*Uf[i].y();
-                xi[4] = nkW[i]*wp*p_rgh[i];
-                xi[5] = nkW[i]*wAlpha*alphaS[i];
+                fn(Us[i].x(), nkW[i]*wU);
+                fn(Us[i].y(), nkW[i]*wU);
+                fn(Uf[i].x(), nkW[i]*wU);
+                fn(Uf[i].y(), nkW[i]*wU);
+                fn(p_rgh[i], nkW[i]*wp);
+                fn(alphaS[i], nkW[i]*wAlpha);
             }
-            label j = 6*nkN;
             const labelUList& own = mesh.owner();
             for (label facei = 0; facei < mesh.nInternalFaces(); ++facei)
             {
                 const scalar c = nkW[own[facei]]*wU/mesh.magSf()[facei];
-                x[j++] = c*phiS[facei];
-                x[j++] = c*phiF[facei];
+                fn(phiS[facei], c);
+                fn(phiF[facei], c);
             }
             for (const label patchi : nkPatches)
             {
@@ -67,45 +66,26 @@ if (nkKrylov > 0)
                 forAll(fc, facei)
                 {
                     const scalar c = nkW[fc[facei]]*wU/mag[facei];
-                    x[j++] = c*phiS.boundaryField()[patchi][facei];
-                    x[j++] = c*phiF.boundaryField()[patchi][facei];
+                    fn(phiS.boundaryFieldRef()[patchi][facei], c);
+                    fn(phiF.boundaryFieldRef()[patchi][facei], c);
                 }
             }
         };
+        auto pack = [&](scalarField& x)
+        {
+            x.setSize(nkNv);
+            label j = 0;
+            forEachEntry([&](scalar& v, scalar c) { x[j++] = c*v; });
+        };
         auto unpack = [&](const scalarField& x)
         {
-            forAll(nkW, i)
-            {
-                const scalar* xi = &x[6*i];
-                Us[i] = vector(xi[0], xi[1], 0)/(nkW[i]*wU);
-                Uf[i] = vector(xi[2], xi[3], 0)/(nkW[i]*wU);
-                p_rgh[i] = xi[4]/(nkW[i]*wp);
-                alphaS[i] = xi[5]/(nkW[i]*wAlpha);
-            }
+            label j = 0;
+            forEachEntry([&](scalar& v, scalar c) { v = x[j++]/c; });
             Us.correctBoundaryConditions();
             Uf.correctBoundaryConditions();
             p_rgh.correctBoundaryConditions();
             p = p_rgh + rhoF*gh;
             #include "boundAlpha.H"
-            label j = 6*nkN;
-            const labelUList& own = mesh.owner();
-            for (label facei = 0; facei < mesh.nInternalFaces(); ++facei)
-            {
-                const scalar c = nkW[own[facei]]*wU/mesh.magSf()[facei];
-                phiS[facei] = x[j++]/c;
-                phiF[facei] = x[j++]/c;
-            }
-            for (const label patchi : nkPatches)
-            {
-                const labelUList& fc = mesh.boundary()[patchi].faceCells();
-                const scalarField& mag = mesh.magSf().boundaryField()[patchi];
-                forAll(fc, facei)
-                {
-                    const scalar c = nkW[fc[facei]]*wU/mag[facei];
-                    phiS.boundaryFieldRef()[patchi][facei] = x[j++]/c;
-                    phiF.boundaryFieldRef()[patchi][facei] = x[j++]/c;
-                }
-            }
             // eta and K of this state
             K = drag->K(alphaS, Uf, Us);
             #include "solidViscosity.H"

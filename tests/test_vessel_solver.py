@@ -184,14 +184,15 @@ def test_newton_krylov_steps_reach_the_plain_fixed_point_sooner(tmp_path):
     # iteration 100, the Newton step of G(x) - x from 30 GMRES vectors of
     # finite differences of the outer iteration G. On paper-case2 without
     # Anderson mixing it must reach the plain run's state (the step keeps
-    # its fixed points) in fewer iterations (measured on 18x41: 362 against
-    # 982, |G(x) - x| from 7039 to 0.35 tolerance units over its 5 steps).
-    # The criterion, a small change per iteration, holds sooner after the
-    # steps than the state is as close: measured against a run converged
-    # 1000x tighter, P of the stepped run is 3.5e-5 of max P off, the plain
-    # run's 5.7e-8 (the steps leave the error in the slow modes, whose
-    # change per iteration is smallest). Hence 1e-4 here, not the 1e-5 of
-    # the Anderson check.
+    # its fixed points) with less work: the run's iterations plus the outer
+    # iterations the steps spent (measured on 18x41: 315 + 124 = 439
+    # against 982, |G(x) - x| from 7039 to 1.75 tolerance units over its 4
+    # steps). The criterion, a small change per iteration, holds sooner
+    # after the steps than the state is as close: measured against a run
+    # converged 1000x tighter, P of the stepped run is 5.1e-5 of max P off,
+    # the plain run's 5.7e-8 (the steps leave the error in the slow modes,
+    # whose change per iteration is smallest). Hence 1e-4 here, not the
+    # 1e-5 of the Anderson check.
     import re
 
     from foamgran.post.dispatch import post_case
@@ -213,7 +214,9 @@ def test_newton_krylov_steps_reach_the_plain_fixed_point_sooner(tmp_path):
     log = (nk_case / "log.granularTwoPhaseFoam").read_text()
     steps = [float(v) for v in re.findall(r"^Newton-Krylov: \|F\| (\S+)", log, re.M)]
     assert len(steps) >= 3 and steps[-1] < 1e-2 * steps[0]
-    assert nk["iterations"] < 0.7 * plain["iterations"]
+    in_steps = [int(v) for v in re.findall(r"(\d+) outer iterations in the steps so far", log)]
+    assert len(in_steps) == len(steps)
+    assert nk["iterations"] + in_steps[-1] < 0.7 * plain["iterations"]
     for key in ("P_Pa", "r_s"):
         got, ref = np.array(nk["axial"][key]), np.array(plain["axial"][key])
         assert np.max(np.abs(got - ref)) < 1e-4 * np.max(np.abs(ref)), key

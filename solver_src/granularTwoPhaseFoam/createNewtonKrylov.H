@@ -15,7 +15,8 @@
 // point (with tighter solves than the plain iteration's its "converged"
 // state is not one: case 2 on 18x41, |G(x) - x| 5.4 tolerance units at
 // 1e-8 against 0.07 at its own 1e-2).
-// The step is scaled so that no r_s changes by more than s.
+// The step is taken whole if it moves no r_s by more than s, else not at
+// all (backtrack below).
 const dictionary nkDict(simple.dict().subOrEmptyDict("newtonKrylov"));
 const label nkKrylov(nkDict.getOrDefault<label>("krylov", 0));
 const label nkAfter(nkDict.getOrDefault<label>("after", 0));
@@ -43,6 +44,9 @@ if (nkKrylov > 0)
         << nl << endl;
 }
 label nkStageIterations = 0;
+// outer iterations spent inside the steps (not counted as iterations of the
+// run, which count the plain ones): reported with every step
+label nkMapEvaluations = 0;
 
 // Controls of an inner solve: fvSolution's, or, while a Newton-Krylov step
 // differences the iteration, the same with relTol innerRelTol

@@ -91,18 +91,21 @@ if (nkKrylov > 0)
             #include "solidViscosity.H"
         };
 
-        // Inner solves of the differenced maps to innerRelTol, quietly
-        auto setRelTol = [&](bool tight)
+        // While the step differences the map: the inner solves take
+        // innerSolverDict's differencing controls (createNewtonKrylov.H) and
+        // their output is quiet
+        auto setDifferencing = [&](bool on)
         {
-            nkEvaluating = tight;
-            SolverPerformance<scalar>::debug = tight ? 0 : 1;
-            SolverPerformance<vector>::debug = tight ? 0 : 1;
+            nkEvaluating = on;
+            SolverPerformance<scalar>::debug = on ? 0 : 1;
+            SolverPerformance<vector>::debug = on ? 0 : 1;
         };
 
         // G(x) with eta and K from x
         auto evaluate = [&](const scalarField& x, scalarField& nkOut)
         {
             unpack(x);
+            ++nkMapEvaluations;
             p_rgh.storePrevIter();
             {
                 #include "outerMap.H"
@@ -110,7 +113,7 @@ if (nkKrylov > 0)
             pack(nkOut);
         };
 
-        setRelTol(true);
+        setDifferencing(true);
 
         scalarField x1;
         pack(x1);
@@ -181,40 +184,44 @@ if (nkKrylov > 0)
             }
         }
 
-        // least |-beta e1 - H y| over y (normal equations, k unknowns)
-        scalarSquareMatrix A(k, Zero);
-        scalarField y(k, Zero);
+        // least |beta e1 + H y| over y: QR of the Hessenberg matrix by
+        // Givens rotations, then back substitution; the last rotated
+        // right-hand side is the residual of the linear model
+        scalarRectangularMatrix R(H);
+        scalarField g(k + 1, Zero);
+        g[0] = -beta;
         for (label i = 0; i < k; ++i)
         {
-            for (label j = 0; j < k; ++j)
+            const scalar a = R(i, i);
+            const scalar b = R(i + 1, i);
+            const scalar h = Foam::sqrt(sqr(a) + sqr(b));
+            if (h < VSMALL)
             {
-                scalar s = 0;
-                for (label l = 0; l <= k; ++l)
-                {
-                    s += H(l, i)*H(l, j);
-                }
-                A(i, j) = s;
+                continue;
             }
-            y[i] = -beta*H(0, i);
-        }
-        scalar trace = 0;
-        for (label i = 0; i < k; ++i) trace += A(i, i);
-        for (label i = 0; i < k; ++i) A(i, i) += 1e-12*trace/max(k, 1) + VSMALL;
-        if (k > 0)
-        {
-            LUsolve(A, y);
-        }
-        // residual of the linear model, relative to beta
-        scalar res2 = 0;
-        for (label l = 0; l <= k; ++l)
-        {
-            scalar s = (l == 0 ? beta : 0);
-            for (label j = 0; j < k; ++j)
+            const scalar c = a/h;
+            const scalar s = b/h;
+            for (label j = i; j < k; ++j)
             {
-                s += H(l, j)*y[j];
+                const scalar t = c*R(i, j) + s*R(i + 1, j);
+                R(i + 1, j) = -s*R(i, j) + c*R(i + 1, j);
+                R(i, j) = t;
             }
-            res2 += sqr(s);
+            const scalar t = c*g[i] + s*g[i + 1];
+            g[i + 1] = -s*g[i] + c*g[i + 1];
+            g[i] = t;
         }
+        scalar rMax = 0;
+        for (label i = 0; i < k; ++i) rMax = max(rMax, mag(R(i, i)));
+        scalarField y(k, Zero);
+        for (label i = k - 1; i >= 0; --i)
+        {
+            scalar t = g[i];
+            for (label j = i + 1; j < k; ++j) t -= R(i, j)*y[j];
+            // a (numerically) singular direction takes no step
+            y[i] = mag(R(i, i)) > 1e-13*rMax ? t/R(i, i) : 0;
+        }
+        const scalar res2 = sqr(g[k]);
 
         scalarField dx(nkNv, Zero);
         for (label j = 0; j < k; ++j)
@@ -256,7 +263,7 @@ if (nkKrylov > 0)
         }
         const bool rejected = !accepted;
 
-        setRelTol(false);
+        setDifferencing(false);
         if (rejected)
         {
             unpack(x1);
@@ -275,7 +282,9 @@ if (nkKrylov > 0)
             << fParts[6] << "), " << k
             << " Krylov vectors, linear residual "
             << Foam::sqrt(res2)/max(beta, VSMALL) << ", step scaled by "
-            << scale << " (max r_s step " << scale*maxDAlpha << ")";
+            << scale << " (max r_s step " << scale*maxDAlpha << " of "
+            << maxDAlpha << " asked), "
+            << nkMapEvaluations << " outer iterations in the steps so far";
         if (nkBacktrack > 0)
         {
             Info<< ", |F| there " << normTried << " after " << tries + 1

@@ -92,6 +92,25 @@ def last_medians(case: Path, window: int = 5000) -> tuple[float, float] | None:
     return float(np.median(dus[-window:])), float(np.median(dp[-window:]))
 
 
+def step_work(case: Path) -> list[tuple[int, int]]:
+    """(iteration, outer iterations spent in the Newton-Krylov steps so far)
+    at every step of the log: work the run's iteration count leaves out."""
+    import re
+
+    out, time = [], 0
+    for line in (case / "log.granularTwoPhaseFoam").read_text().splitlines():
+        if line.startswith("Time = "):
+            time = int(float(line.split()[2]))
+        elif m := re.search(r"(\d+) outer iterations in the steps so far", line):
+            out.append((time, int(m.group(1))))
+    return out
+
+
+def in_steps_by(work: list[tuple[int, int]], iteration: int) -> int:
+    """Outer iterations the steps had spent by `iteration`."""
+    return max((n for t, n in work if t <= iteration), default=0)
+
+
 def stage_rows(case: Path) -> list[dict]:
     """Per continuation stage of a run case: d0, the iteration it converged at
     (None: the run ended in it) and its mid-radius P."""
@@ -99,6 +118,7 @@ def stage_rows(case: Path) -> list[dict]:
     cfg = json.loads((case / "foamgran.json").read_text())["parameters"]["config"]
     stages = run.get("stages") or []
     kept = {k["converged_at"]: k for k in kept_stages(case, run, cfg["height"], cfg["zones"])}
+    work = step_work(case)
     rows = []
     for k, (d0, start) in enumerate(stages):
         end = stages[k + 1][1] if k + 1 < len(stages) else None
@@ -114,6 +134,8 @@ def stage_rows(case: Path) -> list[dict]:
             row["last_median_dUs_dP"] = last_medians(case, row["window"]) if row["window"] > 0 else None
         elif int(end) in kept:
             row |= mid_radius_columns(kept[int(end)]["axial"])
+        if work:
+            row["in_steps"] = in_steps_by(work, row["converged_at"] or row["iterations"])
         rows.append(row)
     return rows
 
@@ -121,18 +143,24 @@ def stage_rows(case: Path) -> list[dict]:
 def print_table(case: Path, rows: list[dict]) -> None:
     par = json.loads((case / "foamgran.json").read_text())["parameters"]
     print(f"\n{case.name}: grid {par['nr']}x{par['nz']}")
+    if any("in_steps" in r for r in rows):
+        print("(converged at: iteration + the outer iterations the Newton-Krylov steps had spent by then)")
     print("| d0 (1/s) | converged at iteration | " + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS)
           + " | mean P below 0.5 m |")
     print("|---" * (3 + len(DEPTHS)) + "|")
     for r in rows:
+        if "in_steps" in r:
+            r = r | {"converged_at": r["converged_at"] and f"{r['converged_at']} + {r['in_steps']}"}
         if r["converged_at"] is None and "P_mid_Pa" in r:
             P = " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"])
-            print(f"| {r['d0_1_s']:g} | {r['iterations']} (the run converged) | {P} | {r['mean_P_below_0_5_m_Pa']:.0f} |")
+            work = f" + {r['in_steps']}" if "in_steps" in r else ""
+            print(f"| {r['d0_1_s']:g} | {r['iterations']}{work} (the run converged) | {P} | {r['mean_P_below_0_5_m_Pa']:.0f} |")
         elif r["converged_at"] is None:
             ran = r["iterations"] - r["started_after"]
             m = r["last_median_dUs_dP"]
             moving = f" (last {r['window']}: median dU_s {m[0]:.1e} U_ref, dP {m[1]:.1e})" if m else ""
-            print(f"| {r['d0_1_s']:g} | {r['status'].replace('_', ' ')} after {ran} iterations of it{moving} |"
+            work = f" (+ {r['in_steps']} outer iterations in the steps)" if "in_steps" in r else ""
+            print(f"| {r['d0_1_s']:g} | {r['status'].replace('_', ' ')} after {ran} iterations of it{moving}{work} |"
                   + " - |" * (len(DEPTHS) + 1))
         elif "P_mid_Pa" in r:
             P = " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"])

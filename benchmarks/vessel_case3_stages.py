@@ -1,7 +1,7 @@
 """paper-case3: the d0 continuation stages that converge, per grid, with their column.
 
     .venv/bin/python benchmarks/vessel_case3_stages.py [--grid 36x82] [--factor 2] [--cap N]
-        [--viscous C] [--regularisation max|smooth] [--last-stage-relaxed]
+        [--viscous C] [--viscous-stages N] [--regularisation max|smooth] [--last-stage-relaxed]
         [--averaging WINDOW,AFTER] [--newton-krylov KRYLOV,EVERY,AFTER] [--volume-stress]
         [--keep DIR] [--json FILE]
     .venv/bin/python benchmarks/vessel_case3_stages.py --case DIR [--case DIR ...]
@@ -10,7 +10,8 @@ Set-up (the one that converges the d0 = 0.1 stage on 36x82 and 72x164,
 README case 3): liquid inlets 1 and 2 in source zones of a fixed size
 (`zone_radius` 0.05 m, `zone_height` 0.3 m), the stages before the last
 relaxed (thresholdContinuation relaxU 0.9, relaxAlpha 0.6) with the
-Uzawa step viscous 0.1 (`--viscous`), and d0 divided by `--factor` at each
+Uzawa step viscous 0.1 (`--viscous`; `--viscous-stages N`: in the first N
+stages only), and d0 divided by `--factor` at each
 convergence; `--regularisation smooth` sets the kink-free Mohr-Coulomb
 threshold (setup's `--regularisation`), `--last-stage-relaxed` gives the
 last stage the stages' relaxation too (the preset's last stage takes
@@ -62,11 +63,12 @@ def zones_config(out: Path) -> Path:
 def set_up(case: Path, grid: str, factor: float, cap: int, viscous: float = 0.1,
            regularisation: str = "max", last_stage_relaxed: bool = False,
            averaging: tuple[int, int] = (0, 0), newton_krylov: tuple[int, int, int] = (0, 100, 0),
-           volume_stress: bool = False) -> None:
+           volume_stress: bool = False, viscous_stages: int = -1) -> None:
     setup_vessel(case, preset="paper-case3", grid=grid, config=zones_config(case.with_suffix(".toml")),
                  max_iterations=str(cap), force=True, regularisation=regularisation)
     fv = case / "system" / "fvSolution"
-    for key, value in (("relaxU", 0.9), ("relaxAlpha", 0.6), ("viscous", viscous), ("factor", factor)):
+    for key, value in (("relaxU", 0.9), ("relaxAlpha", 0.6), ("viscous", viscous), ("viscousStages", viscous_stages),
+                       ("factor", factor)):
         _edit(fv, rf"^(\s*{key}\s+)\S+;", rf"\g<1>{value:g};")
     if last_stage_relaxed:
         _edit(fv, r'^(\s*alpha\.solid\s+)\S+;', r"\g<1>0.6;")
@@ -176,6 +178,8 @@ def main() -> int:
     ap.set_defaults(grid="36x82", cap=200000)
     ap.add_argument("--factor", type=float, default=2.0)
     ap.add_argument("--viscous", type=float, default=0.1, help="Uzawa step c of the stages before the last")
+    ap.add_argument("--viscous-stages", type=int, default=-1,
+                    help="how many of the first stages take --viscous (-1: all before the last; the later ones 0)")
     ap.add_argument("--regularisation", choices=("max", "smooth"), default="max")
     ap.add_argument("--last-stage-relaxed", action="store_true",
                     help="the last stage with the stages' relaxation (U 0.9, r_s 0.6)")
@@ -201,7 +205,7 @@ def main() -> int:
             case = (a.keep or Path(t)) / f"stages_{a.grid}"
             case.parent.mkdir(parents=True, exist_ok=True)
             set_up(case, a.grid, a.factor, a.cap, a.viscous, a.regularisation, a.last_stage_relaxed,
-                   (int(window), int(after or 0)), nk, a.volume_stress)
+                   (int(window), int(after or 0)), nk, a.volume_stress, a.viscous_stages)
             run_case(case, show_progress=sys.stderr.isatty())
             out[a.grid] = stage_rows(case)
             print_table(case, out[a.grid])

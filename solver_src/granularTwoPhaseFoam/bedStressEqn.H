@@ -125,6 +125,7 @@
     // now, the next momentum solution answers it
     const scalar cVisc =
         intermediateStage && stageBedStressViscous >= 0
+     && (stageViscousCount < 0 || stageIndex < stageViscousCount)
       ? stageBedStressViscous : bedStressViscous;
     if (cVisc > 0)
     {

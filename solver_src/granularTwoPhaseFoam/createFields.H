@@ -354,6 +354,19 @@ const scalar stageBedStressViscous
 (
     continuationDict.getOrDefault<scalar>("viscous", -1)
 );
+// How many of the first stages take it (viscousStages N; default -1: all
+// before the last); the later ones SIMPLE.bedStressViscous
+const label stageViscousCount
+(
+    continuationDict.getOrDefault<label>("viscousStages", -1)
+);
+if (stageViscousCount < -1)
+{
+    FatalIOErrorInFunction(continuationDict)
+        << "thresholdContinuation.viscousStages must be >= 0, or -1 (every"
+        << " stage before the last), not " << stageViscousCount
+        << exit(FatalIOError);
+}
 if (stageBedStressViscous < 0 && stageBedStressViscous != -1)
 {
     FatalIOErrorInFunction(continuationDict)

@@ -26,6 +26,9 @@ const scalar nkMaxStepAlpha(nkDict.getOrDefault<scalar>("maxStepAlpha", 0.01));
 const scalar nkInnerRelTol(nkDict.getOrDefault<scalar>("innerRelTol", 0));
 // dump yes: each step's Arnoldi matrix to <case>/newtonKrylov_H_<time>.txt
 const bool nkDump(nkDict.getOrDefault<bool>("dump", false));
+// dumpBasis yes (with dump, serial): also the Krylov basis per cell to
+// <case>/newtonKrylov_V_<time>.txt
+const bool nkDumpBasis(nkDict.getOrDefault<bool>("dumpBasis", false));
 // backtrack N > 0: the step (scaled into maxStepAlpha) is halved up to N
 // times until |G(x) - x| falls, else none is taken; 0 (default): the whole
 // step if it moves no r_s by more than maxStepAlpha, else none

@@ -183,6 +183,31 @@ if (nkKrylov > 0)
                 os << nl;
             }
         }
+        // dumpBasis yes (serial): the Krylov basis in physical units per
+        // cell (centre x y, then per vector r_s, Us x, Us y, p_rgh), for
+        // the Ritz vectors, where a mode of the iteration lives
+        // (benchmarks/vessel_case3_ritz.py)
+        if (nkDump && nkDumpBasis && !Pstream::parRun())
+        {
+            OFstream os
+            (
+                runTime.path()/("newtonKrylov_V_" + runTime.timeName() + ".txt")
+            );
+            os.precision(7);
+            os << nkN << " " << k << nl;
+            forAll(nkW, i)
+            {
+                os << mesh.C()[i].x() << " " << mesh.C()[i].y();
+                for (label j = 0; j < k; ++j)
+                {
+                    os  << " " << V[j][6*i + 5]/(nkW[i]*wAlpha)
+                        << " " << V[j][6*i]/(nkW[i]*wU)
+                        << " " << V[j][6*i + 1]/(nkW[i]*wU)
+                        << " " << V[j][6*i + 4]/(nkW[i]*wp);
+                }
+                os << nl;
+            }
+        }
 
         // least |beta e1 + H y| over y: QR of the Hessenberg matrix by
         // Givens rotations, then back substitution; the last rotated

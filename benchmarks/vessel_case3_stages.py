@@ -33,6 +33,7 @@ table were stopped by hand and tabulated with --case). One run each.
 from __future__ import annotations
 
 import json
+import re
 import sys
 import tempfile
 from pathlib import Path
@@ -97,8 +98,6 @@ def last_medians(case: Path, window: int = 5000) -> tuple[float, float] | None:
 def step_work(case: Path) -> list[tuple[int, int]]:
     """(iteration, outer iterations spent in the Newton-Krylov steps so far)
     at every step of the log: work the run's iteration count leaves out."""
-    import re
-
     out, time = [], 0
     for line in (case / "log.granularTwoPhaseFoam").read_text().splitlines():
         if line.startswith("Time = "):

@@ -179,6 +179,35 @@ def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
         assert np.max(np.abs(got - ref)) < 1e-5 * np.max(np.abs(ref)), key
 
 
+def _newton_krylov_cases(tmp_path):
+    """paper-case2 on 18x41 without Anderson mixing, twice: as set up (the
+    plain run) and with Newton-Krylov steps, 30 GMRES vectors every 50
+    iterations from iteration 100."""
+    import re
+
+    no_mixing = (r"(anderson\s*\{\s*depth\s+)5;", r"\g<1>0;")
+    plain_case = _edited_case(tmp_path / "plain", *no_mixing, preset="paper-case2")
+    nk_case = _edited_case(tmp_path / "nk", *no_mixing, preset="paper-case2")
+    fv = nk_case / "system" / "fvSolution"
+    text = fv.read_text()
+    for key, value in (("krylov", 30), ("after", 100), ("every", 50)):
+        text, n = re.subn(rf"(newtonKrylov\s*\{{[^}}]*?{key}\s+)\S+;", rf"\g<1>{value};", text)
+        assert n == 1, key
+    fv.write_text(text)
+    return plain_case, nk_case
+
+
+def _newton_krylov_steps(case) -> tuple[list[float], list[int]]:
+    """|G(x) - x| at each step of the run's log, and the outer iterations
+    the steps had spent by then."""
+    import re
+
+    log = (case / "log.granularTwoPhaseFoam").read_text()
+    norms = [float(v) for v in re.findall(r"^Newton-Krylov: \|F\| (\S+)", log, re.M)]
+    spent = [int(v) for v in re.findall(r"(\d+) outer iterations in the steps so far", log)]
+    return norms, spent
+
+
 def test_newton_krylov_steps_reach_the_plain_fixed_point_sooner(tmp_path):
     # SIMPLE.newtonKrylov (off in the presets): every 50 iterations from
     # iteration 100, the Newton step of G(x) - x from 30 GMRES vectors of
@@ -193,33 +222,46 @@ def test_newton_krylov_steps_reach_the_plain_fixed_point_sooner(tmp_path):
     # the plain run's 5.7e-8 (the steps leave the error in the slow modes,
     # whose change per iteration is smallest). Hence 1e-4 here, not the
     # 1e-5 of the Anderson check.
-    import re
-
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
 
-    no_mixing = (r"(anderson\s*\{\s*depth\s+)5;", r"\g<1>0;")
-    plain_case = _edited_case(tmp_path / "plain", *no_mixing, preset="paper-case2")
-    nk_case = _edited_case(tmp_path / "nk", *no_mixing, preset="paper-case2")
-    fv = nk_case / "system" / "fvSolution"
-    text = fv.read_text()
-    for key, value in (("krylov", 30), ("after", 100), ("every", 50)):
-        text, n = re.subn(rf"(newtonKrylov\s*\{{[^}}]*?{key}\s+)\S+;", rf"\g<1>{value};", text)
-        assert n == 1, key
-    fv.write_text(text)
+    plain_case, nk_case = _newton_krylov_cases(tmp_path)
     for case in (plain_case, nk_case):
         run_case(case, show_progress=False)
     plain, nk = post_case(plain_case), post_case(nk_case)
     assert plain["converged"] is True and nk["converged"] is True
-    log = (nk_case / "log.granularTwoPhaseFoam").read_text()
-    steps = [float(v) for v in re.findall(r"^Newton-Krylov: \|F\| (\S+)", log, re.M)]
-    assert len(steps) >= 3 and steps[-1] < 1e-2 * steps[0]
-    in_steps = [int(v) for v in re.findall(r"(\d+) outer iterations in the steps so far", log)]
-    assert len(in_steps) == len(steps)
-    assert nk["iterations"] + in_steps[-1] < 0.7 * plain["iterations"]
+    norms, spent = _newton_krylov_steps(nk_case)
+    assert len(norms) >= 3 and norms[-1] < 1e-2 * norms[0]
+    assert len(spent) == len(norms)
+    assert nk["iterations"] + spent[-1] < 0.7 * plain["iterations"]
     for key in ("P_Pa", "r_s"):
         got, ref = np.array(nk["axial"][key]), np.array(plain["axial"][key])
         assert np.max(np.abs(got - ref)) < 1e-4 * np.max(np.abs(ref)), key
+
+
+def test_newton_krylov_steps_in_parallel(tmp_path):
+    # The same steps with the case decomposed (--np 2): the step's inner
+    # products and norms are global reductions, so it must still converge
+    # with less work than the plain serial run, to the serial state within
+    # the parallel contract (0.1 %). Measured on 18x41: 412 + 186 = 598
+    # outer iterations against 982 (6 steps, |G(x) - x| from 7059 to 0.77),
+    # P 6.7e-4 and r_s 4.8e-4 of their max from the serial plain run. The
+    # plain run with --np 2 ends 1.7e-4 from it: the decomposed inner
+    # solves make a slightly different map, and the steps stop farther
+    # from its fixed point, as in serial (above).
+    from foamgran.post.dispatch import post_case
+    from foamgran.runner import run_case
+
+    plain_case, nk_case = _newton_krylov_cases(tmp_path)
+    run_case(plain_case, show_progress=False)
+    assert run_case(nk_case, np=2, show_progress=False).converged
+    plain, nk = post_case(plain_case), post_case(nk_case)
+    norms, spent = _newton_krylov_steps(nk_case)
+    assert len(norms) >= 3 and norms[-1] < 1e-2 * norms[0]
+    assert nk["iterations"] + spent[-1] < 0.7 * plain["iterations"]
+    for key in ("P_Pa", "r_s"):
+        got, ref = np.array(nk["axial"][key]), np.array(plain["axial"][key])
+        assert np.max(np.abs(got - ref)) < 1e-3 * np.max(np.abs(ref)), key
 
 
 def test_case2_parallel_matches_serial(vessel_runs, tmp_path):

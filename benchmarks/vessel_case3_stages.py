@@ -150,24 +150,23 @@ def print_table(case: Path, rows: list[dict]) -> None:
           + " | mean P below 0.5 m |")
     print("|---" * (3 + len(DEPTHS)) + "|")
     for r in rows:
-        if "in_steps" in r:
-            r = r | {"converged_at": r["converged_at"] and f"{r['converged_at']} + {r['in_steps']}"}
+        # the Newton-Krylov steps' outer iterations by then, if any
+        plus = f" + {r['in_steps']}" if "in_steps" in r else ""
         if r["converged_at"] is None and "P_mid_Pa" in r:
             P = " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"])
-            work = f" + {r['in_steps']}" if "in_steps" in r else ""
-            print(f"| {r['d0_1_s']:g} | {r['iterations']}{work} (the run converged) | {P} | {r['mean_P_below_0_5_m_Pa']:.0f} |")
+            print(f"| {r['d0_1_s']:g} | {r['iterations']}{plus} (the run converged) | {P} | {r['mean_P_below_0_5_m_Pa']:.0f} |")
         elif r["converged_at"] is None:
             ran = r["iterations"] - r["started_after"]
             m = r["last_median_dUs_dP"]
             moving = f" (last {r['window']}: median dU_s {m[0]:.1e} U_ref, dP {m[1]:.1e})" if m else ""
-            work = f" (+ {r['in_steps']} outer iterations in the steps)" if "in_steps" in r else ""
+            work = f" (+ {r['in_steps']} outer iterations in the steps)" if plus else ""
             print(f"| {r['d0_1_s']:g} | {r['status'].replace('_', ' ')} after {ran} iterations of it{moving}{work} |"
                   + " - |" * (len(DEPTHS) + 1))
         elif "P_mid_Pa" in r:
             P = " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"])
-            print(f"| {r['d0_1_s']:g} | {r['converged_at']} | {P} | {r['mean_P_below_0_5_m_Pa']:.0f} |")
+            print(f"| {r['d0_1_s']:g} | {r['converged_at']}{plus} | {P} | {r['mean_P_below_0_5_m_Pa']:.0f} |")
         else:
-            print(f"| {r['d0_1_s']:g} | {r['converged_at']} (not kept: an older solver) |" + " - |" * (len(DEPTHS) + 1))
+            print(f"| {r['d0_1_s']:g} | {r['converged_at']}{plus} (not kept: an older solver) |" + " - |" * (len(DEPTHS) + 1))
 
 
 def main() -> int:

@@ -71,6 +71,13 @@ if (nkKrylov > 0)
                 }
             }
         };
+        // Entry c (0-5: Us x y, Uf x y, p_rgh, r_s) of cell i of a state-sized
+        // vector, in physical units (w: the component's scale above)
+        auto cellValue =
+            [&](const scalarField& v, label i, direction c, scalar w)
+        {
+            return v[6*i + c]/(nkW[i]*w);
+        };
         auto pack = [&](scalarField& x)
         {
             x.setSize(nkNv);
@@ -200,10 +207,10 @@ if (nkKrylov > 0)
                 os << mesh.C()[i].x() << " " << mesh.C()[i].y();
                 for (label j = 0; j < k; ++j)
                 {
-                    os  << " " << V[j][6*i + 5]/(nkW[i]*wAlpha)
-                        << " " << V[j][6*i]/(nkW[i]*wU)
-                        << " " << V[j][6*i + 1]/(nkW[i]*wU)
-                        << " " << V[j][6*i + 4]/(nkW[i]*wp);
+                    os  << " " << cellValue(V[j], i, 5, wAlpha)
+                        << " " << cellValue(V[j], i, 0, wU)
+                        << " " << cellValue(V[j], i, 1, wU)
+                        << " " << cellValue(V[j], i, 4, wp);
                 }
                 os << nl;
             }
@@ -257,7 +264,7 @@ if (nkKrylov > 0)
         scalar maxDAlpha = 0;
         forAll(nkW, i)
         {
-            maxDAlpha = max(maxDAlpha, mag(dx[6*i + 5])/(nkW[i]*wAlpha));
+            maxDAlpha = max(maxDAlpha, mag(cellValue(dx, i, 5, wAlpha)));
         }
         reduce(maxDAlpha, maxOp<scalar>());
         // Backtracking on |F|: from the step (scaled so that no r_s moves by

@@ -37,6 +37,10 @@
     alphaEqn.relax();
     alphaEqn.solve(innerSolverDict(alphaS.name()));
     alphaS.relax();
+    if (inletLoad && !startingUp)
+    {
+        #include "inletLoadShift.H"
+    }
 
     // Trust region maxDeltaAlpha, off by default (1): case 2 needs large
     // early steps

@@ -185,21 +185,7 @@
             a[celli] = min(a[celli], aLoose);
             continue;
         }
-        scalar x = max(a[celli], aLoose + 1e-6);
-        for (label k = 0; k < 30; ++k)
-        {
-            const scalar f = x*eos->P(x) - target;
-            const scalar df = eos->P(x) + x*eos->dPdAlpha(x);
-            const scalar xNew =
-                min(max(x - f/max(df, VSMALL), 0.5*(x + aLoose)), alphaMax);
-            if (mag(xNew - x) < 1e-12)
-            {
-                x = xNew;
-                break;
-            }
-            x = xNew;
-        }
-        a[celli] = x;
+        a[celli] = alphaForBedStress(target, a[celli]);
     }
 
     #include "finishAlpha.H"

@@ -141,6 +141,7 @@ int main(int argc, char *argv[])
     #include "createStateAveraging.H"
     #include "createAndersonMixing.H"
     #include "createNewtonKrylov.H"
+    #include "createBedStressLevel.H"
 
     // Largest boundary speed of either phase at the first start: scale of
     // the velocity changes and of the divergence bound. Kept with the
@@ -301,8 +302,8 @@ int main(int argc, char *argv[])
 
         // With SIMPLE.inletLoad the level of the bed stress is only set
         // after the start-up (bedStressEqn.H): not converged before that
-        const bool levelSet =
-            levelByLoad || !(bedStressCorrection && inletLoad);
+        // (the inlet-load level holds only after the start-up)
+        const bool levelSet = !(inletLoad && startingUp);
 
         // intermediate continuation stages: looser change tolerances
         const scalar f = intermediateStage ? stageTolFactor : 1;

@@ -5,30 +5,9 @@
 // the bed stress r_s P of their faces. A uniform shift moves no
 // flux; it sets how much solid the vessel holds.
 {
-    scalar sumArea = 0, sumDeficit = 0;
-    forAll(mesh.boundary(), patchi)
-    {
-        if (!alphaFixedPatch[patchi])
-        {
-            continue;
-        }
-        const fvPatchScalarField& alphaB = alphaS.boundaryField()[patchi];
-        const labelUList& faceCells = mesh.boundary()[patchi].faceCells();
-        const scalarField& area = mesh.magSf().boundaryField()[patchi];
-        const scalarField& PB = P.boundaryField()[patchi];
-        forAll(faceCells, facei)
-        {
-            const label celli = faceCells[facei];
-            sumArea += area[facei];
-            sumDeficit +=
-                area[facei]
-               *(alphaB[facei]*PB[facei] - Pi[celli] - omega*PiCorr[celli]);
-        }
-    }
-    reduce(sumArea, sumOp<scalar>());
-    reduce(sumDeficit, sumOp<scalar>());
-    if (sumArea > 0)
-    {
-        PiCorr.primitiveFieldRef() += sumDeficit/sumArea/max(omega, SMALL);
-    }
+    const scalar deficit = inflowLoadDeficit
+    (
+        [&](label celli) { return Pi[celli] + omega*PiCorr[celli]; }
+    );
+    PiCorr.primitiveFieldRef() += deficit/max(omega, SMALL);
 }

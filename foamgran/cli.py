@@ -53,6 +53,8 @@ def _parser() -> argparse.ArgumentParser:
     ve.add_argument("--max-iterations", metavar="N", help="iteration cap of the run (default 20000; paper-case3 200000, its d0 continuation included)")
     ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
+    ve.add_argument("--map-from", metavar="CASE", type=Path,
+                    help="start from the fields of this vessel case (latest time, or CASE/TIME) on any grid")
     ve.add_argument("--force", action="store_true", help="replace an existing case")
 
     run = sub.add_parser("run", help="run a case's solver")
@@ -93,7 +95,7 @@ def _validate_setup(a: argparse.Namespace) -> None:
         from .vessel.setup import vessel_spec_from_args
 
         vessel_spec_from_args(a.preset, a.phi, a.phi_wall, a.grid, a.config, a.d0, a.max_iterations,
-                              a.regularisation)
+                              a.regularisation, a.map_from)
 
 
 def _cmd_setup(a: argparse.Namespace) -> int:
@@ -108,7 +110,7 @@ def _cmd_setup(a: argparse.Namespace) -> int:
 
         case = setup_vessel(a.case, preset=a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid,
                             config=a.config, force=a.force, d0=a.d0, max_iterations=a.max_iterations,
-                            regularisation=a.regularisation)
+                            regularisation=a.regularisation, map_from=a.map_from)
     print(f"foamgran: case written to {case}; next: foamgran run {case}")
     return 0
 

@@ -160,9 +160,10 @@ def test_state_averaging_keeps_the_fixed_point(vessel_runs, tmp_path):
 def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
     # paper-case2 mixes the last 6 iterates from iteration 100 on
     # (SIMPLE.anderson). The same case without it must reach the same state,
-    # and the mixing must save iterations (measured on 18x41: 360 against
-    # 982; the preset's test of convergence is a 1e-6 change of P per
-    # iteration: measured 1.1e-6 of max P apart).
+    # and the mixing must save iterations (measured on 18x41: 354 against
+    # 986; before the inlet-load level 360 against 982; the preset's test of
+    # convergence is a 1e-6 change of P per iteration: then measured 1.1e-6
+    # of max P apart).
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
 
@@ -214,14 +215,16 @@ def test_newton_krylov_steps_reach_the_plain_fixed_point_sooner(tmp_path):
     # finite differences of the outer iteration G. On paper-case2 without
     # Anderson mixing it must reach the plain run's state (the step keeps
     # its fixed points) with less work: the run's iterations plus the outer
-    # iterations the steps spent (measured on 18x41: 315 + 124 = 439
-    # against 982, |G(x) - x| from 7039 to 1.75 tolerance units over its 4
-    # steps). The criterion, a small change per iteration, holds sooner
-    # after the steps than the state is as close: measured against a run
-    # converged 1000x tighter, P of the stepped run is 5.1e-5 of max P off,
-    # the plain run's 5.7e-8 (the steps leave the error in the slow modes,
-    # whose change per iteration is smallest). Hence 1e-4 here, not the
-    # 1e-5 of the Anderson check.
+    # iterations the steps spent (measured on 18x41: 362 + 155 = 517
+    # against 986, |G(x) - x| from 6955 to 0.24 tolerance units over its 5
+    # steps, P 6.3e-8 of max P from the plain run; before the preset's
+    # inlet-load level 315 + 124 = 439 against 982, |G(x) - x| from 7039 to
+    # 1.75 over 4 steps). Then the criterion, a small change per iteration,
+    # held sooner after the steps than the state was as close: measured
+    # against a run converged 1000x tighter, P of the stepped run was
+    # 5.1e-5 of max P off, the plain run's 5.7e-8 (the steps leave the error
+    # in the slow modes, whose change per iteration is smallest). Hence 1e-4
+    # here, not the 1e-5 of the Anderson check.
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
 
@@ -243,7 +246,8 @@ def test_newton_krylov_steps_in_parallel(tmp_path):
     # The same steps with the case decomposed (--np 2): the step's inner
     # products and norms are global reductions, so it must still converge
     # with less work than the plain serial run, to the serial state within
-    # the parallel contract (0.1 %). Measured on 18x41: 412 + 186 = 598
+    # the parallel contract (0.1 %). Measured on 18x41 before the preset's
+    # inlet-load level: 412 + 186 = 598
     # outer iterations against 982 (6 steps, |G(x) - x| from 7059 to 0.77),
     # P 6.7e-4 and r_s 4.8e-4 of their max from the serial plain run. The
     # plain run with --np 2 ends 1.7e-4 from it: the decomposed inner
@@ -512,3 +516,66 @@ def test_case2_with_the_papers_volume_stress_matches_the_deviatoric_form(vessel_
     assert s["converged"] is True
     got, want = np.array(s["axial"]["P_Pa"]), np.array(ref["axial"]["P_Pa"])
     assert 0 < np.max(np.abs(got - want)) < 1e-3 * np.max(np.abs(want))
+
+
+def test_case2_inlet_load_level_makes_the_answer_independent_of_the_start(vessel_runs, tmp_path):
+    """Every solid boundary speed is imposed, so the r_s transport has a family
+    of fixed points that differ in how much solid the vessel holds; the
+    preset's inlet-load level (inletLoadShift.H) picks the one whose inflow
+    cells carry the inflow's EOS stress. Without it a start at r_s 0.5
+    instead of 0.42 converged 26 % of max P higher on 18x41
+    (benchmarks/vessel_case2_start.txt)."""
+    import re
+
+    from foamgran.post.dispatch import post_case
+    from foamgran.runner import run_case
+    from foamgran.vessel.setup import setup_vessel
+
+    ref = vessel_runs(preset="paper-case2", grid="18x41")
+    case = setup_vessel(tmp_path / "dense", preset="paper-case2", grid="18x41")
+    f = case / "0" / "alpha.solid"
+    text, n = re.subn(r"^internalField\s+uniform 0\.42;", "internalField   uniform 0.5;", f.read_text(), flags=re.M)
+    assert n == 1
+    f.write_text(text)
+    assert run_case(case, show_progress=False).converged
+    P0, P1 = np.array(ref["axial"]["P_Pa"]), np.array(post_case(case)["axial"]["P_Pa"])
+    assert np.max(np.abs(P1 - P0)) < 1e-3 * P0.max()  # 4.5e-8
+    # the first cell row carries the inflow's load: P(r_s = 0.42) by the EOS
+    P_in = load_vessel_config(None).eos.pressure(0.42)
+    assert P0[0] == pytest.approx(P_in, rel=1e-3)  # 966.1 against 966.1 (without the level: 901)
+
+
+def test_map_from_carries_the_state_and_starts_a_finer_grid_nearer(vessel_runs, tmp_path):
+    """--map-from: the same grid mapped onto itself goes back to the same state
+    in fewer iterations (mapFields carries the cell fields; the face fluxes
+    are formed again: 181 against 340); the 18x41 answer mapped onto 36x82
+    ends at the uniform start's answer, the level being the inflow's (357
+    iterations: no faster for case 2; benchmarks/vessel_case2_start.txt)."""
+    from foamgran.post.dispatch import post_case
+    from foamgran.runner import run_case
+    from foamgran.vessel.setup import setup_vessel
+
+    coarse = Path(vessel_runs(preset="paper-case2", grid="18x41")["case_dir"])
+    fine = setup_vessel(tmp_path / "fine", preset="paper-case2", grid="36x82")
+    scratch = run_case(fine, show_progress=False)
+    assert scratch.converged
+    P0 = np.array(post_case(fine)["axial"]["P_Pa"])
+
+    again = setup_vessel(tmp_path / "again", preset="paper-case2", grid="36x82", map_from=fine)
+    res = run_case(again, show_progress=False)
+    assert res.converged and res.iterations < 0.7 * scratch.iterations
+    P1 = np.array(post_case(again)["axial"]["P_Pa"])
+    assert np.max(np.abs(P1 - P0)) < 1e-6 * P0.max()
+
+    mapped = setup_vessel(tmp_path / "mapped", preset="paper-case2", grid="36x82", map_from=coarse)
+    meta = json.loads((mapped / "foamgran.json").read_text())["parameters"]["map_from"]
+    assert meta["case"] == str(coarse.resolve()) and meta["d0"] is None
+    res = run_case(mapped, show_progress=False)
+    s = post_case(mapped)
+    assert res.converged
+    for phase in ("solid", "liquid"):
+        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    P2 = np.array(s["axial"]["P_Pa"])
+    # 6.2e-8; the preset's criterion leaves 1.3e-4 of max P to a run
+    # converged 100x tighter (72x164, vessel_case2_grids.txt), the bound here
+    assert np.max(np.abs(P2 - P0)) < 1e-4 * P0.max()

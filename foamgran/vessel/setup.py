@@ -25,6 +25,7 @@ from ..errors import UserError
 from ..params import friction_angles, parse_count, parse_float, parse_regularisation, require_positive
 from ..paths import TEMPLATES_DIR
 from .config import DEFAULT_CONFIG, load_vessel_config, with_inlet_solid_pressure
+from .initial import MappedStart, continuation_start, map_fields, mapped_start
 from .mesh import vessel_mesh_context
 from .model import VesselConfig
 from .solver_values import solver_template_values
@@ -91,6 +92,13 @@ MOHR_COULOMB_NUMERICS = (
 # 100x tighter, the plain run 0.02 %, the preset 0.013 %
 # (benchmarks/vessel_case2_grids.txt).
 VISCOUS_NUMERICS = (
+    # The level of r_s P from the inflow's load (SIMPLE.inletLoad with the r_s
+    # transport, inletLoadShift.H) after 100 iterations (from the first one
+    # 36x82 diverged): without it the answer depends on the start, r_s 0.5
+    # instead of 0.42 puts P 26 % of max P higher on 18x41
+    # (benchmarks/vessel_case2_start.txt)
+    ("inlet_load", "yes"),
+    ("startup_iterations", 100),
     ("relax_alpha", 0.1),
     ("anderson_depth", 5),
     ("anderson_after", 100),
@@ -118,10 +126,12 @@ class VesselSpec:
     config: VesselConfig
     config_file: Path  # where the vessel was read from
     regularisation: str = "max"  # of the Mohr-Coulomb threshold: max (the paper's) | smooth
+    map_from: MappedStart | None = None  # the fields it starts from (--map-from), else the uniform start
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
         d["config_file"] = str(self.config_file)
+        d["map_from"] = self.map_from.to_dict() if self.map_from else None
         return d
 
 
@@ -144,6 +154,7 @@ def vessel_spec_from_args(
     d0: str | float | None = None,
     max_iterations: str | int | None = None,
     regularisation: str | None = None,
+    map_from: Path | None = None,
 ) -> VesselSpec:
     """Validated spec from CLI values (None = default); UserError names the flag or field."""
     if preset not in PRESETS:
@@ -167,9 +178,10 @@ def vessel_spec_from_args(
     if p.eos_inlet:
         cfg = with_inlet_solid_pressure(cfg, None)
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
+    start = mapped_start(map_from, cfg.to_dict()) if map_from is not None else None
     for w in warnings:
         print(w, file=sys.stderr)
-    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg)
+    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start)
 
 
 def template_context(spec: VesselSpec) -> dict[str, Any]:
@@ -183,9 +195,12 @@ def template_context(spec: VesselSpec) -> dict[str, Any]:
 
 def threshold_continuation(spec: VesselSpec) -> dict[str, float]:
     """Template values of the d0 continuation: on for a Mohr-Coulomb d0 below
-    D0_CONTINUATION_FROM, off (from = 0) otherwise."""
+    D0_CONTINUATION_FROM, off (from = 0) otherwise; from a mapped state
+    (--map-from) it starts at that state's stage."""
     on = spec.rheology == "MohrCoulomb" and spec.d0 < D0_CONTINUATION_FROM
-    return {"d0_continuation_from": D0_CONTINUATION_FROM if on else 0,
+    start = spec.map_from
+    d0_from = continuation_start(D0_CONTINUATION_FROM if on else 0, spec.d0, start.d0 if start else None)
+    return {"d0_continuation_from": d0_from,
             "d0_continuation_factor": D0_CONTINUATION_FACTOR,
             "d0_continuation_relax_U": D0_CONTINUATION_RELAX_U,
             "d0_continuation_relax_alpha": D0_CONTINUATION_RELAX_ALPHA}
@@ -202,8 +217,12 @@ def setup_vessel(
     d0: str | float | None = None,
     max_iterations: str | int | None = None,
     regularisation: str | None = None,
+    map_from: Path | None = None,
 ) -> Path:
-    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0, max_iterations, regularisation)
+    """map_from: a vessel case (or one of its time folders) whose fields start
+    this one (initial.py)."""
+    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0, max_iterations, regularisation, map_from)
+    start = spec.map_from
     toolchain.require_runtime()
     build = toolchain.require_build()
     env = toolchain.run_env(build)
@@ -215,10 +234,13 @@ def setup_vessel(
         (tmp / CONFIG_COPY).write_text(config_text)
         run_utility(["blockMesh"], tmp, env, "log.blockMesh")
         run_utility(["topoSet"], tmp, env, "log.topoSet")
+        if start is not None:
+            map_fields(tmp, start, env)
 
     meta = {
         "kind": "vessel",
         "solver": SOLVER,
-        "parameters": spec.to_dict() | {"ports": ctx["ports"], "grid": ctx["mesh"]["grid"]},
+        "parameters": spec.to_dict() | {"ports": ctx["ports"], "grid": ctx["mesh"]["grid"],
+                                        "d0_continuation_from": ctx["d0_continuation_from"]},
     }
     return create_case(case, force, fill, meta)

@@ -3,9 +3,11 @@
 A vessel case of the same vessel on another grid (usually coarser) is
 interpolated onto the new mesh by OpenFOAM's mapFields, into the new case's
 0/ folder. The new run then starts near its answer: on 72x164 the paper-case3
-d0 = 0.1 stage from the converged 36x82 one took 4961 iterations plus 549 in
-the Newton-Krylov steps, against 54428 from the preset's uniform start
-(README, case 3).
+d0 = 0.1 stage from the converged 36x82 one (the stages benchmark's set-up
+with Newton-Krylov steps) took 4961 iterations plus 549 in the steps; from
+the uniform start the same set-up had not converged after 9597 + 3355
+(README, case 3). The face fluxes are formed again from the mapped cell
+fields.
 
 Where the source is Mohr-Coulomb with a continuation in d0, the mapped state
 belongs to one of its stages; the new case's continuation starts at that

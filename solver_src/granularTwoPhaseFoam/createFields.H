@@ -278,7 +278,7 @@ const scalar bedStressDamping(readCoefficient(simple.dict(), "bedStressDamping")
 // part acts through the next momentum solution.
 const scalar bedStressViscous(readCoefficient(simple.dict(), "bedStressViscous"));
 
-// Level of the bed-stress correction (SIMPLE.inletLoad, default no). With
+// Level of the bed stress (SIMPLE.inletLoad, default no). With
 // the solid velocity fixed on every boundary and the discharge set to the
 // inflow, steady solid continuity fixes the solid flux but not how much
 // solid the vessel holds: the level of r_s P is free, like the pressure
@@ -288,6 +288,9 @@ const scalar bedStressViscous(readCoefficient(simple.dict(), "bedStressViscous")
 // inflow bed stress r_s P of the face (the column is fed under the imposed
 // load), and the run cannot converge before; during the start-up, and with
 // no, Pi' is zero on the inflow faces, which leaves the level to the start.
+// With the bed-stress correction the level is that of the correction
+// (inletLoadLevel.H); with the r_s transport every cell's r_s P is shifted
+// (inletLoadShift.H), whose fixed points are otherwise a family as well.
 // (Set from the first iteration, the level's all-Neumann correction
 // diverged in the start-up for phi_w = 20 deg and for d0 = 0.01 1/s.)
 const bool inletLoad

@@ -301,8 +301,8 @@ int main(int argc, char *argv[])
             << " " << tolU << " " << tolImb << ")" << endl;
 
         // With SIMPLE.inletLoad the level of the bed stress is only set
-        // after the start-up (bedStressEqn.H): not converged before that
-        // (the inlet-load level holds only after the start-up)
+        // after the start-up (inletLoadLevel.H, inletLoadShift.H): not
+        // converged before that
         const bool levelSet = !(inletLoad && startingUp);
 
         // intermediate continuation stages: looser change tolerances

@@ -78,9 +78,10 @@ def test_case2_pressure_rises_linearly(vessel_runs):
     assert np.corrcoef(d, P)[0, 1] > 0.99  # roughly linear
     assert 5e3 < P[-1] < 5e4  # order 1e4 Pa at the bottom (paper: 1.8e4)
     # It is what the model's own 1-D slice balance (frictionless walls, EOS
-    # inlet) says. That balance drops the viscous stresses, the radial
-    # structure and the inlet cell (the 2-D inflow cell sits below the EOS
-    # inlet value, r_s 0.414 vs 0.42); it is an estimate, and this check
+    # inlet) says. That balance drops the viscous stresses and the radial
+    # structure (the 2-D inflow row now carries the EOS inlet value, the
+    # preset's inlet-load level; without it it sat below, r_s 0.414 against
+    # 0.42); it is an estimate, and this check
     # guards against gross departures (a wrong EOS, drag or buoyancy would
     # be off by tens of per cent or a factor), not against its own error.
     sb = slice_profile(load_vessel_config(None, warn=lambda m: None), 0.0, None)

@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import re
 import tempfile
 from pathlib import Path
 
@@ -34,25 +33,18 @@ import numpy as np
 from foamgran.post.dispatch import post_case
 from foamgran.runner import run_case
 from foamgran.vessel.setup import setup_vessel
+from vessel_case3_attempts import _edit  # the benchmark beside this one
 
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
 
 
 def _uniform_start(case: Path, r_s: float) -> None:
-    f = case / "0" / "alpha.solid"
-    text, n = re.subn(r"^internalField\s+uniform\s+\S+;", f"internalField   uniform {r_s};", f.read_text(), flags=re.M)
-    if n != 1:
-        raise SystemExit(f"benchmark: no uniform internalField in {f}")
-    f.write_text(text)
+    _edit(case / "0" / "alpha.solid", r"^internalField\s+uniform\s+\S+;", f"internalField   uniform {r_s};")
 
 
 def _no_level(case: Path) -> Path:
     """The preset before the level: SIMPLE.inletLoad no."""
-    f = case / "system" / "fvSolution"
-    text, n = re.subn(r"^(\s*inletLoad\s+)yes;", r"\g<1>no;", f.read_text(), flags=re.M)
-    if n != 1:
-        raise SystemExit(f"benchmark: no inletLoad entry in {f}")
-    f.write_text(text)
+    _edit(case / "system" / "fvSolution", r"^(\s*inletLoad\s+)yes;", r"\g<1>no;")
     return case
 
 

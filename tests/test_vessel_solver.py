@@ -526,18 +526,12 @@ def test_case2_inlet_load_level_makes_the_answer_independent_of_the_start(vessel
     cells carry the inflow's EOS stress. Without it a start at r_s 0.5
     instead of 0.42 converged 26 % of max P higher on 18x41
     (benchmarks/vessel_case2_start.txt)."""
-    import re
-
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
 
     ref = vessel_runs(preset="paper-case2", grid="18x41")
-    case = setup_vessel(tmp_path / "dense", preset="paper-case2", grid="18x41")
-    f = case / "0" / "alpha.solid"
-    text, n = re.subn(r"^internalField\s+uniform 0\.42;", "internalField   uniform 0.5;", f.read_text(), flags=re.M)
-    assert n == 1
-    f.write_text(text)
+    case = _edited_case(tmp_path / "dense", r"^internalField\s+uniform 0\.42;", "internalField   uniform 0.5;",
+                        preset="paper-case2", dictionary="0/alpha.solid")
     assert run_case(case, show_progress=False).converged
     P0, P1 = np.array(ref["axial"]["P_Pa"]), np.array(post_case(case)["axial"]["P_Pa"])
     assert np.max(np.abs(P1 - P0)) < 1e-3 * P0.max()  # 4.5e-8
@@ -546,7 +540,7 @@ def test_case2_inlet_load_level_makes_the_answer_independent_of_the_start(vessel
     assert P0[0] == pytest.approx(P_in, rel=1e-3)  # 966.1 against 966.1 (without the level: 901)
 
 
-def test_map_from_carries_the_state_and_starts_a_finer_grid_nearer(vessel_runs, tmp_path):
+def test_map_from_carries_the_state_onto_the_same_and_a_finer_grid(vessel_runs, tmp_path):
     """--map-from: the same grid mapped onto itself goes back to the same state
     in fewer iterations (mapFields carries the cell fields; the face fluxes
     are formed again: 181 against 340); the 18x41 answer mapped onto 36x82

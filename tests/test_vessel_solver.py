@@ -247,13 +247,14 @@ def test_newton_krylov_steps_in_parallel(tmp_path):
     # The same steps with the case decomposed (--np 2): the step's inner
     # products and norms are global reductions, so it must still converge
     # with less work than the plain serial run, to the serial state within
-    # the parallel contract (0.1 %). Measured on 18x41 before the preset's
-    # inlet-load level: 412 + 186 = 598
-    # outer iterations against 982 (6 steps, |G(x) - x| from 7059 to 0.77),
-    # P 6.7e-4 and r_s 4.8e-4 of their max from the serial plain run. The
-    # plain run with --np 2 ends 1.7e-4 from it: the decomposed inner
-    # solves make a slightly different map, and the steps stop farther
-    # from its fixed point, as in serial (above).
+    # the parallel contract (0.1 %). Measured on 18x41 with the preset's
+    # inlet-load level: 462 + 217 = 679 outer iterations against 986 (7
+    # steps, |G(x) - x| from 6971 to 0.38), P 1.3e-7 and r_s 7.8e-8 of
+    # their max from the serial plain run (the plain run with --np 2:
+    # 4.5e-8). Before the level: 412 + 186 = 598 against 982, P 6.7e-4 and
+    # r_s 4.8e-4, the plain --np 2 run 1.7e-4: the decomposed inner solves
+    # made a slightly different map, and the steps stopped farther from
+    # its fixed point, as in serial (above).
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
 
@@ -501,8 +502,8 @@ def test_case2_with_the_papers_volume_stress_matches_the_deviatoric_form(vessel_
     # solid.volumeStress yes is Eq. 8 as printed, 2 eta d with the whole
     # rate; the default drops its volume part (2 eta dev(d)). With case 2's
     # eta = 1.13 Pa s that part is tiny against the bed stress, so the two
-    # must agree to well within 0.1 % of max P (measured on 18x41: 9.7e-5,
-    # 400 against 360 iterations).
+    # must agree to well within 0.1 % of max P (measured on 18x41: 5.6e-7,
+    # 394 against 354 iterations; before the inlet-load level 9.7e-5).
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
 

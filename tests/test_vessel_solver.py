@@ -328,6 +328,9 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
     stages = [float(v) for v in re.findall(r"^Threshold continuation: d0 = (\S+)", log, re.M)]
     assert stages == pytest.approx([0.1, 1e-3, 1e-5])
+    # the cycle damping is on in the preset and finds no cycle here
+    assert "after 5 windows of 200 iterations in a row" in log
+    assert "Cycle damping: mean cosine" not in log
     # how far P moved over each 1000 iterations, in the log and in run.json:
     # the criterion tests single iterations and the plastic bed still drifts
     # (README), so the run must say how much
@@ -364,6 +367,30 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     sb = slice_profile(load_vessel_config(None, warn=lambda m: None), 45.0, 5000.0)
     slice_mean = float(np.interp(depth[below], sb.depth_m, sb.P_Pa).mean())
     assert slice_mean < P[below].mean() < 0.2 * 5.3e3
+
+
+def test_case3_two_iteration_cycle_of_the_last_stage_is_damped(vessel_runs):
+    # paper-case3 at phi = phi_w = 20 deg on 18x41 (the paper's Fig. 9
+    # sweep): with the last stage's momentum relaxation of 0.7 the solid
+    # velocity in one cell of the bottom row over the outlet's edge flipped
+    # between two states every iteration (dU_s 2.6e-2 U_ref, for 90000
+    # iterations). The preset's SIMPLE.cycleDamping must find the cycle,
+    # lower the relaxation, and the run meet the full criterion (measured:
+    # 0.7 -> 0.49 at 14815 iterations, cosine -0.9999, -> 0.343 at 29415,
+    # converged at 40530; ~5 min on one core).
+    import re
+    from pathlib import Path
+
+    s = vessel_runs(preset="paper-case3", grid="18x41", phi="20", max_iterations="60000")
+    assert s["converged"] is True
+    for phase in ("solid", "liquid"):
+        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
+    damped = [float(v) for v in re.findall(r"^Cycle damping: mean cosine .* -> (\S+)$", log, re.M)]
+    assert damped and damped[0] == pytest.approx(0.49)
+    # only in the last stage, at the case's d0
+    last_stage = log.index("Threshold continuation: d0 = 1e-05 1/s")
+    assert log.index("Cycle damping: mean cosine") > last_stage
 
 
 def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):

@@ -39,9 +39,9 @@ QUICK_GRID_STUDY = ((18, 41), (27, 62), (36, 82))
 # in minutes; they report "not converged" unless they converge before it
 QUICK_MC_ITERATIONS = "4000"
 # The full study runs them on 18x41, where the d0 continuation meets its
-# criterion (case 3 in 25019 iterations, ~2 min; phi = 10 and 40 too), and
-# caps them at 60000 iterations (~5 min): phi = 20's last stage circles and
-# would take the preset's whole 200000 (~16 min) to end "not converged". On
+# criterion (case 3 in 25018 iterations, ~2 min; phi = 10 and 40 too; phi =
+# 20 at 40530, ~5 min, once the cycle damping has ended the two-iteration
+# cycle of its last stage), and caps them at 60000 iterations. On
 # 72x164 (~0.13 s per iteration) the continuation would take hours per case
 # and on 36x82 its second stage did not converge in 200000 iterations.
 FULL_MC_GRID = "18x41"

@@ -78,6 +78,12 @@ MOHR_COULOMB_NUMERICS = (
     # the inflow cells carry the imposed inlet load: without it the amount of
     # solid in the vessel, and so the level of P, depends on the initial r_s
     ("inlet_load", "yes"),
+    # a last stage caught in a two-iteration cycle gets a smaller momentum
+    # relaxation (SIMPLE.cycleDamping): phi = 20 deg on 18x41 circled there
+    # for 90000 iterations at 0.7 and converges at 40530 with 0.7 -> 0.343;
+    # phi = 10 and 45 deg never trigger it (17254 and 25018 iterations
+    # either way; docs/vessel_case3_notebook.md, "A two-iteration cycle")
+    ("cycle_damping_window", 200),
 )
 
 # Viscous: r_s relaxed 0.1 (template default 0.3). At 0.3 the 72x164 grid

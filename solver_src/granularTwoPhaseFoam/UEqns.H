@@ -8,7 +8,9 @@
 //           + rho_f s (U_f - U_in)            (central-pipe sources)
 // The intermediate continuation stages may have their own momentum
 // relaxation factor (createFields.H, relaxStages), the last one fvSolution's
-const scalar stageRelaxFactorU = stageRelaxed ? stageRelaxU : 0;
+// (a two-iteration cycle damps it: cycleDamping.H)
+const scalar stageRelaxFactorU =
+    cycleDampedRelaxU(stageRelaxed ? stageRelaxU : 0);
 
 const volScalarField alphaEta("alphaEta.solid", alphaS*eta);
 const volScalarField alphaMu("alphaMu.liquid", alphaF*muF);

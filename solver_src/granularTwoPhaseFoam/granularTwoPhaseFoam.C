@@ -141,6 +141,7 @@ int main(int argc, char *argv[])
     #include "createStateAveraging.H"
     #include "createAndersonMixing.H"
     #include "createNewtonKrylov.H"
+    #include "createCycleDamping.H"
     #include "createBedStressLevel.H"
 
     // Largest boundary speed of either phase at the first start: scale of
@@ -327,6 +328,8 @@ int main(int argc, char *argv[])
             #include "thresholdStage.H"
             nInside = 0;
         }
+        #include "cycleDamping.H"
+
         // (written with the fields: createFields.H)
         if (d0Stage > 0)
         {

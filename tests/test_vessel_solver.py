@@ -376,7 +376,7 @@ def test_case3_two_iteration_cycle_of_the_last_stage_is_damped(vessel_runs):
     # between two states every iteration (dU_s 2.6e-2 U_ref, for 90000
     # iterations). The preset's SIMPLE.cycleDamping must find the cycle,
     # lower the relaxation, and the run meet the full criterion (measured:
-    # 0.7 -> 0.49 at 14815 iterations, cosine -0.9999, -> 0.343 at 29415,
+    # 0.7 -> 0.49 at 15015 iterations, cosine -0.9999, -> 0.343 at 29415,
     # converged at 40530; ~5 min on one core).
     import re
     from pathlib import Path

@@ -369,7 +369,7 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     assert slice_mean < P[below].mean() < 0.2 * 5.3e3
 
 
-def test_case3_two_iteration_cycle_of_the_last_stage_is_damped(vessel_runs):
+def test_case3_two_iteration_cycle_of_the_last_stage_is_damped(vessel_runs, tmp_path):
     # paper-case3 at phi = phi_w = 20 deg on 18x41 (the paper's Fig. 9
     # sweep): with the last stage's momentum relaxation of 0.7 the solid
     # velocity in one cell of the bottom row over the outlet's edge flipped
@@ -391,6 +391,23 @@ def test_case3_two_iteration_cycle_of_the_last_stage_is_damped(vessel_runs):
     # only in the last stage, at the case's d0
     last_stage = log.index("Threshold continuation: d0 = 1e-05 1/s")
     assert log.index("Cycle damping: mean cosine") > last_stage
+    # the damped factor goes with the fields, so that a resumed run keeps it
+    case = Path(s["case_dir"])
+    last = max((d for d in case.iterdir() if d.name.isdigit()), key=lambda d: int(d.name))
+    cont = (last / "uniform" / "continuation").read_text()
+    assert float(re.search(r"^cycleRelaxU\s+(\S+);", cont, re.M).group(1)) == pytest.approx(damped[-1])
+    # ... and a resumed run goes on with it
+    import shutil
+
+    from foamgran.runner import run_case
+
+    again = tmp_path / "again"
+    shutil.copytree(case, again)
+    cd = again / "system" / "controlDict"
+    cd.write_text(re.sub(r"^endTime\s+\d+;", f"endTime         {int(last.name) + 20};", cd.read_text(), flags=re.M))
+    run_case(again, show_progress=False)
+    resumed = (again / "log.granularTwoPhaseFoam").read_text()
+    assert f"Cycle damping: resumed with momentum relaxation {damped[-1]:g}" in resumed
 
 
 def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):

@@ -65,7 +65,7 @@ if (cycleWindow > 0 && cycleRelaxU > 0)
         << nl << endl;
 }
 // the last iteration's change of U_s, and the window's sums
-volVectorField cycleDUs("cycleDUs", 0*Us);
+vectorField cycleDUs(mesh.nCells(), Zero);
 bool cycleHaveDUs = false;
 scalar cycleCosSum = 0;
 label cycleCount = 0;

@@ -19,17 +19,17 @@ if (cycleWindow > 0)
         {
             const scalar den = Foam::sqrt
             (
-                gSum(magSqr(dU))*gSum(magSqr(cycleDUs.primitiveField()))
+                gSum(magSqr(dU))*gSum(magSqr(cycleDUs))
             );
             if (den > VSMALL)
             {
-                cycleCosSum += gSum(dU & cycleDUs.primitiveField())/den;
+                cycleCosSum += gSum(dU & cycleDUs)/den;
                 ++cycleCount;
                 (2*cycleCount <= cycleWindow ? cycleFirstHalf : cycleSecondHalf)
                     += dUs;
             }
         }
-        cycleDUs.primitiveFieldRef() = dU;
+        cycleDUs = dU;
         cycleHaveDUs = true;
 
         if (cycleCount >= cycleWindow)

@@ -45,6 +45,12 @@ OUTPUTS = {
     "dp_inlet_outlet_Pa": lambda s: s["axial"]["p_Pa"][0] - s["axial"]["p_Pa"][-1],
     "wall_P_max_Pa": lambda s: max(s["wall"]["P_Pa"]),
     "outflow_bulk_velocity_m_s": lambda s: s["derived"]["outflow_bulk_velocity_m_s"],
+    # below the inlet load's decay into the column (vessel)
+    "P_mean_below_0.5m_Pa": lambda s: float(
+        np.asarray(s["axial"]["P_Pa"])[np.asarray(s["axial"]["depth_m"]) > 0.5].mean()
+    ),
+    # the solver's last report of how far P moved over its drift window (vessel)
+    "P_drift_last": lambda s: s["drift"]["value"],
 }
 
 

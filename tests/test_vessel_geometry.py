@@ -793,3 +793,20 @@ def test_setup_arguments_are_checked_before_anything_is_written(tmp_path):
         with pytest.raises(UserError, match=rf"^{flag}: "):
             vessel_spec_from_args(**kwargs)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_mohr_coulomb_setup_finer_than_18x41_gets_a_note(capsys):
+    """The note says what README's case 3 measured: no Mohr-Coulomb run below
+    d0 = 0.1 has met its criterion on a grid finer than 18x41."""
+    from foamgran.vessel.setup import fine_grid_note, vessel_spec_from_args
+
+    vessel_spec_from_args("paper-case3", grid="36x82")
+    lines = [ln for ln in capsys.readouterr().err.splitlines() if ln.startswith("note:")]
+    assert len(lines) == 1
+    assert "36x82" in lines[0] and "200000 iterations" in lines[0] and "18x41" in lines[0]
+    for kwargs in (dict(preset="paper-case3", grid="18x41"), dict(preset="paper-case2", grid="72x164"),
+                   dict(preset="paper-case3", grid="72x164", d0="0.1")):
+        vessel_spec_from_args(**kwargs)
+        assert "note:" not in capsys.readouterr().err, kwargs
+    assert fine_grid_note("MohrCoulomb", 1e-5, 18, 42, 5000) is not None
+    assert fine_grid_note("MohrCoulomb", 1e-5, 18, 41, 5000) is None

@@ -52,6 +52,11 @@ D0_CONTINUATION_FACTOR = 100
 D0_CONTINUATION_RELAX_U = 1.0
 D0_CONTINUATION_RELAX_ALPHA = 1.0
 MC_MAX_ITERATIONS = 200000  # cap for paper-case3: all the continuation stages
+# The most cells on which a Mohr-Coulomb vessel has met its criterion below
+# D0_CONTINUATION_FROM (18x41; README, case 3: on 36x82 and 72x164 a stage
+# after the first stalls). Finer set-ups get a note, so that nobody waits
+# hours for a convergence no one has seen.
+MC_CONVERGED_CELLS = 18 * 41
 CONFIG_COPY = "vessel.toml"  # the case file, kept in the case for the record
 
 
@@ -185,9 +190,20 @@ def vessel_spec_from_args(
         cfg = with_inlet_solid_pressure(cfg, None)
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
     start = mapped_start(map_from, cfg.to_dict()) if map_from is not None else None
-    for w in warnings:
+    note = fine_grid_note(p.rheology, dd, nr, nz, cap)
+    for w in warnings + ([note] if note else []):
         print(w, file=sys.stderr)
     return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start)
+
+
+def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str | None:
+    """One line for a Mohr-Coulomb continuation on a grid finer than any on
+    which it has been seen to converge; None otherwise."""
+    if rheology != "MohrCoulomb" or d0 >= D0_CONTINUATION_FROM or nr * nz <= MC_CONVERGED_CELLS:
+        return None
+    return (f"note: a Mohr-Coulomb vessel below d0 = {D0_CONTINUATION_FROM:g} 1/s has met its criterion only on "
+            f"grids up to 18x41 (README, case 3); on {nr}x{nz} expect the run to stop unconverged at its cap "
+            f"of {cap} iterations, with each converged d0 stage kept (post: summary.json 'stages')")
 
 
 def template_context(spec: VesselSpec) -> dict[str, Any]:

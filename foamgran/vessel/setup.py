@@ -54,9 +54,9 @@ D0_CONTINUATION_RELAX_ALPHA = 1.0
 MC_MAX_ITERATIONS = 200000  # cap for paper-case3: all the continuation stages
 # The most cells on which a Mohr-Coulomb vessel has met its criterion below
 # D0_CONTINUATION_FROM (18x41; README, case 3: on 36x82 and 72x164 a stage
-# after the first stalls). Finer set-ups get a note, so that nobody waits
-# hours for a convergence no one has seen.
-MC_CONVERGED_CELLS = 18 * 41
+# after the first stalls; so do 36x41 and 18x82). Set-ups with more cells get
+# a note, so that nobody waits hours for a convergence no one has seen.
+MC_CONVERGED_GRID = (18, 41)
 CONFIG_COPY = "vessel.toml"  # the case file, kept in the case for the record
 
 
@@ -199,10 +199,11 @@ def vessel_spec_from_args(
 def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str | None:
     """One line for a Mohr-Coulomb continuation on a grid finer than any on
     which it has been seen to converge; None otherwise."""
-    if rheology != "MohrCoulomb" or d0 >= D0_CONTINUATION_FROM or nr * nz <= MC_CONVERGED_CELLS:
+    gr, gz = MC_CONVERGED_GRID
+    if rheology != "MohrCoulomb" or d0 >= D0_CONTINUATION_FROM or nr * nz <= gr * gz:
         return None
     return (f"note: a Mohr-Coulomb vessel below d0 = {D0_CONTINUATION_FROM:g} 1/s has met its criterion only on "
-            f"grids up to 18x41 (README, case 3); on {nr}x{nz} expect the run to stop unconverged at its cap "
+            f"grids up to {gr}x{gz} (README, case 3); on {nr}x{nz} expect the run to stop unconverged at its cap "
             f"of {cap} iterations, with each converged d0 stage kept (post: summary.json 'stages')")
 
 

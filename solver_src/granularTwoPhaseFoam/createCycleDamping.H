@@ -64,9 +64,8 @@ if (cycleWindow > 0 && cycleRelaxU > 0)
     Info<< "Cycle damping: resumed with momentum relaxation " << cycleRelaxU
         << nl << endl;
 }
-// the last iteration's change of U_s, and the window's sums
+// the last iteration's change of U_s (zero: none yet), and the window's sums
 vectorField cycleDUs(mesh.nCells(), Zero);
-bool cycleHaveDUs = false;
 scalar cycleCosSum = 0;
 label cycleCount = 0;
 // sums of the largest U_s change over the two halves of the window

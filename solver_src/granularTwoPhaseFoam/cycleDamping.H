@@ -5,7 +5,8 @@ if (cycleWindow > 0)
     if (intermediateStage || stageKept)
     {
         cycleRelaxU = 0;
-        cycleHaveDUs = false;
+        // (a zero last change is no comparison: den = 0 below)
+        cycleDUs = Zero;
         cycleCosSum = 0;
         cycleCount = 0;
         cycleFirstHalf = 0;
@@ -15,22 +16,18 @@ if (cycleWindow > 0)
     else
     {
         const vectorField dU(Us.primitiveField() - UsPrev.primitiveField());
-        if (cycleHaveDUs)
+        const scalar den = Foam::sqrt
+        (
+            gSum(magSqr(dU))*gSum(magSqr(cycleDUs))
+        );
+        if (den > VSMALL)
         {
-            const scalar den = Foam::sqrt
-            (
-                gSum(magSqr(dU))*gSum(magSqr(cycleDUs))
-            );
-            if (den > VSMALL)
-            {
-                cycleCosSum += gSum(dU & cycleDUs)/den;
-                ++cycleCount;
-                (2*cycleCount <= cycleWindow ? cycleFirstHalf : cycleSecondHalf)
-                    += dUs;
-            }
+            cycleCosSum += gSum(dU & cycleDUs)/den;
+            ++cycleCount;
+            (2*cycleCount <= cycleWindow ? cycleFirstHalf : cycleSecondHalf)
+                += dUs;
         }
         cycleDUs = dU;
-        cycleHaveDUs = true;
 
         if (cycleCount >= cycleWindow)
         {

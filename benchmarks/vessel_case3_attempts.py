@@ -41,6 +41,7 @@ from foamgran import toolchain
 from foamgran.casefiles import run_utility
 from foamgran.post.dispatch import post_case
 from foamgran.runner import run_case
+from foamgran.study.study import mean_P_below
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.slice_balance import liquid_flow_down, slice_profile
 from foamgran.vessel.setup import setup_vessel
@@ -173,7 +174,7 @@ def mid_radius_columns(ax: dict | None) -> dict:
         return {}
     depth, P = np.array(ax["depth_m"]), np.array(ax["P_Pa"])
     return {"P_mid_Pa": [float(np.interp(z, depth, P)) for z in DEPTHS],
-            "mean_P_below_0_5_m_Pa": float(P[depth > 0.5].mean())}
+            "mean_P_below_0_5_m_Pa": mean_P_below(ax, 0.5)}
 
 
 def case3_arguments(doc: str) -> argparse.ArgumentParser:

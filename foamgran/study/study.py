@@ -27,6 +27,11 @@ def study_paper(outdir: Path, jobs: int = 2, quick: bool = False) -> dict:
     return write_report(outdir, runs, outcomes, grid_study_cases(quick), quick)
 
 
+def mean_P_below(axial: dict, depth_m: float) -> float:
+    """Mean of a vessel's mid-radius P (summary.json `axial`) deeper than depth_m."""
+    return float(np.asarray(axial["P_Pa"])[np.asarray(axial["depth_m"]) > depth_m].mean())
+
+
 # Outputs a sweep can tabulate: name -> function(summary) -> value
 def _p_at(depth: float):
     def f(s: dict):
@@ -46,9 +51,7 @@ OUTPUTS = {
     "wall_P_max_Pa": lambda s: max(s["wall"]["P_Pa"]),
     "outflow_bulk_velocity_m_s": lambda s: s["derived"]["outflow_bulk_velocity_m_s"],
     # below the inlet load's decay into the column (vessel)
-    "P_mean_below_0.5m_Pa": lambda s: float(
-        np.asarray(s["axial"]["P_Pa"])[np.asarray(s["axial"]["depth_m"]) > 0.5].mean()
-    ),
+    "P_mean_below_0.5m_Pa": lambda s: mean_P_below(s["axial"], 0.5),
     # the solver's last report of how far P moved over its drift window (vessel)
     "P_drift_last": lambda s: s["drift"]["value"],
 }

@@ -1,0 +1,144 @@
+"""The vessel's structured axisymmetric grid as a staggered (MAC) grid.
+
+The OpenFOAM mesh of foamgran.vessel.mesh is a tensor-product grid: radial faces
+shared by all rows, each row holding the columns inside its zone radius. The
+coupled solver keeps that grid but stores the unknowns staggered: pore pressure
+and r_s at cell centres, radial velocities on radial faces, axial velocities on
+axial faces. Everything is per radian of the axisymmetric vessel (volumes
+r dr dz, face areas r dz and r dr), so the flows are the vessel's divided by 2 pi.
+
+Index conventions: cell rows k from the top (0 .. NZ-1), columns i from the axis
+(0 .. NR-1); radial face (k, i) is at r = rf[i]; axial face (kf, i) is at the
+height yf[kf], the top of cell row kf (yf[NZ] = 0 is the bottom); node (kf, i) is
+at (rf[i], yf[kf]).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..vessel.mesh import _radial_faces, _source_layers, _source_rings, vessel_layout
+from ..vessel.model import LENGTH_TOL, VesselConfig
+
+# face kinds
+NONE, INTERIOR, AXIS, WALL, SCREEN, INLET, OUTLET, INLET3 = range(8)
+
+
+@dataclass(frozen=True)
+class Grid:
+    nr: int
+    nz: int
+    rf: np.ndarray  # (NR+1,) radial face radii
+    rc: np.ndarray  # (NR,) cell-centre radii
+    yf: np.ndarray  # (NZ+1,) heights of the axial faces, top first
+    yc: np.ndarray  # (NZ,)
+    cell: np.ndarray  # (NZ, NR) bool: the cell exists
+    rkind: np.ndarray  # (NZ, NR+1) kind of each radial face
+    ykind: np.ndarray  # (NZ+1, NR) kind of each axial face
+    uf_r_fixed: np.ndarray  # (NZ, NR+1) fixed superficial liquid velocity (+r out) at screens
+    uf_y_fixed: np.ndarray  # (NZ+1, NR) fixed superficial liquid velocity (+y) at inlet3
+    source: np.ndarray  # (NZ, NR) liquid volume source per volume s (1/s), inlets 1 and 2
+    source_v: np.ndarray  # (NZ, NR) downward speed of that source's liquor (m/s)
+
+    @property
+    def dr(self) -> np.ndarray:
+        return np.diff(self.rf)
+
+    @property
+    def dy(self) -> np.ndarray:
+        return -np.diff(self.yf)
+
+    @property
+    def volume(self) -> np.ndarray:
+        """(NZ, NR) cell volumes per radian (zero where no cell)."""
+        v = np.outer(self.dy, 0.5 * np.diff(self.rf**2))
+        return np.where(self.cell, v, 0.0)
+
+    @property
+    def area_y(self) -> np.ndarray:
+        """(NR,) axial face areas per radian."""
+        return 0.5 * np.diff(self.rf**2)
+
+
+def _band_kind(rows_mid_depth: np.ndarray, cfg: VesselConfig) -> list[tuple[str | None, float]]:
+    out: list[tuple[str | None, float]] = []
+    for d in rows_mid_depth:
+        name, v = None, 0.0
+        for s in ("screen1", "screen2"):
+            sc = getattr(cfg.ports, s)
+            d0, d1, _ = cfg.screen_band(sc)
+            if d0 < d < d1:
+                name, v = s, sc.velocity * sc.area  # m^3/s through the band
+        out.append((name, v))
+    return out
+
+
+def vessel_grid(cfg: VesselConfig, nr: int, nz: int) -> Grid:
+    """The MAC grid of the vessel at NR x NZ (the OpenFOAM mesh's cells)."""
+    lay = vessel_layout(cfg, nr, nz)
+    rf = np.array(_radial_faces(lay))
+    rc = 0.5 * (rf[1:] + rf[:-1])
+    depth_f = np.array(lay.cell_depth_edges())
+    yf = cfg.height - depth_f
+    yc = 0.5 * (yf[1:] + yf[:-1])
+    nzc, nrc = len(yc), len(rc)
+
+    # columns present in each cell row
+    cum = np.cumsum((0,) + lay.r_cells)
+    ncol = np.zeros(nzc, dtype=int)
+    k = 0
+    for j, n in enumerate(lay.d_cells):
+        ncol[k : k + n] = cum[lay.columns_in_row(j)]
+        k += n
+    cell = np.arange(nrc)[None, :] < ncol[:, None]
+
+    rkind = np.full((nzc, nrc + 1), NONE, dtype=int)
+    uf_r = np.zeros((nzc, nrc + 1))
+    mid = 0.5 * (depth_f[1:] + depth_f[:-1])
+    bands = _band_kind(mid, cfg)
+    # band areas per radian for the imposed superficial velocity
+    band_area: dict[str, float] = {}
+    for kk, (name, _) in enumerate(bands):
+        if name:
+            band_area[name] = band_area.get(name, 0.0) + rf[ncol[kk]] * (yf[kk] - yf[kk + 1])
+    for kk in range(nzc):
+        rkind[kk, 0] = AXIS
+        rkind[kk, 1 : ncol[kk]] = INTERIOR
+        name, q = bands[kk]
+        if name:
+            rkind[kk, ncol[kk]] = SCREEN
+            uf_r[kk, ncol[kk]] = q / (2 * math.pi) / band_area[name]
+        else:
+            rkind[kk, ncol[kk]] = WALL
+
+    ykind = np.full((nzc + 1, nrc), NONE, dtype=int)
+    uf_y = np.zeros((nzc + 1, nrc))
+    ykind[0, : ncol[0]] = INLET
+    for kf in range(1, nzc):
+        both = cell[kf - 1] & cell[kf]
+        one = cell[kf - 1] ^ cell[kf]
+        ykind[kf, both] = INTERIOR
+        ykind[kf, one] = WALL
+    p = cfg.ports
+    ay = 0.5 * np.diff(rf**2)
+    bottom = cell[nzc - 1]
+    out_cols = bottom & (rc > p.outlet.r_inner - LENGTH_TOL) & (rc < p.outlet.r_outer + LENGTH_TOL)
+    in3_cols = bottom & (rc > p.inlet3.r_inner - LENGTH_TOL) & (rc < p.inlet3.r_outer + LENGTH_TOL)
+    ykind[nzc, bottom] = WALL
+    ykind[nzc, out_cols] = OUTLET
+    ykind[nzc, in3_cols] = INLET3
+    uf_y[nzc, in3_cols] = p.inlet3.velocity * p.inlet3.area / (2 * math.pi) / ay[in3_cols].sum()
+
+    source = np.zeros((nzc, nrc))
+    source_v = np.zeros((nzc, nrc))
+    for s in (p.inlet1, p.inlet2):
+        layers = list(_source_layers(lay, s))
+        rings = _source_rings(lay, s)
+        vol = sum((yf[kk] - yf[kk + 1]) * ay[:rings].sum() for kk in layers)
+        for kk in layers:
+            source[kk, :rings] = s.velocity * s.area / (2 * math.pi) / vol
+            source_v[kk, :rings] = s.velocity
+    return Grid(nrc, nzc, rf, rc, yf, yc, cell, rkind, ykind, uf_r, uf_y, source, source_v)

@@ -6,8 +6,8 @@ Case 2 (viscous chips, inlet P from the EOS) on each grid, median wall time of
 the repeats (one core; Python, SciPy's SuperLU), Newton iterations, the scaled
 residual reached, per-phase imbalance and P along mid-radius beside the
 OpenFOAM solver's (README, vessel_case2_grids.txt). Then case 3 (Mohr-Coulomb,
-phi = phi_w = 45 deg, inlet P 5000 Pa) on 18x41 from d0 = 0.1: the stage that
-stops, and where.
+phi = phi_w = 45 deg, inlet P 5000 Pa) on each grid, the paper's max and the
+smooth regularisation: how far the continuation in d0 gets, and P there.
 """
 
 from __future__ import annotations
@@ -34,6 +34,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--grids", default="18x41,36x82,72x164")
+    ap.add_argument("--case3-grids", default="18x41,36x82,72x164")
     args = ap.parse_args()
     warnings.filterwarnings("ignore", category=RuntimeWarning)
     base = load_vessel_config(None, warn=lambda m: None)
@@ -61,16 +62,24 @@ def main() -> None:
             flush=True,
         )
     print()
-    print("case 3 (Mohr-Coulomb, phi = phi_w = 45 deg), 18x41, d0 from 0.1 by factors of 10, 60 Newton iterations per stage")
-    t0 = time.perf_counter()
-    g, eq, x, stages = solve_continuation(base, 18, 41, d0_start=0.1, d0_final=1e-5, max_iter=60)
-    for s in stages:
-        print(
-            f"  d0 {s.d0:.0e}: {'converged' if s.converged else 'NOT converged'} after {s.iterations} iterations, "
-            f"|R| {s.history[0]:.2e} -> {s.residual:.2e}, {s.seconds:.1f} s"
-        )
-    print(f"  total {time.perf_counter() - t0:.1f} s")
-
+    print("case 3 (Mohr-Coulomb, phi = phi_w = 45 deg, inlet P 5000 Pa), one run each: d0 from 0.1 down by")
+    print("factors of 1.1 (Picard steps, r_s >= 0.357 in the first stage, >= 0.2 after; a stage the steps")
+    print("do not converge is retried by the implicit-Euler march); P on mid-radius of the last converged stage")
+    for grid in args.case3_grids.split(","):
+        nr, nz = (int(v) for v in grid.split("x"))
+        for smooth in (False, True):
+            t0 = time.perf_counter()
+            g, eq, x, stages = solve_continuation(base, nr, nz, smooth=smooth, max_iter=80 if nr > 36 else 60)
+            done = [s for s in stages if s.converged]
+            last = stages[-1]
+            its = " / ".join(str(s.iterations) for s in done)
+            print(f"  {grid} {'smooth' if smooth else 'max'}: converged d0 = {' / '.join(f'{s.d0:.3g}' for s in done) or 'none'} "
+                  f"in {its or '-'} iterations; "
+                  f"{'stopped at d0 = %.3g (%s, %d iterations, |R| %.2e)' % (last.d0, last.method, last.iterations, last.residual) if not last.converged else 'reached the final d0'}; "
+                  f"{time.perf_counter() - t0:.1f} s", flush=True)
+            if done:
+                P = mid_radius_P(eq, x, DEPTHS, base.height)
+                print(f"    P at d0 = {done[-1].d0:.3g}: {' / '.join(f'{p:.0f}' for p in P)} Pa", flush=True)
 
 if __name__ == "__main__":
     main()

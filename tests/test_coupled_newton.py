@@ -10,7 +10,8 @@ import pytest
 from foamgran.coupled.equations import Equations
 from foamgran.coupled.grid import vessel_grid
 from foamgran.coupled.jacobian import ColouredJacobian
-from foamgran.coupled.newton import initial_state, physics_for, solve_continuation
+from foamgran.coupled.newton import solve_continuation
+from foamgran.coupled.start import initial_state, physics_for
 from foamgran.coupled.report import mass_balance, mid_radius_P
 from foamgran.vessel.config import load_vessel_config, with_inlet_solid_pressure
 
@@ -64,3 +65,24 @@ def test_case2_converges_and_agrees_with_the_openfoam_solver_on_18x41():
     openfoam = (1379, 4222, 8492, 13049, 15135)
     for p, ref in zip(P, openfoam):
         assert abs(p / ref - 1) < 0.05
+
+
+def test_case3_first_stage_converges_and_agrees_with_the_openfoam_stage_on_18x41():
+    # Mohr-Coulomb, phi = phi_w = 45 deg, inlet P 5000 Pa, d0 = 0.1 (the paper's max
+    # regularisation): the first stage of both solvers' continuation
+    cfg = _cfg()
+    _, eq, x, stages = solve_continuation(cfg, 18, 41, d0_start=0.1, d0_final=0.1)
+    st = stages[-1]
+    assert st.converged and st.residual <= 1e-8 and st.iterations <= 60
+    mb = mass_balance(eq, x)
+    assert abs(mb["solid_imbalance"]) < 1e-6 and abs(mb["liquid_imbalance"]) < 1e-6
+    P = mid_radius_P(eq, x, (0.5, 3.0, 6.0, 9.0, 11.5), cfg.height)
+    # granularTwoPhaseFoam's d0 = 0.1 stage on 18x41 (benchmarks/vessel_case3_stages.txt,
+    # r18x41): 1549 / 226 / 340 / 327 / 345 Pa. In the column the two discretisations
+    # agree within 5 % (measured 4.4, 0.0, 3.4 %); at 0.5 m, inside the inlet load's
+    # decay (P falls from ~4.8 kPa in the first row to ~0.2 kPa within a metre), and
+    # at 11.5 m, over the outlet, they differ by 13.8 % and 7.8 %
+    for p, ref in zip(P[1:4], (226, 340, 327)):
+        assert abs(p / ref - 1) < 0.05
+    for p, ref in ((P[0], 1549), (P[4], 345)):
+        assert abs(p / ref - 1) < 0.2

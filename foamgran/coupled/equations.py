@@ -49,6 +49,10 @@ class Physics:
     P_in: float  # inflow solid pressure (Pa)
     viscous_nu: float | None = None  # a viscous solid (eta = rho_s nu) instead of Mohr-Coulomb
     wall_law: bool = True  # the friction law on the chips' walls (else no slip with the bulk eta)
+    smooth: bool = False  # Delta = sqrt(rate^2 + d0^2) instead of the paper's max(rate, d0)
+
+    def threshold(self, rate: np.ndarray) -> np.ndarray:
+        return np.sqrt(rate * rate + self.d0 * self.d0) if self.smooth else np.maximum(rate, self.d0)
 
     def P(self, a: np.ndarray) -> np.ndarray:
         return self.eos_C * np.maximum(a - self.r_loose, 0.0) ** self.eos_n
@@ -162,9 +166,11 @@ class Equations:
         ph = self.ph
         if ph.viscous_nu is not None:
             return np.full_like(P, ph.rho_s * ph.viscous_nu)
-        return P * math.sin(ph.phi) / np.maximum(shear, ph.d0)
+        return P * math.sin(ph.phi) / ph.threshold(shear)
 
-    def stresses(self, f: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    def stresses(self, f: dict[str, np.ndarray], frozen: dict[str, np.ndarray] | None = None) -> dict[str, np.ndarray]:
+        """Stresses of the state f; with `frozen` (shear and wall rate of another state)
+        the viscosities take those rates: the Picard linearisation of the rheology."""
         g, ph = self.g, self.ph
         nz, nr = g.nz, g.nr
         a, usr, usy = f["a"], f["usr"], f["usy"]
@@ -227,7 +233,7 @@ class Equations:
         m = (drr + dtt + dyy) / 3.0
         dev2 = (drr - m) ** 2 + (dtt - m) ** 2 + (dyy - m) ** 2 + 2 * dry_c**2
         shear = np.sqrt(2 * dev2 + 1e-30)
-        eta = np.where(g.cell, self._eta_cells(P, shear), 0.0)
+        eta = np.where(g.cell, self._eta_cells(P, shear if frozen is None else frozen["shear"]), 0.0)
         etae = a * eta
         # node eta: mean of the cells around (bulk), the wall law at walls
         pad = np.zeros((nz + 2, nr + 2))
@@ -244,8 +250,8 @@ class Equations:
             pp[1:-1, 1:-1] = a * P
             a_w = (pa[:-1, :-1] + pa[:-1, 1:] + pa[1:, :-1] + pa[1:, 1:]) / c4
             aP_w = (pp[:-1, :-1] + pp[:-1, 1:] + pp[1:, :-1] + pp[1:, 1:]) / c4
-            rate = np.abs(2 * dry)
-            eta_w = aP_w * math.sin(ph.phi_wall) / np.maximum(rate, ph.d0)
+            rate = np.abs(2 * dry) if frozen is None else frozen["rate"]
+            eta_w = aP_w * math.sin(ph.phi_wall) / ph.threshold(rate)
             eta_n = np.where(nk == 2, eta_w, eta_n)
             del a_w
         tau_ry = 2 * eta_n * dry
@@ -257,14 +263,19 @@ class Equations:
             "ttt": 2 * etae * (dtt - m),
             "tyy": 2 * etae * (dyy - m),
             "try": tau_ry,
+            "rate": np.abs(2 * dry),
         }
 
     # ------------------------------------------------------------------ residual
-    def residual(self, x: np.ndarray) -> np.ndarray:
+    def rates(self, x: np.ndarray) -> dict[str, np.ndarray]:
+        st = self.stresses(fields(x, self.lay, self.ph))
+        return {"shear": st["shear"], "rate": st["rate"]}
+
+    def residual(self, x: np.ndarray, frozen: dict[str, np.ndarray] | None = None) -> np.ndarray:
         g, ph, lay = self.g, self.ph, self.lay
         nz, nr = g.nz, g.nr
         f = fields(x, lay, ph)
-        st = self.stresses(f)
+        st = self.stresses(f, frozen)
         p, a, usr, ufr, usy, ufy = f["p"], f["a"], f["usr"], f["ufr"], f["usy"], f["ufy"]
         P = st["P"]
         Pi = a * P

@@ -46,10 +46,12 @@ class ColouredJacobian:
         out[ok] = self.at[t, kk[ok] + 2, ii[ok] + 2]
         return out
 
-    def __call__(self, x: np.ndarray, r0: np.ndarray | None = None) -> sp.csc_matrix:
+    def __call__(self, x: np.ndarray, r0: np.ndarray | None = None, picard: bool = False) -> sp.csc_matrix:
+        """The Jacobian at x; picard: with the rheology's rates frozen at x (eta and the
+        wall's eta vary with P but not with the strain rate)."""
         eq, n, nl = self.eq, self.n, self.n_local
-        if r0 is None:
-            r0 = eq.residual(x)
+        frozen = eq.rates(x) if picard else None
+        r0 = eq.residual(x, frozen)
         h = 1e-7 * np.maximum(np.abs(x), self._typical(x))
         rows, cols, vals = [], [], []
         for t in range(self.kinds):
@@ -61,7 +63,7 @@ class ColouredJacobian:
                         continue
                     xp = x.copy()
                     xp[sel] += h[sel]
-                    dr = eq.residual(xp) - r0
+                    dr = eq.residual(xp, frozen) - r0
                     cand = self._candidates(t, ck, ci)
                     m = (cand >= 0) & (dr[:nl] != 0)
                     r_idx = np.nonzero(m)[0]
@@ -71,7 +73,7 @@ class ColouredJacobian:
         for j in (n - 2, n - 1):  # global columns
             xp = x.copy()
             xp[j] += h[j]
-            dr = eq.residual(xp) - r0
+            dr = eq.residual(xp, frozen) - r0
             r_idx = np.nonzero(dr)[0]
             rows.append(r_idx)
             cols.append(np.full(r_idx.size, j))

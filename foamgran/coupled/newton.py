@@ -1,10 +1,13 @@
 """Newton's method on the whole discrete system, with a continuation in d0.
 
-Each step solves J dx = -R with a sparse direct solver (SuperLU), then backtracks
-until the scaled residual falls and r_s stays inside [0, alpha_max). A step that
-cannot be made to lower the residual is taken anyway at the smallest length if the
-stage has not stalled for long (non-smooth switches: loose/packed, stick/slip, plug
-edges can make a good step look bad for one iteration).
+Two globalisations, both with a pseudo-time on r_s only (the volume fractions
+follow the compaction that unbalanced forces drive; momentum stays quasi-static):
+  solve_stage: one Newton step per pseudo-time step, dt growing as the residual
+    falls (switched evolution relaxation), each step backtracked until the scaled
+    residual falls;
+  march: implicit Euler steps each solved by Newton, dt growing after easy steps.
+Each linear solve is sparse direct (SciPy's SuperLU). r_s is kept in
+[a_min, ALPHA_MAX) and moves by at most max_da per step.
 """
 
 from __future__ import annotations
@@ -19,137 +22,91 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..vessel.model import VesselConfig
-from ..vessel.slice_balance import liquid_flow_down, slice_profile
-from .equations import Equations, Physics
-from .grid import OUTLET, Grid, vessel_grid
+from .equations import Equations
+from .grid import Grid, vessel_grid
 from .jacobian import ColouredJacobian
+from .start import initial_state, physics_for
 
 ALPHA_MAX = 0.8
-
-
-def physics_for(cfg: VesselConfig, phi_deg: float, phi_wall_deg: float, d0: float, viscous_nu: float | None = None) -> Physics:
-    inlet = cfg.ports.inlet
-    P_in = inlet.solid_pressure if inlet.solid_pressure is not None else cfg.eos.pressure(inlet.r_s)
-    a_in = cfg.eos.r_s(P_in) if inlet.solid_pressure is not None else inlet.r_s
-    return Physics(
-        phi=math.radians(phi_deg),
-        phi_wall=math.radians(phi_wall_deg),
-        d0=d0,
-        rho_s=cfg.rho_s,
-        rho_f=cfg.rho_f,
-        eos_C=cfg.eos.C,
-        eos_n=cfg.eos.exponent,
-        r_loose=cfg.eos.r_loose,
-        darcy=cfg.drag.darcy,
-        forchheimer=cfg.drag.forchheimer,
-        u_in=inlet.velocity,
-        a_in=a_in,
-        P_in=P_in,
-        viscous_nu=viscous_nu,
-        wall_law=viscous_nu is None,
-    )
-
-
-def initial_state(eq: Equations, cfg: VesselConfig, phi_wall_deg: float) -> np.ndarray:
-    """The slice balance's column (foamgran.vessel.slice_balance): r_s by depth from
-    the cross-section balance with the wall friction fully mobilised, both phases
-    in plug flow with the zone's flows, p_rgh = 0."""
-    lay, ph, g = eq.lay, eq.ph, eq.g
-    prof = slice_profile(cfg, phi_wall_deg, ph.P_in)
-    depth_c = cfg.height - g.yc
-    a_row = np.interp(depth_c, prof.depth_m, prof.r_s)
-    x = np.zeros(lay.n)
-    kc = lay.cells[:, 0]
-    x[lay.offsets[1] : lay.offsets[2]] = a_row[kc]
-    q_s = eq.q_in  # solid volume flow per radian
-    area = np.array([g.area_y[g.cell[k]].sum() for k in range(g.nz)])
-    depth_f = cfg.height - g.yf
-    for name, flow in (("usy", lambda d: q_s), ("ufy", lambda d: liquid_flow_down(cfg, d) / (2 * math.pi))):
-        j = lay.names.index(name)
-        kf = lay.yfaces[:, 0]
-        frac = np.interp(depth_f[kf], prof.depth_m, prof.r_s)
-        frac = frac if name == "usy" else 1 - frac
-        x[lay.offsets[j] : lay.offsets[j + 1]] = [-flow(depth_f[k]) / (fr * area[k]) for k, fr in zip(kf, frac)]
-    j = lay.names.index("ufo")
-    x[lay.offsets[j] : lay.offsets[j + 1]] = -liquid_flow_down(cfg, cfg.height - 1e-9) / (2 * math.pi) / ((1 - a_row[-1]) * area[-1])
-    x[lay.offsets[7]] = q_s / (a_row[-1] * g.area_y[g.ykind[g.nz] == OUTLET].sum())
-    return x
+Log = Callable[[str], None] | None
 
 
 @dataclass
 class StageResult:
     d0: float
     converged: bool
-    iterations: int
-    residual: float
+    iterations: int  # Newton iterations (linear solves)
+    residual: float  # rms of the scaled residual at the end
     seconds: float
+    method: str = "newton"
     history: list[float] = field(default_factory=list)
 
 
-def _clip_step(x: np.ndarray, dx: np.ndarray, lay) -> float:
-    """Largest fraction of dx that keeps r_s in [0, ALPHA_MAX) and moves it by at most 0.05."""
-    a = x[lay.offsets[1] : lay.offsets[2]]
+@dataclass(frozen=True)
+class Controls:
+    """What both globalisations share: the steady tolerance (rms of the scaled
+    residual), Picard or exact Newton in the rheology, and r_s's floor and
+    largest change per step."""
+
+    tol: float = 1e-8
+    picard: bool = False
+    a_min: float = 1e-3
+    max_da: float = 0.05
+
+
+def _rms(r: np.ndarray) -> float:
+    return float(np.linalg.norm(r) / math.sqrt(r.size))
+
+
+def _step_length(dx: np.ndarray, lay, max_da: float) -> float:
+    """Fraction of dx that moves no r_s by more than max_da."""
     da = dx[lay.offsets[1] : lay.offsets[2]]
-    t = 1.0
-    big = np.abs(da).max() if da.size else 0.0
-    if big > 0.05:
-        t = 0.05 / big
-    with np.errstate(divide="ignore", invalid="ignore"):
-        up = np.where(da > 0, (ALPHA_MAX - 1e-3 - a) / da, np.inf)
-        lo = np.where(da < 0, (1e-3 - a) / da, np.inf)
-    return float(min(t, up.min(initial=np.inf), lo.min(initial=np.inf), 1.0))
+    big = float(np.abs(da).max()) if da.size else 0.0
+    return 1.0 if big <= max_da else max_da / big
+
+
+def _project(x: np.ndarray, lay, a_min: float) -> np.ndarray:
+    """r_s clipped into [a_min, ALPHA_MAX - 1e-3]."""
+    y = x.copy()
+    sl = slice(lay.offsets[1], lay.offsets[2])
+    y[sl] = np.clip(y[sl], a_min, ALPHA_MAX - 1e-3)
+    return y
 
 
 def _time_matrix(eq: Equations) -> sp.csc_matrix:
-    """d/da of V (a - a_old) in both continuity rows (scaled like them): the
-    pseudo-time of the volume fractions, ∂r_s/∂t + div(r_s u_s) = 0 and
-    -∂r_s/∂t + div(r_f u_f) = s, momentum kept quasi-static."""
+    """d/dr_s of V (r_s - r_s,old) in both continuity rows (scaled like them):
+    dr_s/dt + div(r_s u_s) = 0 and -dr_s/dt + div(r_f u_f) = s."""
     lay = eq.lay
     kc, ic = lay.cells[:, 0], lay.cells[:, 1]
     w = eq.g.volume[kc, ic] / eq.c_scale[kc, ic]
-    nc = len(kc)
-    ia = np.arange(nc) + lay.offsets[1]
-    ip = np.arange(nc) + lay.offsets[0]
-    rows = [ia, ip]
-    cols = [ia, ia]
-    vals = [w, -w]
-    return sp.csc_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(lay.n, lay.n))
+    ia = np.arange(len(kc)) + lay.offsets[1]
+    ip = np.arange(len(kc)) + lay.offsets[0]
+    return sp.csc_matrix((np.concatenate([w, -w]), (np.concatenate([ia, ip]), np.concatenate([ia, ia]))), shape=(lay.n, lay.n))
 
 
-def solve_stage(
-    eq: Equations,
-    x: np.ndarray,
-    tol: float = 1e-8,
-    max_iter: int = 200,
-    dt0: float = 10.0,
-    log: Callable[[str], None] | None = None,
-) -> tuple[np.ndarray, StageResult]:
-    """Pseudo-transient continuation: each iteration one Newton step of the implicit
-    Euler step of length dt, dt growing as the residual falls (switched evolution
-    relaxation) until the steps are plain Newton steps."""
+def solve_stage(eq: Equations, x: np.ndarray, ctl: Controls, max_iter: int = 200, dt0: float = 10.0, log: Log = None) -> tuple[np.ndarray, StageResult]:
+    """Pseudo-transient continuation (one Newton step per pseudo-time step)."""
+    tol, picard, a_min, max_da = ctl.tol, ctl.picard, ctl.a_min, ctl.max_da
     jac = ColouredJacobian(eq)
     T = _time_matrix(eq)
     t0 = time.perf_counter()
     r = eq.residual(x)
-    norm = float(np.linalg.norm(r) / math.sqrt(r.size))
+    norm = _rms(r)
     hist = [norm]
     it = 0
     dt = dt0
     while norm > tol and it < max_iter:
         it += 1
-        J = jac(x, r)
-        try:
-            dx = spla.spsolve((J + T / dt).tocsc(), -r)
-        except RuntimeError:
-            break
+        J = jac(x, r, picard=picard)
+        dx = spla.spsolve((J + T / dt).tocsc(), -r)
         if not np.all(np.isfinite(dx)):
             break
-        t = _clip_step(x, dx, eq.lay)
+        t = _step_length(dx, eq.lay, max_da)
         accepted = False
         for _ in range(10):
-            xt = x + t * dx
+            xt = _project(x + t * dx, eq.lay, a_min)
             rt = eq.residual(xt)
-            nt = float(np.linalg.norm(rt) / math.sqrt(rt.size))
+            nt = _rms(rt)
             if np.isfinite(nt) and nt < norm:
                 accepted = True
                 break
@@ -158,16 +115,74 @@ def solve_stage(
             dt *= 0.25  # a shorter pseudo-time step from the same state
             hist.append(norm)
             if log:
-                log(f"  d0 {eq.ph.d0:.1e} it {it:3d} refused, dt -> {dt:.3g}")
+                log(f"  d0 {eq.ph.d0:.3g} it {it:3d} refused, dt -> {dt:.3g}")
+            if dt < 1e-6:
+                break
             continue
         grow = min(max(norm / nt, 0.5), 3.0)
         dt = min(dt * (grow if t == 1.0 else min(grow, 1.0)), 1e15)
         x, r, norm = xt, rt, nt
         hist.append(norm)
         if log:
-            log(f"  d0 {eq.ph.d0:.1e} it {it:3d} |R| {norm:.3e} step {t:.3g} dt {dt:.3g}")
-    res = StageResult(eq.ph.d0, norm <= tol, it, norm, time.perf_counter() - t0, hist)
-    return x, res
+            log(f"  d0 {eq.ph.d0:.3g} it {it:3d} |R| {norm:.3e} step {t:.3g} dt {dt:.3g}")
+    return x, StageResult(eq.ph.d0, norm <= tol, it, norm, time.perf_counter() - t0, "newton", hist)
+
+
+def march(
+    eq: Equations, x: np.ndarray, ctl: Controls, dt0: float = 1.0, max_steps: int = 150, newton_tol: float = 1e-6, newton_iter: int = 12, log: Log = None
+) -> tuple[np.ndarray, StageResult]:
+    """Implicit Euler in pseudo-time, each step solved by Newton to newton_tol
+    (relative to the step's first residual); dt grows by 1.5 after a solved step
+    and is quartered after a failed one; ends when the steady residual is below tol."""
+    tol, picard, a_min, max_da = ctl.tol, ctl.picard, ctl.a_min, ctl.max_da
+    jac = ColouredJacobian(eq)
+    T = _time_matrix(eq)
+    t0 = time.perf_counter()
+    norm = _rms(eq.residual(x))
+    hist = [norm]
+    dt, steps, its = dt0, 0, 0
+    while norm > tol and steps < max_steps and dt > 1e-8:
+        steps += 1
+        x_old = x
+        y = x.copy()
+
+        def step_residual(z: np.ndarray) -> np.ndarray:
+            return eq.residual(z) + T @ (z - x_old) / dt
+
+        ry = step_residual(y)
+        first = float(np.linalg.norm(ry))
+        solved = _rms(ry) <= tol
+        for _ in range(newton_iter):
+            its += 1
+            dy = spla.spsolve((jac(y, None, picard=picard) + T / dt).tocsc(), -ry)
+            if not np.all(np.isfinite(dy)):
+                break
+            s = _step_length(dy, eq.lay, max_da)
+            n_y = float(np.linalg.norm(ry))
+            for _ in range(8):
+                yt = _project(y + s * dy, eq.lay, a_min)
+                rtt = step_residual(yt)
+                if np.isfinite(rtt).all() and np.linalg.norm(rtt) < n_y:
+                    break
+                s *= 0.5
+            else:
+                break
+            y, ry = yt, rtt
+            if np.linalg.norm(ry) <= newton_tol * first or _rms(ry) <= tol:
+                solved = True
+                break
+        if not solved:
+            dt *= 0.25
+            if log:
+                log(f"  d0 {eq.ph.d0:.3g} step {steps:3d} not solved, dt -> {dt:.3g}")
+            continue
+        x = y
+        norm = _rms(eq.residual(x))
+        hist.append(norm)
+        if log:
+            log(f"  d0 {eq.ph.d0:.3g} step {steps:3d} dt {dt:.3g} |R| {norm:.3e}")
+        dt = min(dt * 1.5, 1e12)
+    return x, StageResult(eq.ph.d0, norm <= tol, its, norm, time.perf_counter() - t0, "march", hist)
 
 
 def solve_continuation(
@@ -178,30 +193,51 @@ def solve_continuation(
     phi_wall: float | None = None,
     d0_final: float = 1e-5,
     d0_start: float = 0.1,
-    factor: float = 10.0,
-    tol: float = 1e-8,
-    max_iter: int = 200,
+    factor: float = 1.1,
     viscous_nu: float | None = None,
-    wall_law: bool | None = None,
-    dt0: float = 10.0,
+    smooth: bool = False,
+    picard: bool = True,
+    a_min_first: float | None = None,
+    a_min: float = 0.2,
+    tol: float = 1e-8,
+    max_iter: int = 60,
     x0: np.ndarray | None = None,
-    log: Callable[[str], None] | None = None,
+    log: Log = None,
 ) -> tuple[Grid, Equations, np.ndarray, list[StageResult]]:
+    """Solve a vessel case: viscous chips in one stage; Mohr-Coulomb from d0_start
+    down to d0_final by factor, each stage from the last. The first stage starts from
+    the slice balance's column with r_s held at or above a_min_first (default: just
+    above the loose limit, since from that start Newton otherwise empties cells it
+    cannot refill); later stages allow r_s down to a_min. A stage that the Newton
+    steps do not converge is tried again by the implicit-Euler march from the last
+    converged state; the run stops at the first stage neither converges. Returns the
+    grid, the equations and state of the last converged stage (the start, if none)
+    and every stage's result."""
     g = vessel_grid(cfg, nr, nz)
-    d0 = d0_start
-    ph = physics_for(cfg, phi, phi if phi_wall is None else phi_wall, d0, viscous_nu)
-    if wall_law is not None:
-        ph = replace(ph, wall_law=wall_law)
+    ph = replace(physics_for(cfg, phi, phi if phi_wall is None else phi_wall, d0_start, viscous_nu), smooth=smooth)
     eq = Equations(g, ph)
-    x = initial_state(eq, cfg, 0.0 if viscous_nu is not None else ph.phi_wall * 180 / math.pi) if x0 is None else x0
+    if a_min_first is None:
+        a_min_first = ph.r_loose + 1e-3
+    x = initial_state(eq, cfg, 0.0 if viscous_nu is not None else math.degrees(ph.phi_wall)) if x0 is None else x0
     stages: list[StageResult] = []
+    d0 = d0_start
+    eq_done = eq
     while True:
         eq = eq.with_physics(replace(ph, d0=d0))
-        x, res = solve_stage(eq, x, tol=tol, max_iter=max_iter, dt0=dt0, log=log)
+        floor = a_min_first if not stages else a_min
+        xs, res = solve_stage(eq, x, Controls(tol, picard, floor), max_iter=max_iter, log=log)
+        if not res.converged and stages:
+            xs, res2 = march(eq, x, Controls(tol, False, floor), log=log)
+            res2.iterations += res.iterations
+            res2.seconds += res.seconds
+            res = res2
         stages.append(res)
         if log:
-            log(f"stage d0 {d0:.1e}: {'converged' if res.converged else 'NOT converged'} in {res.iterations} its, {res.seconds:.1f} s")
-        if not res.converged or viscous_nu is not None or d0 <= d0_final * (1 + 1e-9):
+            log(f"stage d0 {d0:.3g}: {'converged' if res.converged else 'NOT converged'} ({res.method}) in {res.iterations} iterations, {res.seconds:.1f} s")
+        if not res.converged:
+            break  # x, eq_done: the last converged stage
+        x, eq_done = xs, eq
+        if viscous_nu is not None or d0 <= d0_final * (1 + 1e-9):
             break
         d0 = max(d0 / factor, d0_final)
-    return g, eq, x, stages
+    return g, eq_done, x, stages

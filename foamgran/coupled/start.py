@@ -1,0 +1,66 @@
+"""Physics constants of a vessel case and the state a coupled solve starts from."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..vessel.model import VesselConfig
+from ..vessel.slice_balance import liquid_flow_down, slice_profile
+from .equations import Equations, Physics
+from .grid import OUTLET
+
+
+def physics_for(cfg: VesselConfig, phi_deg: float, phi_wall_deg: float, d0: float, viscous_nu: float | None = None) -> Physics:
+    """The model's constants for a case: Mohr-Coulomb with the wall law, or (viscous_nu)
+    the viscous chips with no-slip walls. An imposed inlet P sets the inflow r_s by the
+    EOS inverse, as granularTwoPhaseFoam does."""
+    inlet = cfg.ports.inlet
+    P_in = inlet.solid_pressure if inlet.solid_pressure is not None else cfg.eos.pressure(inlet.r_s)
+    a_in = cfg.eos.r_s(P_in) if inlet.solid_pressure is not None else inlet.r_s
+    return Physics(
+        phi=math.radians(phi_deg),
+        phi_wall=math.radians(phi_wall_deg),
+        d0=d0,
+        rho_s=cfg.rho_s,
+        rho_f=cfg.rho_f,
+        eos_C=cfg.eos.C,
+        eos_n=cfg.eos.exponent,
+        r_loose=cfg.eos.r_loose,
+        darcy=cfg.drag.darcy,
+        forchheimer=cfg.drag.forchheimer,
+        u_in=inlet.velocity,
+        a_in=a_in,
+        P_in=P_in,
+        viscous_nu=viscous_nu,
+        wall_law=viscous_nu is None,
+    )
+
+
+def initial_state(eq: Equations, cfg: VesselConfig, phi_wall_deg: float) -> np.ndarray:
+    """The slice balance's column (foamgran.vessel.slice_balance): r_s by depth from
+    the cross-section balance with the wall friction fully mobilised, both phases
+    in plug flow with the zone's flows, p_rgh = 0."""
+    lay, ph, g = eq.lay, eq.ph, eq.g
+    prof = slice_profile(cfg, phi_wall_deg, ph.P_in)
+    depth_c = cfg.height - g.yc
+    a_row = np.interp(depth_c, prof.depth_m, prof.r_s)
+    x = np.zeros(lay.n)
+    kc = lay.cells[:, 0]
+    x[lay.offsets[1] : lay.offsets[2]] = a_row[kc]
+    q_s = eq.q_in  # solid volume flow per radian
+    area = np.array([g.area_y[g.cell[k]].sum() for k in range(g.nz)])
+    depth_f = cfg.height - g.yf
+    for name, flow in (("usy", lambda d: q_s), ("ufy", lambda d: liquid_flow_down(cfg, d) / (2 * math.pi))):
+        j = lay.names.index(name)
+        kf = lay.yfaces[:, 0]
+        frac = np.interp(depth_f[kf], prof.depth_m, prof.r_s)
+        frac = frac if name == "usy" else 1 - frac
+        x[lay.offsets[j] : lay.offsets[j + 1]] = [-flow(depth_f[k]) / (fr * area[k]) for k, fr in zip(kf, frac)]
+    j = lay.names.index("ufo")
+    x[lay.offsets[j] : lay.offsets[j + 1]] = -liquid_flow_down(cfg, cfg.height - 1e-9) / (2 * math.pi) / ((1 - a_row[-1]) * area[-1])
+    x[lay.offsets[7]] = q_s / (a_row[-1] * g.area_y[g.ykind[g.nz] == OUTLET].sum())
+    return x
+
+

@@ -10,7 +10,8 @@ with P = P(r_s) (Harkonen), eta = P sin(phi) / max(Delta, d0) (Mohr-Coulomb) and
 wall law tau_w = r_s P sin(phi_w) / max(|du_t/dn|, d0) du_t/dn on the chips' walls.
 Left out against the OpenFOAM solver: both phases' inertia (chips move at mm/s, the
 liquor's jets are stopped by the drag within a cell) and the liquid's viscous term
-(mu / dx^2 is 1e-3 of k' at 72x164).
+(r_f mu / dr^2 at 72x164 is ~90 kg m^-3 s^-1 against k' of 1e3-5e3: a few % of the
+drag where u_f changes from one radial cell to the next, 1e-4 along the axis).
 
 Two global unknowns close the system as the OpenFOAM solver's rules do: the solid
 discharge speed uOut (the solid leaving at the outlet is the solid fed at the top)
@@ -131,12 +132,10 @@ def _node_kinds(g: Grid) -> np.ndarray:
     n_cells = ul.astype(int) + ur + ll + lr
     kind = np.where(n_cells == 4, 0, 2)
     kind[:, 0] = 1
-    # top nodes over the inlet, bottom nodes between outlet faces
+    # nodes between two inlet faces (top) or two outlet faces (bottom): bulk eta
     top = np.zeros(nr + 1, dtype=bool)
-    top[1:] |= g.ykind[0] == INLET
-    top_inner = top.copy()
-    top_inner[1:-1] = (g.ykind[0, :-1] == INLET) & (g.ykind[0, 1:] == INLET)
-    kind[0, 1:-1][top_inner[1:-1]] = 3
+    top[1:-1] = (g.ykind[0, :-1] == INLET) & (g.ykind[0, 1:] == INLET)
+    kind[0][top] = 3
     bot = np.zeros(nr + 1, dtype=bool)
     bot[1:-1] = (g.ykind[nz, :-1] == OUTLET) & (g.ykind[nz, 1:] == OUTLET)
     kind[nz][bot] = 3
@@ -244,16 +243,12 @@ class Equations:
         c4 = np.maximum(cnt[:-1, :-1] + cnt[:-1, 1:] + cnt[1:, :-1] + cnt[1:, 1:], 1)
         eta_n = s4 / c4
         if ph.wall_law:
-            pa = np.zeros((nz + 2, nr + 2))
-            pa[1:-1, 1:-1] = a
             pp = np.zeros((nz + 2, nr + 2))
             pp[1:-1, 1:-1] = a * P
-            a_w = (pa[:-1, :-1] + pa[:-1, 1:] + pa[1:, :-1] + pa[1:, 1:]) / c4
             aP_w = (pp[:-1, :-1] + pp[:-1, 1:] + pp[1:, :-1] + pp[1:, 1:]) / c4
             rate = np.abs(2 * dry) if frozen is None else frozen["rate"]
             eta_w = aP_w * math.sin(ph.phi_wall) / ph.threshold(rate)
             eta_n = np.where(nk == 2, eta_w, eta_n)
-            del a_w
         tau_ry = 2 * eta_n * dry
         return {
             "P": P,
@@ -345,9 +340,7 @@ class Equations:
         a_y_face[g.ykind == OUTLET] = a_up[g.ykind == OUTLET]
         rf_y_face = _upwind(ufy, 1 - a_lo, 1 - a_up)
         rf_y_face[g.ykind == INLET] = 1 - ph.a_in
-        rf_y_face[g.ykind == OUTLET] = np.where(
-            ufy[g.ykind == OUTLET] < 0, 1 - a_up[g.ykind == OUTLET], 1 - a_up[g.ykind == OUTLET]
-        )
+        rf_y_face[g.ykind == OUTLET] = 1 - a_up[g.ykind == OUTLET]  # the bottom cell's, either way
         qs_y = a_y_face * usy * ay
         qf_y = np.where(g.ykind == INLET3, ufy * ay, rf_y_face * ufy * ay)
         wall_y = (g.ykind == WALL) | (g.ykind == 0)

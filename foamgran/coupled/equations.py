@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .grid import AXIS, INLET, INLET3, INTERIOR, OUTLET, SCREEN, WALL, Grid
+from .grid import INLET, INLET3, INTERIOR, NONE, OUTLET, SCREEN, WALL, Grid
 
 G = 9.81
 
@@ -182,7 +182,7 @@ class Equations:
         dury = np.zeros((nz + 1, nr + 1))
         up_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
         lo_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
-        exists_r = g.rkind != 0
+        exists_r = g.rkind != NONE
         up_ok[1:] = exists_r
         lo_ok[:-1] = exists_r
         u_up = np.zeros((nz + 1, nr + 1))
@@ -203,7 +203,7 @@ class Equations:
             np.where(lo_ok, (0.0 - u_lo) / (yf - y_lo[:, None]), np.where(up_ok, u_up / (y_up[:, None] - yf), 0.0)),
         )
         # d u_y / d r at the nodes, from the axial faces left and right
-        exists_y = g.ykind != 0
+        exists_y = g.ykind != NONE
         le_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
         ri_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
         le_ok[:, 1:] = exists_y
@@ -343,7 +343,7 @@ class Equations:
         rf_y_face[g.ykind == OUTLET] = 1 - a_up[g.ykind == OUTLET]  # the bottom cell's, either way
         qs_y = a_y_face * usy * ay
         qf_y = np.where(g.ykind == INLET3, ufy * ay, rf_y_face * ufy * ay)
-        wall_y = (g.ykind == WALL) | (g.ykind == 0)
+        wall_y = (g.ykind == WALL) | (g.ykind == NONE)
         qs_y = np.where(wall_y | (g.ykind == INLET3), 0.0, qs_y)
         qf_y = np.where(wall_y, 0.0, qf_y)
         vol = g.volume

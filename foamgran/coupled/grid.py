@@ -63,19 +63,6 @@ class Grid:
         return 0.5 * np.diff(self.rf**2)
 
 
-def _band_kind(rows_mid_depth: np.ndarray, cfg: VesselConfig) -> list[tuple[str | None, float]]:
-    out: list[tuple[str | None, float]] = []
-    for d in rows_mid_depth:
-        name, v = None, 0.0
-        for s in ("screen1", "screen2"):
-            sc = getattr(cfg.ports, s)
-            d0, d1, _ = cfg.screen_band(sc)
-            if d0 < d < d1:
-                name, v = s, sc.velocity * sc.area  # m^3/s through the band
-        out.append((name, v))
-    return out
-
-
 def vessel_grid(cfg: VesselConfig, nr: int, nz: int) -> Grid:
     """The MAC grid of the vessel at NR x NZ (the OpenFOAM mesh's cells)."""
     lay = vessel_layout(cfg, nr, nz)
@@ -86,31 +73,33 @@ def vessel_grid(cfg: VesselConfig, nr: int, nz: int) -> Grid:
     yc = 0.5 * (yf[1:] + yf[:-1])
     nzc, nrc = len(yc), len(rc)
 
-    # columns present in each cell row
+    # columns present in each cell row, and the screen band the row lies in (the
+    # mesh layout's blocks, foamgran.vessel.mesh)
     cum = np.cumsum((0,) + lay.r_cells)
     ncol = np.zeros(nzc, dtype=int)
+    screen: list[str | None] = []
     k = 0
     for j, n in enumerate(lay.d_cells):
         ncol[k : k + n] = cum[lay.columns_in_row(j)]
+        screen += [lay.row_screen[j]] * n
         k += n
     cell = np.arange(nrc)[None, :] < ncol[:, None]
 
     rkind = np.full((nzc, nrc + 1), NONE, dtype=int)
     uf_r = np.zeros((nzc, nrc + 1))
-    mid = 0.5 * (depth_f[1:] + depth_f[:-1])
-    bands = _band_kind(mid, cfg)
     # band areas per radian for the imposed superficial velocity
     band_area: dict[str, float] = {}
-    for kk, (name, _) in enumerate(bands):
+    for kk, name in enumerate(screen):
         if name:
             band_area[name] = band_area.get(name, 0.0) + rf[ncol[kk]] * (yf[kk] - yf[kk + 1])
     for kk in range(nzc):
         rkind[kk, 0] = AXIS
         rkind[kk, 1 : ncol[kk]] = INTERIOR
-        name, q = bands[kk]
+        name = screen[kk]
         if name:
+            sc = getattr(cfg.ports, name)
             rkind[kk, ncol[kk]] = SCREEN
-            uf_r[kk, ncol[kk]] = q / (2 * math.pi) / band_area[name]
+            uf_r[kk, ncol[kk]] = sc.velocity * sc.area / (2 * math.pi) / band_area[name]
         else:
             rkind[kk, ncol[kk]] = WALL
 

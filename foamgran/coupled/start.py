@@ -60,7 +60,7 @@ def initial_state(eq: Equations, cfg: VesselConfig, phi_wall_deg: float) -> np.n
         x[lay.offsets[j] : lay.offsets[j + 1]] = [-flow(depth_f[k]) / (fr * area[k]) for k, fr in zip(kf, frac)]
     j = lay.names.index("ufo")
     x[lay.offsets[j] : lay.offsets[j + 1]] = -liquid_flow_down(cfg, cfg.height - 1e-9) / (2 * math.pi) / ((1 - a_row[-1]) * area[-1])
-    x[lay.offsets[7]] = q_s / (a_row[-1] * g.area_y[g.ykind[g.nz] == OUTLET].sum())
+    x[lay.offsets[lay.names.index("uOut")]] = q_s / (a_row[-1] * g.area_y[g.ykind[g.nz] == OUTLET].sum())
     return x
 
 

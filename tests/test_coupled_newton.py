@@ -7,6 +7,7 @@ import warnings
 import numpy as np
 import pytest
 
+from foamgran.coupled.arclength import follow_branch
 from foamgran.coupled.equations import Equations
 from foamgran.coupled.grid import vessel_grid
 from foamgran.coupled.jacobian import ColouredJacobian
@@ -40,7 +41,7 @@ def test_coloured_jacobian_equals_column_by_column_differences():
     r = eq.residual(x)
     jac = ColouredJacobian(eq)
     J = jac(x, r).toarray()
-    h = 1e-7 * np.maximum(np.abs(x), jac._typical(x))
+    h = 1e-7 * np.maximum(np.abs(x), jac.typical(x))
     D = np.empty_like(J)
     for j in range(x.size):
         xp = x.copy()
@@ -86,3 +87,30 @@ def test_case3_first_stage_converges_and_agrees_with_the_openfoam_stage_on_18x41
         assert abs(p / ref - 1) < 0.05
     for p, ref in ((P[0], 1549), (P[4], 345)):
         assert abs(p / ref - 1) < 0.2
+
+
+def test_case3_branch_on_18x41_has_non_unique_loose_states_and_turns_back_above_d0_0_046():
+    # The d0 continuation (smooth) converges down to 0.0621 and not 0.0564. Followed by
+    # its arclength (foamgran.coupled.arclength), the branch through the 0.0621 state
+    # (measured, README "Where the steady branch goes"):
+    #  - at d0 = 0.0596 the axis cell of the second row goes loose, and its r_s then
+    #    falls from 0.356 to 0.005 while d0 moves by 0.2 %: a family of steady states
+    #    that differ only in how many chips a loose cell holds (P = 0, no stiffness)
+    #  - the loose cells spread along that row to the sixth column, and at
+    #    d0 = 0.0473 the branch turns back (a fold): no steady state on it below
+    cfg = _cfg()
+    _, eq, x, stages = solve_continuation(cfg, 18, 41, smooth=True, march_fallback=False)
+    assert not stages[-1].converged
+    last = [s.d0 for s in stages if s.converged][-1]
+    assert abs(last / (0.1 / 1.1**5) - 1) < 1e-9
+    br = follow_branch(eq, x, cfg.height, max_steps=150, max_folds=1)
+    assert br.ended == "1 turning points"
+    first = next(p for p in br.points if p.loose)
+    assert first.loose == ((1, 0),)
+    assert 0.0590 < first.d0 < 0.0600
+    near = [p for p in br.points if abs(p.d0 / first.d0 - 1) < 0.01]
+    assert min(p.r_s_min for p in near) < 0.01
+    assert len(br.folds) == 1 and 0.046 < br.folds[0] < 0.049
+    assert min(p.d0 for p in br.points) > 0.046
+    assert max(len(p.loose) for p in br.points) >= 5
+    assert all(k == 1 for p in br.points for k, _ in p.loose)  # all in the second row

@@ -52,7 +52,7 @@ class ColouredJacobian:
         eq, n, nl = self.eq, self.n, self.n_local
         frozen = eq.rates(x) if picard else None
         r0 = eq.residual(x, frozen)
-        h = 1e-7 * np.maximum(np.abs(x), self._typical(x))
+        h = 1e-7 * np.maximum(np.abs(x), self.typical(x))
         rows, cols, vals = [], [], []
         for t in range(self.kinds):
             for ck in range(W):
@@ -85,7 +85,7 @@ class ColouredJacobian:
         J = sp.coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))), shape=(n, n))
         return J.tocsc()
 
-    def _typical(self, x: np.ndarray) -> np.ndarray:
+    def typical(self, x: np.ndarray) -> np.ndarray:
         lay, ph = self.eq.lay, self.eq.ph
         t = np.empty(self.n)
         scale = {"p": 100.0, "a": 0.01, "usr": ph.u_in, "ufr": ph.u_in, "usy": ph.u_in, "ufy": ph.u_in, "ufo": ph.u_in, "uOut": ph.u_in, "lam": 1e-4}

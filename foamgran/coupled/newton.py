@@ -202,6 +202,7 @@ def solve_continuation(
     tol: float = 1e-8,
     max_iter: int = 60,
     x0: np.ndarray | None = None,
+    march_fallback: bool = True,
     log: Log = None,
 ) -> tuple[Grid, Equations, np.ndarray, list[StageResult]]:
     """Solve a vessel case: viscous chips in one stage; Mohr-Coulomb from d0_start
@@ -210,7 +211,7 @@ def solve_continuation(
     above the loose limit, since from that start Newton otherwise empties cells it
     cannot refill); later stages allow r_s down to a_min. A stage that the Newton
     steps do not converge is tried again by the implicit-Euler march from the last
-    converged state; the run stops at the first stage neither converges. Returns the
+    converged state (unless march_fallback is False); the run stops at the first stage neither converges. Returns the
     grid, the equations and state of the last converged stage (the start, if none)
     and every stage's result."""
     g = vessel_grid(cfg, nr, nz)
@@ -226,7 +227,7 @@ def solve_continuation(
         eq = eq.with_physics(replace(ph, d0=d0))
         floor = a_min_first if not stages else a_min
         xs, res = solve_stage(eq, x, Controls(tol, picard, floor), max_iter=max_iter, log=log)
-        if not res.converged and stages:
+        if not res.converged and stages and march_fallback:
             xs, res2 = march(eq, x, Controls(tol, False, floor), log=log)
             res2.iterations += res.iterations
             res2.seconds += res.seconds

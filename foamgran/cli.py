@@ -50,6 +50,8 @@ def _parser() -> argparse.ArgumentParser:
     ve.add_argument("--phi-wall", metavar="DEG", help="wall friction angle, <= phi (default phi)")
     ve.add_argument("--d0", metavar="PER_S", help="Mohr-Coulomb threshold rate (default 1e-5)")
     ve.add_argument("--regularisation", metavar="FORM", help=REG_HELP)
+    ve.add_argument("--eta-interpolation", metavar="FORM",
+                    help="face interpolation of the solid viscosity: linear (default) | harmonic (loose cells carry no shear)")
     ve.add_argument("--max-iterations", metavar="N", help="iteration cap of the run (default 20000; paper-case3 200000, its d0 continuation included)")
     ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
@@ -95,7 +97,7 @@ def _validate_setup(a: argparse.Namespace) -> None:
         from .vessel.setup import vessel_spec_from_args
 
         vessel_spec_from_args(a.preset, a.phi, a.phi_wall, a.grid, a.config, a.d0, a.max_iterations,
-                              a.regularisation, a.map_from)
+                              a.regularisation, a.map_from, a.eta_interpolation)
 
 
 def _cmd_setup(a: argparse.Namespace) -> int:
@@ -110,7 +112,7 @@ def _cmd_setup(a: argparse.Namespace) -> int:
 
         case = setup_vessel(a.case, preset=a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid,
                             config=a.config, force=a.force, d0=a.d0, max_iterations=a.max_iterations,
-                            regularisation=a.regularisation, map_from=a.map_from)
+                            regularisation=a.regularisation, map_from=a.map_from, eta_interpolation=a.eta_interpolation)
     print(f"foamgran: case written to {case}; next: foamgran run {case}")
     return 0
 

@@ -51,6 +51,21 @@ def parse_regularisation(name: str, text: str | None) -> str:
     return str(text)
 
 
+# Face interpolation of the solid viscosity r_s eta in its Laplacian: linear (the
+# arithmetic mean of the two cells) or harmonic (a loose cell, eta = 0, then
+# carries no shear across its faces; README, "The corner mean of eta")
+ETA_INTERPOLATIONS = ("linear", "harmonic")
+
+
+def parse_eta_interpolation(name: str, text: str | None) -> str:
+    """--eta-interpolation linear|harmonic (None = linear)."""
+    if text is None:
+        return "linear"
+    if text not in ETA_INTERPOLATIONS:
+        raise UserError(f"{name}: '{text}' is not an interpolation of eta; use linear or harmonic")
+    return str(text)
+
+
 def require_positive(name: str, v: float, what: str) -> None:
     if v <= 0:
         raise UserError(f"{name}: {v:g} must be > 0; give {what}")

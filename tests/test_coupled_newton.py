@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import warnings
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -15,6 +16,7 @@ from foamgran.coupled.newton import solve_continuation
 from foamgran.coupled.start import initial_state, physics_for
 from foamgran.coupled.report import mass_balance, mid_radius_P
 from foamgran.vessel.config import load_vessel_config, with_inlet_solid_pressure
+from foamgran.vessel.slice_balance import slice_profile
 
 
 @pytest.fixture(autouse=True)
@@ -71,8 +73,11 @@ def test_case2_converges_and_agrees_with_the_openfoam_solver_on_18x41():
 def test_case3_first_stage_converges_and_agrees_with_the_openfoam_stage_on_18x41():
     # Mohr-Coulomb, phi = phi_w = 45 deg, inlet P 5000 Pa, d0 = 0.1 (the paper's max
     # regularisation): the first stage of both solvers' continuation
+    # (with the arithmetic corner mean of eta, the counterpart of the OpenFOAM
+    # preset's linear face interpolation; the harmonic one gives the same column,
+    # 216 / 340 / 338 Pa, and 1924 Pa at 0.5 m)
     cfg = _cfg()
-    _, eq, x, stages = solve_continuation(cfg, 18, 41, d0_start=0.1, d0_final=0.1)
+    _, eq, x, stages = solve_continuation(cfg, 18, 41, d0_start=0.1, d0_final=0.1, eta_mean="arithmetic")
     st = stages[-1]
     assert st.converged and st.residual <= 1e-8 and st.iterations <= 60
     mb = mass_balance(eq, x)
@@ -89,8 +94,10 @@ def test_case3_first_stage_converges_and_agrees_with_the_openfoam_stage_on_18x41
         assert abs(p / ref - 1) < 0.2
 
 
-def test_case3_branch_on_18x41_has_non_unique_loose_states_and_turns_back_above_d0_0_046():
-    # The d0 continuation (smooth) converges down to 0.0621 and not 0.0564. Followed by
+def test_case3_branch_on_18x41_with_the_arithmetic_corner_eta_turns_back_above_d0_0_046():
+    # With the arithmetic mean of r_s eta at the corner nodes (a loose cell borrows
+    # its plastic neighbours' strength there), the d0 continuation (smooth)
+    # converges down to 0.0621 and not 0.0564. Followed by
     # its arclength (foamgran.coupled.arclength), the branch through the 0.0621 state
     # (measured, README "Where the steady branch goes"):
     #  - at d0 = 0.0596 the axis cell of the second row goes loose, and its r_s then
@@ -99,7 +106,7 @@ def test_case3_branch_on_18x41_has_non_unique_loose_states_and_turns_back_above_
     #  - the loose cells spread along that row to the sixth column, and at
     #    d0 = 0.0473 the branch turns back (a fold): no steady state on it below
     cfg = _cfg()
-    _, eq, x, stages = solve_continuation(cfg, 18, 41, smooth=True, march_fallback=False)
+    _, eq, x, stages = solve_continuation(cfg, 18, 41, smooth=True, eta_mean="arithmetic", march_fallback=False)
     assert not stages[-1].converged
     last = [s.d0 for s in stages if s.converged][-1]
     assert abs(last / (0.1 / 1.1**5) - 1) < 1e-9
@@ -114,3 +121,29 @@ def test_case3_branch_on_18x41_has_non_unique_loose_states_and_turns_back_above_
     assert min(p.d0 for p in br.points) > 0.046
     assert max(len(p.loose) for p in br.points) >= 5
     assert all(k == 1 for p in br.points for k, _ in p.loose)  # all in the second row
+
+
+def test_case3_reaches_the_papers_d0_on_18x41_with_the_harmonic_corner_eta():
+    # With the harmonic mean (the default: a loose cell, eta = 0, carries no shear
+    # across its corners) the branch from the d0 = 0.1 stage has no fold and no
+    # loose cell down to the paper's d0 = 1e-5 (README "Where the steady branch
+    # goes"): the whole discrete system solved to |R| < 1e-8 there
+    cfg = _cfg()
+    _, eq, x, stages = solve_continuation(cfg, 18, 41, smooth=True, d0_final=0.1)
+    assert stages[-1].converged
+    br = follow_branch(eq, x, cfg.height, d0_stop=1e-5, max_steps=300, ds_max=5.0)
+    assert br.ended == "d0 reached" and br.folds == []
+    end = br.points[-1]
+    assert end.d0 == pytest.approx(1e-5)
+    assert end.loose == () and end.r_s_min > 0.356
+    e = eq.with_physics(replace(eq.ph, d0=1e-5))
+    assert np.sqrt(np.mean(e.residual(br.x) ** 2)) < 1e-8
+    mb = mass_balance(e, br.x)
+    assert abs(mb["solid_imbalance"]) < 1e-6 and abs(mb["liquid_imbalance"]) < 1e-6
+    # the walls carry the column: P below 0.5 m above the fully mobilised slice
+    # balance (the 2-D wall shear is at most that) and far below the paper's 5.3 kPa
+    depths = tuple(np.linspace(1.0, 11.5, 22))
+    P = np.array(mid_radius_P(e, br.x, depths, cfg.height))
+    sb = slice_profile(cfg, 45.0, 5000.0)
+    slice_mean = float(np.interp(depths, sb.depth_m, sb.P_Pa).mean())
+    assert slice_mean < P.mean() < 0.2 * 5.3e3

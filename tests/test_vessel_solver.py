@@ -369,6 +369,39 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     assert slice_mean < P[below].mean() < 0.2 * 5.3e3
 
 
+def test_case3_with_harmonic_eta_interpolation_converges_in_half_the_iterations(vessel_runs):
+    # --eta-interpolation harmonic: r_s eta to the faces of the solid Laplacian as
+    # the harmonic mean, so that a loose cell (P = 0, eta floored at the liquor's
+    # 1e-3 Pa s) carries no shear across its faces. On 18x41 the preset's
+    # continuation converges in 12140 iterations instead of 25018 (hand run,
+    # notebook "The corner mean of eta"), the d0 = 0.1 stage in 3423 instead of
+    # 4005, and the column's P lies nearer the slice balance: mean below 0.5 m
+    # 183 Pa (linear: 217; fully mobilised slice balance 180)
+    import re
+    from pathlib import Path
+
+    plain = vessel_runs(preset="paper-case3", grid="18x41")
+    s = vessel_runs(preset="paper-case3", grid="18x41", eta_interpolation="harmonic")
+    case = Path(s["case_dir"])
+    assert "laplacian(alphaEta.solid,U.solid)  Gauss harmonic corrected;" in (case / "system/fvSchemes").read_text()
+    assert re.search(r"^\s*etaMin\s+0.001;", (case / "constant/twoPhaseProperties").read_text(), re.M)
+    assert s["converged"] is True
+    assert s["parameters"]["eta_interpolation"] == "harmonic"
+    for phase in ("solid", "liquid"):
+        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert [k["d0_1_s"] for k in s["stages"]] == pytest.approx([0.1, 1e-3])
+    assert s["iterations"] < 0.6 * plain["iterations"]
+    a = s["axial"]
+    depth, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
+    below = depth > 0.5
+    # the inlet load fixes the first row's mean r_s P; its P rises from the axis to
+    # the wall, and at mid-radius it is 4706 Pa (linear: within 5 % of 5000)
+    assert 4500 < P[0] < 5000
+    sb = slice_profile(load_vessel_config(None, warn=lambda m: None), 45.0, 5000.0)
+    slice_mean = float(np.interp(depth[below], sb.depth_m, sb.P_Pa).mean())
+    assert slice_mean < P[below].mean() < np.array(plain["axial"]["P_Pa"])[below].mean()
+
+
 def test_case3_two_iteration_cycle_of_the_last_stage_is_damped(vessel_runs, tmp_path):
     # paper-case3 at phi = phi_w = 20 deg on 18x41 (the paper's Fig. 9
     # sweep): with the last stage's momentum relaxation of 0.7 the solid

@@ -83,6 +83,23 @@ def _point(eq: Equations, x: np.ndarray, s: float, its: int, dsds: float, height
     return BranchPoint(math.exp(s), its, dsds, float(a.min()), loose, tuple(float(q) for q in P))
 
 
+def _land(eq: Equations, z_prev: np.ndarray, s_prev: float, z: np.ndarray, s: float, s_stop: float, scale: np.ndarray,
+          tol: float) -> np.ndarray | None:
+    """The state at exactly s_stop, by Newton at fixed d0 from the secant's
+    interpolation between the last two points; None if it does not converge."""
+    w = (s_stop - s_prev) / (s - s_prev)
+    zz = z_prev + w * (z - z_prev)
+    for _ in range(10):
+        J, _rs, r = _linearise(eq, zz * scale, s_stop, scale)
+        if _rms(r) < tol:
+            return zz
+        d = spla.spsolve(J, -r)
+        if not np.all(np.isfinite(d)):
+            return None
+        zz = zz + d
+    return zz if _rms(_at(eq, s_stop).residual(zz * scale)) < tol else None
+
+
 def follow_branch(
     eq: Equations,
     x: np.ndarray,
@@ -140,6 +157,7 @@ def follow_branch(
         vn = sec / np.linalg.norm(sec)
         if vn[-1] * v[-1] < 0:
             folds.append(math.exp(ss))
+        z_prev, s_prev = z, s
         z, s, v = zz, ss, vn
         p = _point(eq, xn, s, its, float(v[-1]), height)
         points.append(p)
@@ -150,7 +168,16 @@ def follow_branch(
         if its <= 3:
             ds = min(ds * 1.5, ds_max)
         if p.d0 <= d0_stop:
-            ended = "d0 reached"
+            z = _land(eq, z_prev, s_prev, z, s, math.log(d0_stop), scale, tol)
+            if z is None:
+                ended = "d0 passed, not solved at it"
+                z = zz
+            else:  # the last point becomes the state at d0_stop
+                s = math.log(d0_stop)
+                ended = "d0 reached"
+                points[-1] = _point(eq, z * scale, s, p.iterations, p.dsdsigma, height)
+                if keep_states:
+                    states[-1] = z * scale
             break
         if len(folds) >= max_folds:
             ended = f"{len(folds)} turning points"

@@ -51,6 +51,10 @@ class Physics:
     viscous_nu: float | None = None  # a viscous solid (eta = rho_s nu) instead of Mohr-Coulomb
     wall_law: bool = True  # the friction law on the chips' walls (else no slip with the bulk eta)
     smooth: bool = False  # Delta = sqrt(rate^2 + d0^2) instead of the paper's max(rate, d0)
+    # the bulk viscosity r_s eta at a corner node from the cells around it: their
+    # harmonic mean (a loose cell, eta = 0, then carries no shear across its
+    # corners) or the arithmetic one (it borrows its plastic neighbours' strength)
+    eta_mean: str = "harmonic"
 
     def threshold(self, rate: np.ndarray) -> np.ndarray:
         return np.sqrt(rate * rate + self.d0 * self.d0) if self.smooth else np.maximum(rate, self.d0)
@@ -120,6 +124,19 @@ def fields(x: np.ndarray, lay: Unknowns, ph: Physics) -> dict[str, np.ndarray]:
     usy[g.ykind == OUTLET] = -u_out
     ufy[lay.ofaces[:, 0], lay.ofaces[:, 1]] = lay.block(x, "ufo")
     return {"p": p, "a": a, "usr": usr, "ufr": ufr, "usy": usy, "ufy": ufy, "uOut": u_out, "lam": lay.block(x, "lam")[0]}
+
+
+def _corner_mean(v: np.ndarray, present: np.ndarray, count: np.ndarray, how: str) -> np.ndarray:
+    """Mean of v over the (up to four) cells around each node; v and present are
+    padded by one cell on every side, count is the number of cells present."""
+    if how == "arithmetic":
+        w = v
+    elif how == "harmonic":
+        w = np.where(present > 0, 1.0 / np.maximum(v, 1e-300), 0.0)
+    else:
+        raise ValueError(f"eta_mean: '{how}' is not a mean; use harmonic or arithmetic")
+    s4 = w[:-1, :-1] + w[:-1, 1:] + w[1:, :-1] + w[1:, 1:]
+    return s4 / count if how == "arithmetic" else count / np.maximum(s4, 1e-300)
 
 
 def _node_kinds(g: Grid) -> np.ndarray:
@@ -239,9 +256,8 @@ class Equations:
         pad[1:-1, 1:-1] = etae
         cnt = np.zeros((nz + 2, nr + 2))
         cnt[1:-1, 1:-1] = g.cell
-        s4 = pad[:-1, :-1] + pad[:-1, 1:] + pad[1:, :-1] + pad[1:, 1:]
         c4 = np.maximum(cnt[:-1, :-1] + cnt[:-1, 1:] + cnt[1:, :-1] + cnt[1:, 1:], 1)
-        eta_n = s4 / c4
+        eta_n = _corner_mean(pad, cnt, c4, ph.eta_mean)
         if ph.wall_law:
             pp = np.zeros((nz + 2, nr + 2))
             pp[1:-1, 1:-1] = a * P

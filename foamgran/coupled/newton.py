@@ -196,6 +196,7 @@ def solve_continuation(
     factor: float = 1.1,
     viscous_nu: float | None = None,
     smooth: bool = False,
+    eta_mean: str = "harmonic",
     picard: bool = True,
     a_min_first: float | None = None,
     a_min: float = 0.2,
@@ -215,7 +216,7 @@ def solve_continuation(
     grid, the equations and state of the last converged stage (the start, if none)
     and every stage's result."""
     g = vessel_grid(cfg, nr, nz)
-    ph = replace(physics_for(cfg, phi, phi if phi_wall is None else phi_wall, d0_start, viscous_nu), smooth=smooth)
+    ph = replace(physics_for(cfg, phi, phi if phi_wall is None else phi_wall, d0_start, viscous_nu), smooth=smooth, eta_mean=eta_mean)
     eq = Equations(g, ph)
     if a_min_first is None:
         a_min_first = ph.r_loose + 1e-3

@@ -22,7 +22,7 @@ from typing import Any
 from .. import toolchain
 from ..casefiles import create_case, render_tree, run_utility
 from ..errors import UserError
-from ..params import friction_angles, parse_count, parse_float, parse_regularisation, require_positive
+from ..params import friction_angles, parse_count, parse_eta_interpolation, parse_float, parse_regularisation, require_positive
 from ..paths import TEMPLATES_DIR
 from .config import DEFAULT_CONFIG, load_vessel_config, with_inlet_solid_pressure
 from .initial import MappedStart, continuation_start, map_fields, mapped_start
@@ -138,6 +138,7 @@ class VesselSpec:
     config_file: Path  # where the vessel was read from
     regularisation: str = "max"  # of the Mohr-Coulomb threshold: max (the paper's) | smooth
     map_from: MappedStart | None = None  # the fields it starts from (--map-from), else the uniform start
+    eta_interpolation: str = "linear"  # of r_s eta to the faces in the solid Laplacian: linear | harmonic
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -166,12 +167,14 @@ def vessel_spec_from_args(
     max_iterations: str | int | None = None,
     regularisation: str | None = None,
     map_from: Path | None = None,
+    eta_interpolation: str | None = None,
 ) -> VesselSpec:
     """Validated spec from CLI values (None = default); UserError names the flag or field."""
     if preset not in PRESETS:
         raise UserError(f"--preset: '{preset}' is not a preset; use one of: {', '.join(PRESETS)}")
     p = PRESETS[preset]
-    given = {"--phi": phi, "--phi-wall": phi_wall, "--d0": d0, "--regularisation": regularisation}
+    given = {"--phi": phi, "--phi-wall": phi_wall, "--d0": d0, "--regularisation": regularisation,
+             "--eta-interpolation": eta_interpolation}
     if p.rheology != "MohrCoulomb" and any(v is not None for v in given.values()):
         flag = next(k for k, v in given.items() if v is not None)
         raise UserError(f"{flag}: {preset} is viscous and takes no Mohr-Coulomb parameter; drop {flag} or use --preset paper-case3")
@@ -179,6 +182,7 @@ def vessel_spec_from_args(
     dd = D0 if d0 is None else parse_float("--d0", d0, "the threshold rate in 1/s, e.g. 1e-5")
     require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
     reg = parse_regularisation("--regularisation", regularisation)
+    eta_int = parse_eta_interpolation("--eta-interpolation", eta_interpolation)
     cap = (p.max_iterations if max_iterations is None
            else parse_count("--max-iterations", max_iterations, "the iteration cap, e.g. 5000"))
     nr, nz = parse_grid(grid)
@@ -193,7 +197,7 @@ def vessel_spec_from_args(
     note = fine_grid_note(p.rheology, dd, nr, nz, cap)
     for w in warnings + ([note] if note else []):
         print(w, file=sys.stderr)
-    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start)
+    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start, eta_int)
 
 
 def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str | None:
@@ -211,7 +215,12 @@ def template_context(spec: VesselSpec) -> dict[str, Any]:
     """jinja2 variables for the whole of templates/vessel (without the build paths)."""
     ctx = vessel_mesh_context(spec.config, spec.nr, spec.nz)
     physics = {"rheology": spec.rheology, "phi": spec.phi, "phi_wall": spec.phi_wall, "nu_s": spec.nu_s, "d0": spec.d0,
-               "regularisation": spec.regularisation, "max_iterations": spec.max_iterations}
+               "regularisation": spec.regularisation, "max_iterations": spec.max_iterations,
+               "eta_interpolation": spec.eta_interpolation}
+    if spec.eta_interpolation == "harmonic":
+        # the harmonic mean divides by eta, which is 0 in loose cells: a floor of
+        # the liquor's viscosity (the loose chips are at least as viscous as it)
+        physics["eta_min"] = spec.config.mu
     return (ctx | solver_template_values(spec.config, ctx) | physics | dict(PRESETS[spec.preset].numerics)
             | threshold_continuation(spec))
 
@@ -241,10 +250,12 @@ def setup_vessel(
     max_iterations: str | int | None = None,
     regularisation: str | None = None,
     map_from: Path | None = None,
+    eta_interpolation: str | None = None,
 ) -> Path:
     """map_from: a vessel case (or one of its time folders) whose fields start
     this one (initial.py)."""
-    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0, max_iterations, regularisation, map_from)
+    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0, max_iterations, regularisation, map_from,
+                                 eta_interpolation)
     start = spec.map_from
     toolchain.require_runtime()
     build = toolchain.require_build()

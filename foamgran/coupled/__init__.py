@@ -4,6 +4,7 @@ The whole discrete system (both phases' momentum and continuity, the EOS, the
 rheology, the wall law, the discharge and inlet-load rules) is one residual on a
 staggered grid of the OpenFOAM mesh's cells; Newton's method with a sparse
 direct solve and a pseudo-time on the volume fractions solves it. Case 2
-converges; case 3 does not yet (README, "A coupled Newton prototype").
-`arclength` follows case 3's steady branch past where the d0 continuation stops.
+converges; case 3's d0 = 0.1 stage converges, and `arclength` follows its
+steady branch from there: to the paper's d0 = 1e-5 on 18x41, to a fold at
+d0 = 1.7e-4 on 36x82 (README, "A coupled Newton prototype").
 """

@@ -8,6 +8,8 @@ method can solve all of it at once:
   continuity       div(r_s u_s) = 0,  div(r_f u_f) = s
 with P = P(r_s) (Harkonen), eta = P sin(phi) / max(Delta, d0) (Mohr-Coulomb) and the
 wall law tau_w = r_s P sin(phi_w) / max(|du_t/dn|, d0) du_t/dn on the chips' walls.
+The shear stress lives on the corner nodes, with r_s eta there the harmonic mean
+of the cells around the node (Physics.eta_mean), so a loose cell carries none.
 Left out against the OpenFOAM solver: both phases' inertia (chips move at mm/s, the
 liquor's jets are stopped by the drag within a cell) and the liquid's viscous term
 (r_f mu / dr^2 at 72x164 is ~90 kg m^-3 s^-1 against k' of 1e3-5e3: a few % of the

@@ -42,13 +42,18 @@ def parse_cells(name: str, text: str) -> tuple[int, int]:
 REGULARISATIONS = ("max", "smooth")
 
 
+def parse_choice(name: str, text: str | None, choices: tuple[str, ...], what: str, hint: str) -> str:
+    """One of `choices` (None = the first); UserError '<name>: ... is not <what>; use <hint>'."""
+    if text is None:
+        return choices[0]
+    if text not in choices:
+        raise UserError(f"{name}: '{text}' is not {what}; use {hint}")
+    return str(text)
+
+
 def parse_regularisation(name: str, text: str | None) -> str:
     """--regularisation max|smooth (None = max, the paper's)."""
-    if text is None:
-        return "max"
-    if text not in REGULARISATIONS:
-        raise UserError(f"{name}: '{text}' is not a regularisation; use max (the paper's) or smooth")
-    return str(text)
+    return parse_choice(name, text, REGULARISATIONS, "a regularisation", "max (the paper's) or smooth")
 
 
 # Face interpolation of the solid viscosity r_s eta in its Laplacian: linear (the
@@ -59,11 +64,7 @@ ETA_INTERPOLATIONS = ("linear", "harmonic")
 
 def parse_eta_interpolation(name: str, text: str | None) -> str:
     """--eta-interpolation linear|harmonic (None = linear)."""
-    if text is None:
-        return "linear"
-    if text not in ETA_INTERPOLATIONS:
-        raise UserError(f"{name}: '{text}' is not an interpolation of eta; use linear or harmonic")
-    return str(text)
+    return parse_choice(name, text, ETA_INTERPOLATIONS, "an interpolation of eta", "linear or harmonic")
 
 
 def require_positive(name: str, v: float, what: str) -> None:

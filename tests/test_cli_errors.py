@@ -106,6 +106,8 @@ def test_run_and_post_on_missing_case(tmp_path):
         (["--preset", "paper-case2", "--d0", "1e-3"], "--d0"),
         (["--preset", "paper-case2", "--regularisation", "smooth"], "--regularisation"),
         (["--regularisation", "Smooth"], "--regularisation"),
+        (["--eta-interpolation", "cubic"], "--eta-interpolation"),
+        (["--preset", "paper-case2", "--eta-interpolation", "harmonic"], "--eta-interpolation"),
         (["--d0", "0"], "--d0"),
         (["--d0", "fast"], "--d0"),
         (["--max-iterations", "0"], "--max-iterations"),

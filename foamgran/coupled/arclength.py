@@ -6,8 +6,8 @@ monotonically, and it fails where the Jacobian is singular. Following the branch
 by its arclength instead (Keller's method: the unknowns and s together, a bordered
 Newton corrector on R(x, s) = 0 and t . (y - y_prev) = ds, t the last secant)
 passes points where d0 stops falling and shows what happens there: where a cell's
-chips go loose, and where the branch turns back (a fold: below its d0 there is no
-steady state on it).
+chips go loose, and where the branch turns back (a fold, which no continuation in
+d0 can pass; the branch may turn down again later).
 
 The corrector needs the true Jacobian, so the rheology is differentiated exactly
 (no Picard) and the smooth regularisation is used: the max() form has a kink at

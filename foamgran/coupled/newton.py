@@ -212,9 +212,10 @@ def solve_continuation(
     above the loose limit, since from that start Newton otherwise empties cells it
     cannot refill); later stages allow r_s down to a_min. A stage that the Newton
     steps do not converge is tried again by the implicit-Euler march from the last
-    converged state (unless march_fallback is False); the run stops at the first stage neither converges. Returns the
-    grid, the equations and state of the last converged stage (the start, if none)
-    and every stage's result."""
+    converged state (unless march_fallback is False); the run stops at the first
+    stage neither converges. eta_mean: the corner mean of r_s eta (Physics).
+    Returns the grid, the equations and state of the last converged stage (the
+    start, if none) and every stage's result."""
     g = vessel_grid(cfg, nr, nz)
     ph = replace(physics_for(cfg, phi, phi if phi_wall is None else phi_wall, d0_start, viscous_nu), smooth=smooth, eta_mean=eta_mean)
     eq = Equations(g, ph)

@@ -54,21 +54,20 @@ class Branch:
 
 def _tangent(eq: Equations, x: np.ndarray, s: float, scale: np.ndarray) -> np.ndarray:
     """Unit tangent (dz, ds) of the branch at (x, s), z = x / scale, towards smaller d0."""
-    J, rs, _ = _linearise(eq, x, s, scale)
+    J, rs = _linearise(eq, x, s, scale, _at(eq, s).residual(x))
     tz = spla.spsolve(J.tocsc(), -rs)
     v = np.concatenate([tz, [1.0]])
     v /= np.linalg.norm(v)
     return -v if v[-1] > 0 else v
 
 
-def _linearise(eq: Equations, x: np.ndarray, s: float, scale: np.ndarray) -> tuple[sp.csc_matrix, np.ndarray, np.ndarray]:
-    """Column-scaled Jacobian dR/dz, dR/ds (one-sided difference) and R at (x, s)."""
-    e = _at(eq, s)
-    r = e.residual(x)
-    J = ColouredJacobian(e)(x, r, picard=False) @ sp.diags(scale)
+def _linearise(eq: Equations, x: np.ndarray, s: float, scale: np.ndarray, r: np.ndarray) -> tuple[sp.csc_matrix, np.ndarray]:
+    """Column-scaled Jacobian dR/dz and dR/ds (one-sided difference) at (x, s), R(x, s) = r.
+    Called only once r has been found not converged: a Jacobian costs ~180 residuals."""
+    J = ColouredJacobian(_at(eq, s))(x, r, picard=False) @ sp.diags(scale)
     h = 1e-5
     rs = (_at(eq, s + h).residual(x) - r) / h
-    return J.tocsc(), rs, r
+    return J.tocsc(), rs
 
 
 def _at(eq: Equations, s: float) -> Equations:
@@ -90,9 +89,10 @@ def _land(eq: Equations, z_prev: np.ndarray, s_prev: float, z: np.ndarray, s: fl
     w = (s_stop - s_prev) / (s - s_prev)
     zz = z_prev + w * (z - z_prev)
     for _ in range(10):
-        J, _rs, r = _linearise(eq, zz * scale, s_stop, scale)
+        r = _at(eq, s_stop).residual(zz * scale)
         if _rms(r) < tol:
             return zz
+        J, _rs = _linearise(eq, zz * scale, s_stop, scale, r)
         d = spla.spsolve(J, -r)
         if not np.all(np.isfinite(d)):
             return None
@@ -133,11 +133,12 @@ def follow_branch(
         for _attempt in range(8):
             zz, ss = z + ds * v[:-1], s + ds * v[-1]
             for its in range(1, 11):
-                J, rs, r = _linearise(eq, zz * scale, ss, scale)
+                r = _at(eq, ss).residual(zz * scale)
                 c = v[:-1] @ (zz - z) + v[-1] * (ss - s) - ds
                 if _rms(r) < tol and abs(c) < 1e-10:
                     ok = True
                     break
+                J, rs = _linearise(eq, zz * scale, ss, scale, r)
                 A = sp.bmat([[J, sp.csc_matrix(rs[:, None])], [sp.csr_matrix(v[:-1][None, :]), sp.csr_matrix([[v[-1]]])]]).tocsc()
                 d = spla.spsolve(A, -np.concatenate([r, [c]]))
                 if not np.all(np.isfinite(d)) or abs(ss + d[-1] - s) > 0.5:

@@ -51,7 +51,8 @@ class ColouredJacobian:
         wall's eta vary with P but not with the strain rate)."""
         eq, n, nl = self.eq, self.n, self.n_local
         frozen = eq.rates(x) if picard else None
-        r0 = eq.residual(x, frozen)
+        if r0 is None or frozen is not None:  # the caller's r0 is the unfrozen residual
+            r0 = eq.residual(x, frozen)
         h = 1e-7 * np.maximum(np.abs(x), self.typical(x))
         rows, cols, vals = [], [], []
         for t in range(self.kinds):

@@ -193,6 +193,13 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     meta = read_meta(case)
     if np < 1:
         raise UserError(f"--np: {np} must be >= 1; give the number of MPI ranks")
+    if meta["solver"] == "coupled":
+        if np > 1:
+            raise UserError("--np: the coupled solver runs in one process; drop --np, or set the case up "
+                            "with --solver granularTwoPhaseFoam to run it with MPI")
+        from .coupled.case_run import run_coupled
+
+        return run_coupled(case, meta, show_progress)
     toolchain.require_runtime()
     build = toolchain.require_build()
     env = toolchain.run_env(build)

@@ -115,6 +115,9 @@ def test_run_and_post_on_missing_case(tmp_path):
         (["--grid", "2x3"], "--grid"),
         (["--grid", "36by82"], "--grid"),
         (["--config", "/nonexistent/vessel.toml"], "--config"),
+        (["--solver", "icoFoam"], "--solver"),
+        (["--solver", "coupled", "--regularisation", "max"], "--regularisation"),
+        (["--solver", "coupled", "--map-from", "/nonexistent/case"], "--map-from"),
     ],
 )
 def test_setup_vessel_bad_input(tmp_path, flags, needle):

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -112,11 +113,14 @@ def follow_branch(
     max_folds: int = 4,
     keep_states: bool = False,
     log: Log = None,
+    on_point: Callable[["BranchPoint", np.ndarray], bool] | None = None,
 ) -> Branch:
     """Follow the branch through the converged state x of eq (eq.ph.d0) towards
     smaller d0. Stops at d0_stop, after max_steps, when the corrector fails at the
     smallest step, or at the max_folds-th turning point. `ds` is the
-    step in the scaled unknowns (r_s in 0.01, p in 100 Pa, speeds in u_in)."""
+    step in the scaled unknowns (r_s in 0.01, p in 100 Pa, speeds in u_in).
+    on_point(point, state) is called at every converged point (the last: the
+    state landed on d0_stop); if it returns False the continuation stops there."""
     if not eq.ph.smooth:
         raise ValueError("follow_branch needs the smooth regularisation (Physics.smooth): max() has a kink at d0")
     t0 = time.perf_counter()
@@ -168,6 +172,9 @@ def follow_branch(
             log(f"  d0 {p.d0:.5g} its {its} dlnd0/dsigma {p.dsdsigma:+.2e} r_s min {p.r_s_min:.4f} loose {len(p.loose)} P {[round(q) for q in p.P_mid]}")
         if its <= 3:
             ds = min(ds * 1.5, ds_max)
+        if p.d0 > d0_stop and on_point is not None and on_point(p, xn) is False:
+            ended = "stopped by the caller"
+            break
         if p.d0 <= d0_stop:
             z = _land(eq, z_prev, s_prev, z, s, math.log(d0_stop), scale, tol)
             if z is None:
@@ -179,6 +186,8 @@ def follow_branch(
                 points[-1] = _point(eq, z * scale, s, p.iterations, p.dsdsigma, height)
                 if keep_states:
                     states[-1] = z * scale
+                if on_point is not None:
+                    on_point(points[-1], z * scale)
             break
         if len(folds) >= max_folds:
             ended = f"{len(folds)} turning points"

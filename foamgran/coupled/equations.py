@@ -128,6 +128,39 @@ def fields(x: np.ndarray, lay: Unknowns, ph: Physics) -> dict[str, np.ndarray]:
     return {"p": p, "a": a, "usr": usr, "ufr": ufr, "usy": usy, "ufy": ufy, "uOut": u_out, "lam": lay.block(x, "lam")[0]}
 
 
+def volume_fluxes(g: Grid, ph: Physics, f: dict[str, np.ndarray]) -> tuple[np.ndarray, ...]:
+    """Each phase's volume flux through every face (per radian, + towards +r and
+    +y), with r_s and r_f upwinded; the liquid's through the screens and inlet 3
+    is the imposed superficial one. Also returns the r_s above each axial face
+    (the bottom row's at the outlet). Shared by the residual and the port flows."""
+    nz, nr = g.nz, g.nr
+    a, usr, ufr, usy, ufy = f["a"], f["usr"], f["ufr"], f["usy"], f["ufy"]
+    area_r = g.rf[None, :] * g.dy[:, None]
+    ay = g.area_y[None, :]
+    a_r_face = np.zeros((nz, nr + 1))
+    a_r_face[:, 1:-1] = _upwind(usr[:, 1:-1], a[:, :-1], a[:, 1:])
+    rf_r_face = np.zeros((nz, nr + 1))
+    rf_r_face[:, 1:-1] = _upwind(ufr[:, 1:-1], 1 - a[:, :-1], 1 - a[:, 1:])
+    qs_r = a_r_face * usr * area_r
+    qf_r = np.where(g.rkind == SCREEN, ufr * area_r, rf_r_face * ufr * area_r)
+    a_up = np.zeros((nz + 1, nr))
+    a_lo = np.zeros((nz + 1, nr))
+    a_up[1:] = a
+    a_lo[:-1] = a
+    a_y_face = _upwind(usy, a_lo, a_up)  # u > 0 (up): from the cell below
+    a_y_face[g.ykind == INLET] = ph.a_in
+    a_y_face[g.ykind == OUTLET] = a_up[g.ykind == OUTLET]
+    rf_y_face = _upwind(ufy, 1 - a_lo, 1 - a_up)
+    rf_y_face[g.ykind == INLET] = 1 - ph.a_in
+    rf_y_face[g.ykind == OUTLET] = 1 - a_up[g.ykind == OUTLET]  # the bottom cell's, either way
+    qs_y = a_y_face * usy * ay
+    qf_y = np.where(g.ykind == INLET3, ufy * ay, rf_y_face * ufy * ay)
+    wall_y = (g.ykind == WALL) | (g.ykind == NONE)
+    qs_y = np.where(wall_y | (g.ykind == INLET3), 0.0, qs_y)
+    qf_y = np.where(wall_y, 0.0, qf_y)
+    return qs_r, qf_r, qs_y, qf_y, a_up
+
+
 def _corner_mean(v: np.ndarray, present: np.ndarray, count: np.ndarray, how: str) -> np.ndarray:
     """Mean of v over the (up to four) cells around each node; v and present are
     padded by one cell on every side, count is the number of cells present."""
@@ -339,31 +372,8 @@ class Equations:
         K = ph.darcy * ac**2 / (1 - ac) + ph.forchheimer * ac * dv
         r_ufo = -(1 - ac) * (p[kc, i] - 0.0) / dyh - K * drel_y[k, i]
         # --- continuity in every cell (fluxes out, per radian)
-        area_r = g.rf[None, :] * g.dy[:, None]
+        qs_r, qf_r, qs_y, qf_y, a_up = volume_fluxes(g, ph, f)
         ay = g.area_y[None, :]
-        a_r_face = np.zeros((nz, nr + 1))
-        a_r_face[:, 1:-1] = _upwind(usr[:, 1:-1], a[:, :-1], a[:, 1:])
-        a_r_face[:, -1] = 0.0
-        rf_r_face = np.zeros((nz, nr + 1))
-        rf_r_face[:, 1:-1] = _upwind(ufr[:, 1:-1], 1 - a[:, :-1], 1 - a[:, 1:])
-        qs_r = a_r_face * usr * area_r
-        # liquid through the screens: imposed superficial flux
-        qf_r = np.where(g.rkind == SCREEN, ufr * area_r, rf_r_face * ufr * area_r)
-        a_up = np.zeros((nz + 1, nr))
-        a_lo = np.zeros((nz + 1, nr))
-        a_up[1:] = a
-        a_lo[:-1] = a
-        a_y_face = _upwind(usy, a_lo, a_up)  # u > 0 (up): from the cell below
-        a_y_face[g.ykind == INLET] = ph.a_in
-        a_y_face[g.ykind == OUTLET] = a_up[g.ykind == OUTLET]
-        rf_y_face = _upwind(ufy, 1 - a_lo, 1 - a_up)
-        rf_y_face[g.ykind == INLET] = 1 - ph.a_in
-        rf_y_face[g.ykind == OUTLET] = 1 - a_up[g.ykind == OUTLET]  # the bottom cell's, either way
-        qs_y = a_y_face * usy * ay
-        qf_y = np.where(g.ykind == INLET3, ufy * ay, rf_y_face * ufy * ay)
-        wall_y = (g.ykind == WALL) | (g.ykind == NONE)
-        qs_y = np.where(wall_y | (g.ykind == INLET3), 0.0, qs_y)
-        qf_y = np.where(wall_y, 0.0, qf_y)
         vol = g.volume
         cont_s = (qs_r[:, 1:] - qs_r[:, :-1]) + (qs_y[:-1] - qs_y[1:]) + f["lam"] * vol
         cont_f = (qf_r[:, 1:] - qf_r[:, :-1]) + (qf_y[:-1] - qf_y[1:]) - g.source * vol

@@ -42,6 +42,7 @@ class Grid:
     uf_y_fixed: np.ndarray  # (NZ+1, NR) fixed superficial liquid velocity (+y) at inlet3
     source: np.ndarray  # (NZ, NR) liquid volume source per volume s (1/s), inlets 1 and 2
     source_v: np.ndarray  # (NZ, NR) downward speed of that source's liquor (m/s)
+    row_screen: tuple[str | None, ...] = ()  # (NZ,) the screen (port name) on each row's wall, if any
 
     @property
     def dr(self) -> np.ndarray:
@@ -130,4 +131,4 @@ def vessel_grid(cfg: VesselConfig, nr: int, nz: int) -> Grid:
         for kk in layers:
             source[kk, :rings] = s.velocity * s.area / (2 * math.pi) / vol
             source_v[kk, :rings] = s.velocity
-    return Grid(nrc, nzc, rf, rc, yf, yc, cell, rkind, ykind, uf_r, uf_y, source, source_v)
+    return Grid(nrc, nzc, rf, rc, yf, yc, cell, rkind, ykind, uf_r, uf_y, source, source_v, tuple(screen))

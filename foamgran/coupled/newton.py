@@ -29,6 +29,8 @@ from .start import initial_state, physics_for
 
 ALPHA_MAX = 0.8
 Log = Callable[[str], None] | None
+# called after every accepted Newton step: (iterations so far, rms of the scaled residual)
+Monitor = Callable[[int, float], None] | None
 
 
 @dataclass
@@ -84,7 +86,8 @@ def _time_matrix(eq: Equations) -> sp.csc_matrix:
     return sp.csc_matrix((np.concatenate([w, -w]), (np.concatenate([ia, ip]), np.concatenate([ia, ia]))), shape=(lay.n, lay.n))
 
 
-def solve_stage(eq: Equations, x: np.ndarray, ctl: Controls, max_iter: int = 200, dt0: float = 10.0, log: Log = None) -> tuple[np.ndarray, StageResult]:
+def solve_stage(eq: Equations, x: np.ndarray, ctl: Controls, max_iter: int = 200, dt0: float = 10.0, log: Log = None,
+                monitor: Monitor = None) -> tuple[np.ndarray, StageResult]:
     """Pseudo-transient continuation (one Newton step per pseudo-time step)."""
     tol, picard, a_min, max_da = ctl.tol, ctl.picard, ctl.a_min, ctl.max_da
     jac = ColouredJacobian(eq)
@@ -125,11 +128,14 @@ def solve_stage(eq: Equations, x: np.ndarray, ctl: Controls, max_iter: int = 200
         hist.append(norm)
         if log:
             log(f"  d0 {eq.ph.d0:.3g} it {it:3d} |R| {norm:.3e} step {t:.3g} dt {dt:.3g}")
+        if monitor:
+            monitor(it, norm)
     return x, StageResult(eq.ph.d0, norm <= tol, it, norm, time.perf_counter() - t0, "newton", hist)
 
 
 def march(
-    eq: Equations, x: np.ndarray, ctl: Controls, dt0: float = 1.0, max_steps: int = 150, newton_tol: float = 1e-6, newton_iter: int = 12, log: Log = None
+    eq: Equations, x: np.ndarray, ctl: Controls, dt0: float = 1.0, max_steps: int = 150, newton_tol: float = 1e-6, newton_iter: int = 12, log: Log = None,
+    monitor: Monitor = None,
 ) -> tuple[np.ndarray, StageResult]:
     """Implicit Euler in pseudo-time, each step solved by Newton to newton_tol
     (relative to the step's first residual); dt grows by 1.5 after a solved step
@@ -181,6 +187,8 @@ def march(
         hist.append(norm)
         if log:
             log(f"  d0 {eq.ph.d0:.3g} step {steps:3d} dt {dt:.3g} |R| {norm:.3e}")
+        if monitor:
+            monitor(its, norm)
         dt = min(dt * 1.5, 1e12)
     return x, StageResult(eq.ph.d0, norm <= tol, its, norm, time.perf_counter() - t0, "march", hist)
 
@@ -205,6 +213,7 @@ def solve_continuation(
     x0: np.ndarray | None = None,
     march_fallback: bool = True,
     log: Log = None,
+    monitor: Monitor = None,
 ) -> tuple[Grid, Equations, np.ndarray, list[StageResult]]:
     """Solve a vessel case: viscous chips in one stage; Mohr-Coulomb from d0_start
     down to d0_final by factor, each stage from the last. The first stage starts from
@@ -214,6 +223,7 @@ def solve_continuation(
     steps do not converge is tried again by the implicit-Euler march from the last
     converged state (unless march_fallback is False); the run stops at the first
     stage neither converges. eta_mean: the corner mean of r_s eta (Physics).
+    monitor: called after every accepted step with the stage's iterations so far.
     Returns the grid, the equations and state of the last converged stage (the
     start, if none) and every stage's result."""
     g = vessel_grid(cfg, nr, nz)
@@ -228,9 +238,9 @@ def solve_continuation(
     while True:
         eq = eq.with_physics(replace(ph, d0=d0))
         floor = a_min_first if not stages else a_min
-        xs, res = solve_stage(eq, x, Controls(tol, picard, floor), max_iter=max_iter, log=log)
+        xs, res = solve_stage(eq, x, Controls(tol, picard, floor), max_iter=max_iter, log=log, monitor=monitor)
         if not res.converged and stages and march_fallback:
-            xs, res2 = march(eq, x, Controls(tol, False, floor), log=log)
+            xs, res2 = march(eq, x, Controls(tol, False, floor), log=log, monitor=monitor)
             res2.iterations += res.iterations
             res2.seconds += res.seconds
             res = res2

@@ -1,4 +1,5 @@
-"""Numbers from a coupled solution: P along mid-radius and per-phase mass balance."""
+"""Numbers from a coupled solution: P along mid-radius, the flow through every
+port and the per-phase mass balance."""
 
 from __future__ import annotations
 
@@ -6,7 +7,7 @@ import math
 
 import numpy as np
 
-from .equations import Equations, fields
+from .equations import Equations, fields, volume_fluxes
 from .grid import INLET, INLET3, OUTLET, SCREEN
 
 
@@ -24,25 +25,47 @@ def mid_radius_P(eq: Equations, x: np.ndarray, depths: tuple[float, ...], height
     return out
 
 
-def mass_balance(eq: Equations, x: np.ndarray) -> dict[str, float]:
-    """(in - out) / in for each phase, whole vessel (m^3/s of the full 2 pi vessel)."""
+def port_flows(eq: Equations, x: np.ndarray) -> dict[str, dict[str, float]]:
+    """Mass flow of each phase through every port of the whole vessel (kg/s,
+    positive out), keyed as the OpenFOAM case's patches, plus "sources" (inlets 1
+    and 2, which the mesh holds as volume sources): what granularTwoPhaseFoam
+    logs as "Port ..." lines."""
     g, ph = eq.g, eq.ph
-    f = fields(x, eq.lay, ph)
-    a = f["a"]
-    ay = np.broadcast_to(g.area_y, (g.nz + 1, g.nr))
-    top = g.ykind == INLET
-    out = g.ykind == OUTLET
-    a_out = a[g.nz - 1][out[g.nz]]
-    s_in = float((ph.a_in * ph.u_in * ay[top]).sum())
-    s_out = float((a_out * f["uOut"] * ay[out]).sum())
-    vol = g.volume
-    f_in = float(((1 - ph.a_in) * ph.u_in * ay[top]).sum() + (g.source * vol).sum() + (f["ufy"] * ay)[g.ykind == INLET3].sum())
-    area_r = g.rf[None, :] * g.dy[:, None]
-    f_out = float((f["ufr"] * area_r)[g.rkind == SCREEN].sum() + ((1 - a_out) * (-f["ufy"][out])).dot(ay[out]))
-    two_pi = 2 * math.pi
-    return {
-        "solid_in_m3_s": s_in * two_pi,
-        "solid_imbalance": (s_in - s_out) / s_in,
-        "liquid_in_m3_s": f_in * two_pi,
-        "liquid_imbalance": (f_in - f_out) / f_in,
+    qs_r, qf_r, qs_y, qf_y, _ = volume_fluxes(g, ph, fields(x, eq.lay, ph))
+    w_s, w_f = 2 * math.pi * ph.rho_s, 2 * math.pi * ph.rho_f
+
+    def flow(q: np.ndarray, where: np.ndarray, sign: float) -> float:
+        return sign * float(q[where].sum())
+
+    top = np.zeros_like(g.ykind, dtype=bool)
+    top[0] = g.ykind[0] == INLET
+    bottom = np.zeros_like(g.ykind, dtype=bool)
+    bottom[g.nz] = True
+    out = {
+        # through the top the flow out is upward (+y), through the bottom downward
+        "inlet": {"solid_kg_s": w_s * flow(qs_y, top, 1.0), "liquid_kg_s": w_f * flow(qf_y, top, 1.0)},
+        "outlet": {"solid_kg_s": w_s * flow(qs_y, bottom & (g.ykind == OUTLET), -1.0),
+                   "liquid_kg_s": w_f * flow(qf_y, bottom & (g.ykind == OUTLET), -1.0)},
+        "inlet3": {"solid_kg_s": 0.0, "liquid_kg_s": w_f * flow(qf_y, bottom & (g.ykind == INLET3), -1.0)},
     }
+    screen_rows = np.array([name or "" for name in g.row_screen])
+    for name in sorted({n for n in g.row_screen if n}):
+        rows = (screen_rows == name)[:, None] & (g.rkind == SCREEN)
+        out[name] = {"solid_kg_s": 0.0, "liquid_kg_s": w_f * flow(qf_r, rows, 1.0)}
+    out["wall"] = {"solid_kg_s": 0.0, "liquid_kg_s": 0.0}  # the residual puts no flux through a wall
+    out["sources"] = {"solid_kg_s": 0.0, "liquid_kg_s": -w_f * float((g.source * g.volume).sum())}
+    return out
+
+
+def mass_balance(eq: Equations, x: np.ndarray) -> dict[str, float]:
+    """(in - out) / in for each phase over the whole vessel, from port_flows
+    (the volume flows in m^3/s of the full 2 pi vessel)."""
+    ports = port_flows(eq, x).values()
+    out: dict[str, float] = {}
+    for phase, rho in (("solid", eq.ph.rho_s), ("liquid", eq.ph.rho_f)):
+        vals = [p[f"{phase}_kg_s"] for p in ports]
+        inflow = -sum(v for v in vals if v < 0)
+        outflow = sum(v for v in vals if v > 0)
+        out[f"{phase}_in_m3_s"] = inflow / rho
+        out[f"{phase}_imbalance"] = (inflow - outflow) / inflow
+    return out

@@ -16,6 +16,10 @@ VESSEL_CONVERGENCE = (
     ("dP", "dp", "dalpha", "dUs", "dUf", "imbalance solid", "imbalance liquid"),
 )
 
+# foamgran's coupled solver (foamgran.coupled.case_run): the rms of the scaled
+# residual after every Newton iteration
+COUPLED_CONVERGENCE = (r"^Convergence: residual = (%f%)", ("residual",))
+
 
 def convergence_history(log: Path, line: tuple[str, tuple[str, ...]] = CHANNEL_CONVERGENCE) -> dict[str, np.ndarray]:
     """Iteration series of linear-solver initial residuals and our change measures."""

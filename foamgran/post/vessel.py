@@ -19,7 +19,7 @@ import numpy as np  # noqa: E402
 from .channel import convergence_figure  # noqa: E402
 from .summary import summary_header, write_summary  # noqa: E402
 from .foamdata import CellData, read_latest, read_time  # noqa: E402
-from .logs import VESSEL_CONVERGENCE  # noqa: E402
+from .logs import COUPLED_CONVERGENCE, VESSEL_CONVERGENCE  # noqa: E402
 from .plotting import finish_depth  # noqa: E402
 
 _PORT = re.compile(r"^Port (\S+): solid (\S+) liquid (\S+)")
@@ -196,7 +196,7 @@ def vessel_figures(case: Path, s: dict, data: CellData) -> list[str]:
     cfg = s["parameters"]["config"]
     H = cfg["height"]
     par = s["parameters"]
-    label = f"{par['preset']}, {par['rheology']}"
+    label = f"{par['preset']}, {par['rheology']}" + (", coupled solver" if par.get("solver") == "coupled" else "")
     if par["rheology"] == "MohrCoulomb":
         # phi_w and d0 change the answer as much as phi does
         label += f"\n$\\phi$ = {par['phi']:g}°, $\\phi_w$ = {par['phi_wall']:g}°, $d_0$ = {par['d0']:g} 1/s"
@@ -292,7 +292,8 @@ def post_vessel(case: Path, meta: dict, run: dict, env: dict[str, str]) -> dict:
     s = vessel_summary(case, meta, run, data)
     s["liquor_path"] = liquor_path(case, env)
     figs = vessel_figures(case, s, data)
-    conv = convergence_figure(case, case / run["log"], f"Convergence, {case.name}", VESSEL_CONVERGENCE)
+    pattern = COUPLED_CONVERGENCE if meta["solver"] == "coupled" else VESSEL_CONVERGENCE
+    conv = convergence_figure(case, case / run["log"], f"Convergence, {case.name}", pattern)
     s["figures"] = figs + ([conv] if conv else [])
     s["vtk"] = export_vtk(case, env, expect=("P", "p", "alpha.solid", "U.solid", "U.liquid"))
     write_summary(case, s)

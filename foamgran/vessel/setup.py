@@ -22,7 +22,8 @@ from typing import Any
 from .. import toolchain
 from ..casefiles import create_case, render_tree, run_utility
 from ..errors import UserError
-from ..params import friction_angles, parse_count, parse_eta_interpolation, parse_float, parse_regularisation, require_positive
+from ..params import (friction_angles, parse_choice, parse_count, parse_eta_interpolation, parse_float,
+                      parse_regularisation, require_positive)
 from ..paths import TEMPLATES_DIR
 from .config import DEFAULT_CONFIG, load_vessel_config, with_inlet_solid_pressure
 from .initial import MappedStart, continuation_start, map_fields, mapped_start
@@ -31,6 +32,16 @@ from .model import VesselConfig
 from .solver_values import solver_template_values
 
 SOLVER = "granularTwoPhaseFoam"
+# --solver: the OpenFOAM solver (default) or the coupled Newton solver of
+# foamgran.coupled, run in Python on the same case (the mesh and the fields it
+# writes are OpenFOAM's, so post reads both alike)
+SOLVERS = (SOLVER, "coupled")
+# the coupled solver's cap on Newton iterations (linear solves), all stages
+# together: 18x41 paper-case3 takes ~230, 36x82 ~730 (README, coupled)
+COUPLED_MAX_ITERATIONS = 5000
+# The most cells on which the coupled solver's first stage has converged
+# (README: on 72x164 it does not); finer set-ups get a note
+COUPLED_CONVERGED_GRID = (36, 82)
 DEFAULT_GRID = (36, 82)
 NU_S = 1e-3  # case 2 solid kinematic viscosity [m^2/s] (paper)
 D0 = 1e-5  # Mohr-Coulomb threshold rate [1/s], as for the channel
@@ -139,6 +150,7 @@ class VesselSpec:
     regularisation: str = "max"  # of the Mohr-Coulomb threshold: max (the paper's) | smooth
     map_from: MappedStart | None = None  # the fields it starts from (--map-from), else the uniform start
     eta_interpolation: str = "linear"  # of r_s eta to the faces in the solid Laplacian: linear | harmonic
+    solver: str = SOLVER  # granularTwoPhaseFoam | coupled (SOLVERS)
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -168,8 +180,12 @@ def vessel_spec_from_args(
     regularisation: str | None = None,
     map_from: Path | None = None,
     eta_interpolation: str | None = None,
+    solver: str | None = None,
 ) -> VesselSpec:
-    """Validated spec from CLI values (None = default); UserError names the flag or field."""
+    """Validated spec from CLI values (None = default); UserError names the flag or field.
+    The coupled solver's defaults differ: the smooth regularisation (its arclength
+    needs a Jacobian without the kink of max) and the harmonic mean of eta (with the
+    linear one the branch folds; README, "The corner mean of eta")."""
     if preset not in PRESETS:
         raise UserError(f"--preset: '{preset}' is not a preset; use one of: {', '.join(PRESETS)}")
     p = PRESETS[preset]
@@ -181,9 +197,16 @@ def vessel_spec_from_args(
     ph, pw = friction_angles(phi, phi_wall, p.phi)
     dd = D0 if d0 is None else parse_float("--d0", d0, "the threshold rate in 1/s, e.g. 1e-5")
     require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
-    reg = parse_regularisation("--regularisation", regularisation)
-    eta_int = parse_eta_interpolation("--eta-interpolation", eta_interpolation)
-    cap = (p.max_iterations if max_iterations is None
+    slv = parse_choice("--solver", solver, SOLVERS, "a solver", " or ".join(SOLVERS))
+    coupled = slv == "coupled"
+    mc_coupled = coupled and p.rheology == "MohrCoulomb"
+    reg = parse_regularisation("--regularisation", "smooth" if mc_coupled and regularisation is None else regularisation)
+    eta_int = parse_eta_interpolation("--eta-interpolation",
+                                      "harmonic" if mc_coupled and eta_interpolation is None else eta_interpolation)
+    if coupled:
+        _check_coupled(p.rheology, dd, reg, map_from)
+    default_cap = COUPLED_MAX_ITERATIONS if coupled else p.max_iterations
+    cap = (default_cap if max_iterations is None
            else parse_count("--max-iterations", max_iterations, "the iteration cap, e.g. 5000"))
     nr, nz = parse_grid(grid)
     # Warnings (e.g. side-flow imbalance) wait until the input is known good,
@@ -194,10 +217,34 @@ def vessel_spec_from_args(
         cfg = with_inlet_solid_pressure(cfg, None)
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
     start = mapped_start(map_from, cfg.to_dict()) if map_from is not None else None
-    note = fine_grid_note(p.rheology, dd, nr, nz, cap)
+    note = coupled_grid_note(p.rheology, nr, nz) if coupled else fine_grid_note(p.rheology, dd, nr, nz, cap)
     for w in warnings + ([note] if note else []):
         print(w, file=sys.stderr)
-    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start, eta_int)
+    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start, eta_int,
+                      slv)
+
+
+def _check_coupled(rheology: str, d0: float, regularisation: str, map_from: Path | None) -> None:
+    """What the coupled solver cannot do (UserError names the flag)."""
+    from ..coupled.case_run import FIRST_D0
+
+    if map_from is not None:
+        raise UserError("--map-from: the coupled solver starts from the slice balance's column; "
+                        "drop --map-from or use --solver granularTwoPhaseFoam")
+    if rheology == "MohrCoulomb" and d0 < FIRST_D0 and regularisation != "smooth":
+        raise UserError(f"--regularisation: the coupled solver follows the branch below d0 = {FIRST_D0:g} 1/s "
+                        "with the smooth form only (max has a kink where its Jacobian jumps); drop --regularisation "
+                        "or give smooth")
+
+
+def coupled_grid_note(rheology: str, nr: int, nz: int) -> str | None:
+    """One line for a coupled Mohr-Coulomb set-up finer than any on which its
+    first stage has converged; None otherwise."""
+    gr, gz = COUPLED_CONVERGED_GRID
+    if rheology != "MohrCoulomb" or nr * nz <= gr * gz:
+        return None
+    return (f"note: the coupled solver's first stage (d0 = 0.1 1/s) has converged on grids up to {gr}x{gz} "
+            f"(README, coupled); on {nr}x{nz} expect the run to end not converged")
 
 
 def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str | None:
@@ -251,11 +298,12 @@ def setup_vessel(
     regularisation: str | None = None,
     map_from: Path | None = None,
     eta_interpolation: str | None = None,
+    solver: str | None = None,
 ) -> Path:
     """map_from: a vessel case (or one of its time folders) whose fields start
-    this one (initial.py)."""
+    this one (initial.py); solver: granularTwoPhaseFoam (None) or coupled."""
     spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0, max_iterations, regularisation, map_from,
-                                 eta_interpolation)
+                                 eta_interpolation, solver)
     start = spec.map_from
     toolchain.require_runtime()
     build = toolchain.require_build()
@@ -273,7 +321,7 @@ def setup_vessel(
 
     meta = {
         "kind": "vessel",
-        "solver": SOLVER,
+        "solver": spec.solver,
         "parameters": spec.to_dict() | {"ports": ctx["ports"], "grid": ctx["mesh"]["grid"],
                                         "d0_continuation_from": ctx["d0_continuation_from"]},
     }

@@ -1,0 +1,269 @@
+"""`foamgran run` for a vessel case set up with `--solver coupled`.
+
+The coupled Newton solver runs in this process on the case's own grid. Viscous
+chips: one Newton stage. Mohr-Coulomb: the stage at d0 = FIRST_D0 (it converges
+from the slice balance's column), then, for a smaller d0, the steady branch
+followed by its arclength down to the case's d0 (arclength.py), because no d0
+continuation passes where the branch turns. Every converged state is written as
+a time folder of the case (foam_fields.py), named by the Newton iterations so
+far: the first stage's stays, each branch point replaces the one before. So a
+run that is stopped keeps its last converged state, and the next `foamgran run`
+goes on from it. The log (log.coupled) has the lines `foamgran post` reads from
+granularTwoPhaseFoam's: per-iteration convergence, the stages, the port flows,
+and the end marker; run.json is the OpenFOAM runs' (runner.RunResult).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import shutil
+import time
+import warnings
+from dataclasses import replace
+from pathlib import Path
+from typing import TextIO
+
+import numpy as np
+
+from ..errors import UserError
+from ..vessel.config import load_vessel_config, with_inlet_solid_pressure
+from .arclength import BranchPoint, follow_branch
+from .equations import Equations
+from .foam_fields import FoamMesh, cell_index, read_mesh, read_state, write_time
+from .grid import vessel_grid
+from .newton import Controls, solve_stage
+from .report import mass_balance, port_flows
+from .start import initial_state, physics_for
+
+SOLVER = "coupled"
+LOG = f"log.{SOLVER}"
+FIRST_D0 = 0.1  # 1/s: the Mohr-Coulomb stage solved from the start
+TOL = 1e-8  # rms of the scaled residual at which a state is converged
+FIRST_STAGE_ITERATIONS = 200  # Newton iterations the first stage may take
+ETA_MEAN = {"linear": "arithmetic", "harmonic": "harmonic"}  # --eta-interpolation -> Physics.eta_mean
+
+
+class _Log:
+    """log.coupled, written line by line (flushed: a stopped run keeps it all)."""
+
+    def __init__(self, fh: TextIO) -> None:
+        self.fh = fh
+
+    def __call__(self, line: str) -> None:
+        self.fh.write(line + "\n")
+        self.fh.flush()
+
+
+def case_physics(case: Path, params: dict):
+    """The vessel and the model constants of a set-up case (its own vessel.toml
+    and foamgran.json parameters), at d0 = FIRST_D0 for Mohr-Coulomb."""
+    from ..vessel.setup import CONFIG_COPY, PRESETS
+
+    cfg = load_vessel_config(case / CONFIG_COPY, warn=lambda m: None)
+    if PRESETS[params["preset"]].eos_inlet:
+        cfg = with_inlet_solid_pressure(cfg, None)
+    viscous = params["rheology"] == "viscous"
+    d0 = params["d0"] if viscous else max(FIRST_D0, params["d0"])
+    ph = physics_for(cfg, params["phi"], params["phi_wall"], d0, params["nu_s"] if viscous else None)
+    ph = replace(ph, smooth=params.get("regularisation") == "smooth",
+                 eta_mean=ETA_MEAN[params.get("eta_interpolation") or "harmonic"])
+    return cfg, ph
+
+
+def _h_ref(case: Path) -> float:
+    """The height of p_rgh's reference point (constant/twoPhaseProperties hRef)."""
+    m = re.search(r"^hRef\s+\(\s*\S+\s+(\S+)\s+\S+\s*\)", (case / "constant" / "twoPhaseProperties").read_text(), re.M)
+    return float(m.group(1)) if m else 0.0
+
+
+def _latest_state(case: Path) -> tuple[int, dict] | None:
+    """(iteration, saved state) of the newest written time that holds one."""
+    times = sorted((int(p.name) for p in case.iterdir() if p.is_dir() and p.name.isdigit() and p.name != "0"), reverse=True)
+    for t in times:
+        st = read_state(case / str(t))
+        if st is not None:
+            return t, st
+    return None
+
+
+class _Writer:
+    """Writes converged states as time folders and logs their port flows."""
+
+    def __init__(self, case: Path, mesh: FoamMesh, log: _Log) -> None:
+        self.case, self.mesh, self.log = case, mesh, log
+        self.h_ref = _h_ref(case)
+        self.replaceable: str | None = None  # the branch point written last (replaced by the next)
+
+    def write(self, it: int, eq: Equations, x: np.ndarray, kind: str, keep: bool) -> None:
+        name = str(it)
+        write_time(self.case, name, eq, x, self.mesh, self.h_ref, {"d0": eq.ph.d0, "kind": kind})
+        if self.replaceable and self.replaceable != name:
+            shutil.rmtree(self.case / self.replaceable, ignore_errors=True)
+        self.replaceable = None if keep else name
+        mb = mass_balance(eq, x)
+        self.log(f"Written time {name}: {kind} state at d0 = {eq.ph.d0:.6g}; mass imbalance solid "
+                 f"{mb['solid_imbalance']:.3e} liquid {mb['liquid_imbalance']:.3e}")
+        self.log("Port flows (whole vessel, kg/s, positive = out of the vessel):")
+        flows = port_flows(eq, x)
+        for port, f in flows.items():
+            if port != "sources":
+                self.log(f"Port {port}: solid {f['solid_kg_s']:.10g} liquid {f['liquid_kg_s']:.10g}")
+        self.log(f"Port sources: solid 0 liquid {flows['sources']['liquid_kg_s']:.10g}")
+
+
+def _convergence(log: _Log, it: int, norm: float, d0: float) -> str:
+    """The per-iteration lines (post/logs.py COUPLED_CONVERGENCE); the progress text."""
+    log(f"Time = {it}")
+    log(f"Convergence: residual = {norm:.4e} (d0 = {d0:.6g})")
+    return f"d0 {d0:.3g}  |R| {norm:.2e}"
+
+
+def run_coupled(case: Path, meta: dict, show_progress: bool = True):
+    """Solve the case with the coupled solver; returns and records a runner.RunResult."""
+    from ..runner import Progress, RunResult, _keep_previous, _write_run
+
+    params = meta["parameters"]
+    cfg, ph = case_physics(case, params)
+    target = float(params["d0"])
+    mohr_coulomb = params["rheology"] == "MohrCoulomb"
+    if mohr_coulomb and target < ph.d0 and not ph.smooth:
+        raise UserError("foamgran.json: a coupled run below d0 = 0.1 needs the smooth regularisation; "
+                        "set the case up again with --regularisation smooth")
+    cap = int(params["max_iterations"])
+    g = vessel_grid(cfg, int(params["nr"]), int(params["nz"]))
+    eq = Equations(g, ph)
+    mesh = read_mesh(case)
+    try:
+        cell_index(mesh, g)
+    except ValueError as e:
+        raise UserError(f"CASE: {e}; set the case up again with `foamgran setup vessel ... --solver coupled`") from None
+    logf = case / LOG
+    _keep_previous(logf)
+    t0 = time.monotonic()
+    resumed = _latest_state(case)
+    start = resumed[0] if resumed else 0
+    progress = Progress(f"{case.name} {SOLVER}", cap, start) if show_progress else None
+    stages: list[list[float]] = []
+    seen = {"it": start, "status": "", "detail": ""}
+    with open(logf, "w") as fh, warnings.catch_warnings():
+        # overflow in trial steps that the line search then refuses
+        warnings.simplefilter("ignore", RuntimeWarning)
+        log = _Log(fh)
+        writer = _Writer(case, mesh, log)
+        log(f"foamgran coupled solver: grid {g.nr}x{g.nz}, {eq.lay.n} unknowns, {params['rheology']}, "
+            f"d0 {target:g} 1/s, corner eta {ph.eta_mean} mean, tolerance {TOL:g} (rms of the scaled residual)")
+        try:
+            x, state_d0, first_it = _first_stage(case, eq, cfg, resumed, log, writer, progress, seen, cap)
+            # a run that goes on keeps the first run's stages (the branch's start is
+            # still the first stage's folder)
+            stages += _previous_stages(case) if resumed else [[state_d0, 0]]
+            if seen["status"] == "" and target < state_d0 * (1 - 1e-9):
+                if not resumed:
+                    stages.append([target, first_it])
+                _branch(eq, x, state_d0, target, cfg.height, log, writer, progress, seen, cap)
+            elif seen["status"] == "":
+                seen["status"] = "converged"
+        except KeyboardInterrupt:
+            log(f"STOPPED at iteration {seen['it']}")
+            for tmp in case.glob(".*.writing"):
+                shutil.rmtree(tmp, ignore_errors=True)
+            if progress:
+                progress.done()
+            res = RunResult("interrupted", False, seen["it"], time.monotonic() - t0, SOLVER, 1, LOG,
+                            f"interrupted at iteration {seen['it']}; log {LOG} and last converged state "
+                            f"{_latest_name(case)} kept", stages, [], start)
+            _write_run(case, res)
+            raise
+        if progress:
+            progress.update(seen["it"], seen.get("conv", ""), force=True)
+            progress.done()
+        status, it = seen["status"], seen["it"]
+        wall = time.monotonic() - t0
+        since = f", from iteration {start}" if start else ""
+        if status == "converged":
+            log(f"CONVERGED in {it} iterations")
+            msg = f"converged in {it} iterations ({wall:.1f} s{since})"
+        else:
+            log(f"NOT CONVERGED: {seen['detail']}")
+            msg = (f"not converged after {it} iterations{since} ({seen['detail']}); last converged state "
+                   f"{_latest_name(case)} kept")
+    res = RunResult(status, status == "converged", it, wall, SOLVER, 1, LOG, msg, stages, [], start)
+    _write_run(case, res)
+    return res
+
+
+def _previous_stages(case: Path) -> list[list[float]]:
+    """The stages of the run.json a run goes on from ([] if unreadable)."""
+    from ..runner import RUN_META
+
+    try:
+        return [[float(d0), int(it)] for d0, it in json.loads((case / RUN_META).read_text()).get("stages", [])]
+    except (OSError, ValueError, TypeError):
+        return []
+
+
+def _latest_name(case: Path) -> str:
+    last = _latest_state(case)
+    return f"{last[0]} (d0 = {last[1]['d0']:.4g})" if last else "(none: nothing had converged)"
+
+
+def _first_stage(case: Path, eq: Equations, cfg, resumed, log: _Log, writer: _Writer, progress, seen: dict,
+                 cap: int) -> tuple[np.ndarray, float, int]:
+    """The stage at eq.ph.d0 from the slice balance's column, or the saved state a
+    run goes on from. Returns the state, its d0 and the iteration it converged at."""
+    if resumed is not None:
+        it, st = resumed
+        log(f"Going on from time {it}: the {st['kind']} state at d0 = {st['d0']:.6g}")
+        return np.asarray(st["x"]), float(st["d0"]), it
+    ph = eq.ph
+    wall_deg = 0.0 if ph.viscous_nu is not None else math.degrees(ph.phi_wall)
+    x = initial_state(eq, cfg, wall_deg)
+    log(f"Threshold continuation: d0 = {ph.d0:g}" if ph.viscous_nu is None else "Viscous chips: one Newton stage")
+
+    def monitor(it: int, norm: float) -> None:
+        seen["it"] = it
+        seen["conv"] = _convergence(log, it, norm, ph.d0)
+        if progress:
+            progress.update(it, seen["conv"])
+
+    floor = ph.r_loose + 1e-3  # r_s held above the loose limit from this start (newton.solve_continuation)
+    # Picard in the rheology, as newton.solve_continuation's first stage
+    xs, res = solve_stage(eq, x, Controls(TOL, True, floor), max_iter=min(FIRST_STAGE_ITERATIONS, cap), monitor=monitor)
+    seen["it"] = res.iterations
+    if not res.converged:
+        seen["status"], seen["detail"] = "not_converged", (
+            f"the stage at d0 = {ph.d0:g} did not converge: rms residual {res.residual:.2e} after {res.iterations} iterations")
+        return x, ph.d0, res.iterations
+    writer.write(res.iterations, eq, xs, "first-stage", keep=True)
+    return xs, ph.d0, res.iterations
+
+
+def _branch(eq: Equations, x: np.ndarray, d0_from: float, target: float, height: float, log: _Log, writer: _Writer,
+            progress, seen: dict, cap: int) -> None:
+    """Follow the steady branch from the converged state x at d0_from to target."""
+    e = eq.with_physics(replace(eq.ph, d0=d0_from))
+    log(f"Threshold continuation: d0 = {target:g} (arclength along the steady branch from d0 = {d0_from:g})")
+    count = {"it": seen["it"]}
+
+    def on_point(p: BranchPoint, xs: np.ndarray) -> bool:
+        count["it"] += max(p.iterations, 1)
+        seen["it"] = count["it"]
+        ep = e.with_physics(replace(e.ph, d0=p.d0))
+        norm = float(np.linalg.norm(ep.residual(xs)) / math.sqrt(xs.size))
+        seen["conv"] = _convergence(log, count["it"], norm, p.d0)
+        log(f"Branch point: d0 = {p.d0:.6g} r_s min {p.r_s_min:.4f} loose cells {len(p.loose)}")
+        landed = abs(p.d0 / target - 1) < 1e-9
+        writer.write(count["it"], ep, xs, "converged" if landed else "branch-point", keep=landed)
+        if progress:
+            progress.update(count["it"], seen["conv"])
+        return count["it"] < cap
+
+    br = follow_branch(e, x, height, d0_stop=target, max_steps=cap, tol=TOL, on_point=on_point)
+    if br.ended == "d0 reached":
+        seen["status"] = "converged"
+    else:
+        last = br.points[-1].d0
+        why = {"stopped by the caller": f"the iteration cap {cap} was reached"}.get(br.ended, br.ended)
+        seen["status"], seen["detail"] = "not_converged", f"the branch reached d0 = {last:.4g} of {target:g}: {why}"

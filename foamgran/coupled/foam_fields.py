@@ -1,0 +1,245 @@
+"""A coupled solution written as an OpenFOAM time folder of the case's own mesh.
+
+The coupled solver's MAC grid is the OpenFOAM mesh's cells (grid.py), so every
+OpenFOAM cell is one (k, i) of the grid; the match is made by cell centre, read
+from the ascii polyMesh that blockMesh wrote. Written (what granularTwoPhaseFoam
+writes and post, foamToVTK and liquorPath read): alpha.solid, P, p_rgh, p,
+U.solid and U.liquid at cell centres (face velocities averaged to the centre;
+the imposed superficial liquid velocities at the screens and inlet 3 divided by
+r_f first) and phi.liquid, the liquid's phase-velocity flux through every face,
+which liquorPath transports. The cell fields' patch values are the adjacent
+cells' (type calculated): the coupled unknowns live on the grid's faces, not on
+OpenFOAM's boundary faces, and nothing downstream reads the patch values.
+The whole state vector goes with it (uniform/coupled.npz) so that a run can go on.
+"""
+
+from __future__ import annotations
+
+import re
+import shutil
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .equations import G, Equations, fields
+from .grid import INLET3, SCREEN, Grid
+
+STATE_FILE = "coupled.npz"
+CONSTRAINT_TYPES = ("wedge", "empty")
+
+
+@dataclass(frozen=True)
+class Patch:
+    name: str
+    kind: str  # the polyMesh boundary type: patch, wall, wedge, empty, ...
+    start: int
+    size: int
+
+
+@dataclass(frozen=True)
+class FoamMesh:
+    """What is needed of an OpenFOAM mesh to write fields on it."""
+
+    owner: np.ndarray  # (n_faces,)
+    neighbour: np.ndarray  # (n_internal,)
+    face_centres: np.ndarray  # (n_faces, 3)
+    face_areas: np.ndarray  # (n_faces, 3) area vectors, owner -> neighbour (outward on patches)
+    cell_centres: np.ndarray  # (n_cells, 3), the mean of the cell's face centres
+    patches: tuple[Patch, ...]
+
+    @property
+    def n_cells(self) -> int:
+        return len(self.cell_centres)
+
+
+def _list_body(text: str) -> str:
+    """The text between the outer parentheses of an OpenFOAM list file."""
+    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
+    text = re.sub(r"FoamFile\s*\{.*?\}", "", text, count=1, flags=re.S)
+    text = re.sub(r"//[^\n]*", "", text)
+    return text[text.index("(") + 1 : text.rindex(")")]
+
+
+def _ints(path: Path) -> np.ndarray:
+    return np.array(_list_body(path.read_text()).split(), dtype=np.int64)
+
+
+def read_mesh(case: Path) -> FoamMesh:
+    poly = case / "constant" / "polyMesh"
+    points = np.array(re.findall(r"\(([^()]+)\)", _list_body((poly / "points").read_text())), dtype=object)
+    pts = np.array([[float(v) for v in p.split()] for p in points])
+    faces = [[int(v) for v in f.split()] for f in re.findall(r"\d+\(([^()]*)\)", _list_body((poly / "faces").read_text()))]
+    owner = _ints(poly / "owner")
+    neighbour = _ints(poly / "neighbour")
+    centres = np.empty((len(faces), 3))
+    areas = np.empty((len(faces), 3))
+    for j, f in enumerate(faces):
+        v = pts[f]
+        c = v.mean(axis=0)
+        # area vector of the polygon by a fan of triangles about its vertex mean
+        areas[j] = 0.5 * np.cross(v - c, np.roll(v, -1, axis=0) - c).sum(axis=0)
+        centres[j] = c
+    n_cells = int(max(owner.max(), neighbour.max() if neighbour.size else 0)) + 1
+    acc = np.zeros((n_cells, 3))
+    cnt = np.zeros(n_cells)
+    np.add.at(acc, owner, centres)
+    np.add.at(cnt, owner, 1)
+    np.add.at(acc, neighbour, centres[: len(neighbour)])
+    np.add.at(cnt, neighbour, 1)
+    body = (poly / "boundary").read_text()
+    patches = tuple(
+        Patch(m.group(1), m.group(2), int(m.group(4)), int(m.group(3)))
+        for m in re.finditer(r"(\w+)\s*\{[^}]*?type\s+(\w+);[^}]*?nFaces\s+(\d+);[^}]*?startFace\s+(\d+);[^}]*\}", body)
+    )
+    return FoamMesh(owner, neighbour, centres, areas, acc / cnt[:, None], patches)
+
+
+def cell_index(mesh: FoamMesh, g: Grid) -> tuple[np.ndarray, np.ndarray]:
+    """(k, i) on the coupled grid of every OpenFOAM cell, by nearest centre;
+    ValueError if the two do not describe the same cells."""
+    c = mesh.cell_centres
+    k = np.abs(c[:, 1][:, None] - g.yc[None, :]).argmin(axis=1)
+    i = np.abs(c[:, 0][:, None] - g.rc[None, :]).argmin(axis=1)
+    ok = (np.abs(c[:, 1] - g.yc[k]) < 0.25 * g.dy[k]) & (np.abs(c[:, 0] - g.rc[i]) < 0.5 * g.dr[i]) & g.cell[k, i]
+    if not ok.all() or len(set(zip(k.tolist(), i.tolist()))) != mesh.n_cells or mesh.n_cells != int(g.cell.sum()):
+        raise ValueError("the case's mesh is not the coupled grid's (cell centres do not match one to one)")
+    return k, i
+
+
+def cell_velocities(eq: Equations, x: np.ndarray) -> dict[str, np.ndarray]:
+    """(NZ, NR) radial and axial phase velocities of both phases at cell centres."""
+    g = eq.g
+    f = fields(x, eq.lay, eq.ph)
+    a = f["a"]
+    rf = 1 - a
+    ufr = f["ufr"].copy()
+    ufy = f["ufy"].copy()
+    # the imposed liquid velocities are superficial: the phase's is u / r_f of the cell
+    scr = g.rkind == SCREEN
+    rows, cols = np.nonzero(scr)
+    ufr[rows, cols] = ufr[rows, cols] / rf[rows, cols - 1]
+    in3 = g.ykind == INLET3
+    rows, cols = np.nonzero(in3)
+    ufy[rows, cols] = ufy[rows, cols] / rf[rows - 1, cols]
+    return {
+        "us_r": 0.5 * (f["usr"][:, 1:] + f["usr"][:, :-1]),
+        "us_y": 0.5 * (f["usy"][1:] + f["usy"][:-1]),
+        "uf_r": 0.5 * (ufr[:, 1:] + ufr[:, :-1]),
+        "uf_y": 0.5 * (ufy[1:] + ufy[:-1]),
+        "ufr_faces": ufr,
+        "ufy_faces": ufy,
+    }
+
+
+def liquid_face_flux(mesh: FoamMesh, g: Grid, ufr: np.ndarray, ufy: np.ndarray) -> np.ndarray:
+    """phi.liquid on every OpenFOAM face: the liquid phase velocity of the matching
+    MAC face times the face's area vector component; 0 on the wedge and axis faces."""
+    S, c = mesh.face_areas, mesh.face_centres
+    mag = np.linalg.norm(S, axis=1)
+    phi = np.zeros(len(S))
+    radial = np.abs(S[:, 0]) > 0.9 * mag
+    axial = np.abs(S[:, 1]) > 0.9 * mag
+    r_face = np.hypot(c[:, 0], c[:, 2])
+    # radial face: row by height, face index by radius
+    k = np.abs(c[radial, 1][:, None] - g.yc[None, :]).argmin(axis=1)
+    i = np.abs(r_face[radial][:, None] - g.rf[None, :]).argmin(axis=1)
+    phi[radial] = ufr[k, i] * S[radial, 0]
+    kf = np.abs(c[axial, 1][:, None] - g.yf[None, :]).argmin(axis=1)
+    i = np.abs(r_face[axial][:, None] - g.rc[None, :]).argmin(axis=1)
+    phi[axial] = ufy[kf, i] * S[axial, 1]
+    return phi
+
+
+def _scalars(values: np.ndarray) -> str:
+    return f"nonuniform List<scalar>\n{len(values)}\n(\n" + "\n".join(f"{v:.10g}" for v in values) + "\n)"
+
+
+def _vectors(values: np.ndarray) -> str:
+    rows = "\n".join(f"({u:.10g} {v:.10g} {w:.10g})" for u, v, w in values)
+    return f"nonuniform List<vector>\n{len(values)}\n(\n{rows}\n)"
+
+
+def _header(cls: str, name: str, time_name: str) -> str:
+    return (f"FoamFile\n{{\n    version     2.0;\n    format      ascii;\n    class       {cls};\n"
+            f"    location    \"{time_name}\";\n    object      {name};\n}}\n"
+            "// Written by foamgran's coupled solver (foamgran.coupled.foam_fields)\n\n")
+
+
+def _boundary(mesh: FoamMesh, face_values: Callable[[Patch], str], surface: bool = False) -> str:
+    """boundaryField: constraint patches keep their type (a surface field's with its
+    values, which OpenFOAM requires), every other patch is calculated."""
+    parts = []
+    for p in mesh.patches:
+        if p.kind in CONSTRAINT_TYPES:
+            value = f"\n        value           {face_values(p)};" if surface else ""
+            parts.append(f"    {p.name}\n    {{\n        type            {p.kind};{value}\n    }}")
+        else:
+            parts.append(f"    {p.name}\n    {{\n        type            calculated;\n        value           {face_values(p)};\n    }}")
+    return "boundaryField\n{\n" + "\n".join(parts) + "\n}\n"
+
+
+def write_time(case: Path, time_name: str, eq: Equations, x: np.ndarray, mesh: FoamMesh, h_ref: float,
+               state: dict[str, float | str]) -> Path:
+    """Write the fields of state x into CASE/<time_name> (made afresh in a hidden
+    sibling folder and renamed into place: a reader never sees half a time).
+    h_ref: the height of p_rgh's reference (p = p_rgh + rho_f g (h_ref - y));
+    `state` is saved with x in uniform/coupled.npz."""
+    g, ph = eq.g, eq.ph
+    k, i = cell_index(mesh, g)
+    f = fields(x, eq.lay, ph)
+    a = f["a"][k, i]
+    p_rgh = f["p"][k, i]
+    y = mesh.cell_centres[:, 1]
+    p = p_rgh + ph.rho_f * G * (h_ref - y)
+    v = cell_velocities(eq, x)
+    zero = np.zeros_like(a)
+    # the wedge's cells: radial velocity along the cell centre's direction in x-z
+    us = np.column_stack([v["us_r"][k, i], v["us_y"][k, i], zero])
+    uf = np.column_stack([v["uf_r"][k, i], v["uf_y"][k, i], zero])
+    owner = mesh.owner
+    out = case / f".{time_name}.writing"
+    if out.exists():
+        shutil.rmtree(out)
+    out.mkdir()
+    scalars = {"alpha.solid": (a, "[0 0 0 0 0 0 0]"), "P": (ph.P(a), "[1 -1 -2 0 0 0 0]"),
+               "p_rgh": (p_rgh, "[1 -1 -2 0 0 0 0]"), "p": (p, "[1 -1 -2 0 0 0 0]")}
+    for name, (vals, dims) in scalars.items():
+        body = _boundary(mesh, lambda pt, vals=vals: _scalars(vals[owner[pt.start : pt.start + pt.size]]))
+        (out / name).write_text(_header("volScalarField", name, time_name) + f"dimensions      {dims};\n\n"
+                                f"internalField   {_scalars(vals)};\n\n" + body)
+    for name, vals in (("U.solid", us), ("U.liquid", uf)):
+        body = _boundary(mesh, lambda pt, vals=vals: _vectors(vals[owner[pt.start : pt.start + pt.size]]))
+        (out / name).write_text(_header("volVectorField", name, time_name) + "dimensions      [0 1 -1 0 0 0 0];\n\n"
+                                f"internalField   {_vectors(vals)};\n\n" + body)
+    phi = liquid_face_flux(mesh, g, v["ufr_faces"], v["ufy_faces"])
+    n_int = len(mesh.neighbour)
+    # (empty patches hold no faces of the finite-volume mesh)
+    body = _boundary(mesh, lambda pt: _scalars(phi[pt.start : pt.start + pt.size] if pt.kind != "empty" else phi[:0]),
+                     surface=True)
+    (out / "phi.liquid").write_text(_header("surfaceScalarField", "phi.liquid", time_name)
+                                    + "dimensions      [0 3 -1 0 0 0 0];\n\n"
+                                    f"internalField   {_scalars(phi[:n_int])};\n\n" + body)
+    (out / "uniform").mkdir()
+    # the time's index (foamToVTK names its files by it), as OpenFOAM writes it
+    (out / "uniform" / "time").write_text(
+        _header("dictionary", "time", f"{time_name}/uniform")
+        + f"value           {time_name};\nname            \"{time_name}\";\nindex           {time_name};\n"
+        "deltaT          1;\ndeltaT0         1;\n")
+    np.savez(out / "uniform" / STATE_FILE, x=x, **{key: np.array(val) for key, val in state.items()})
+    final = case / time_name
+    if final.exists():
+        shutil.rmtree(final)
+    out.rename(final)
+    return final
+
+
+def read_state(folder: Path) -> dict | None:
+    """The state saved with a written time (x and what write_time was given), or None."""
+    f = folder / "uniform" / STATE_FILE
+    if not f.is_file():
+        return None
+    with np.load(f) as z:
+        return {key: (z[key] if key == "x" else z[key].item()) for key in z.files}
+

@@ -263,7 +263,7 @@ def template_context(spec: VesselSpec) -> dict[str, Any]:
     ctx = vessel_mesh_context(spec.config, spec.nr, spec.nz)
     physics = {"rheology": spec.rheology, "phi": spec.phi, "phi_wall": spec.phi_wall, "nu_s": spec.nu_s, "d0": spec.d0,
                "regularisation": spec.regularisation, "max_iterations": spec.max_iterations,
-               "eta_interpolation": spec.eta_interpolation}
+               "eta_interpolation": spec.eta_interpolation, "solver": spec.solver}
     if spec.eta_interpolation == "harmonic":
         # the harmonic mean divides by eta, which is 0 in loose cells: a floor of
         # the liquor's viscosity (the loose chips are at least as viscous as it)

@@ -34,7 +34,7 @@ from .equations import Equations
 from .foam_fields import FoamMesh, cell_index, read_mesh, read_state, write_time
 from .grid import vessel_grid
 from .newton import Controls, solve_stage
-from .report import mass_balance, port_flows
+from .report import balance_of, port_flows
 from .start import initial_state, physics_for
 
 SOLVER = "coupled"
@@ -102,11 +102,11 @@ class _Writer:
         if self.replaceable and self.replaceable != name:
             shutil.rmtree(self.case / self.replaceable, ignore_errors=True)
         self.replaceable = None if keep else name
-        mb = mass_balance(eq, x)
+        flows = port_flows(eq, x)
+        mb = balance_of(flows, eq.ph.rho_s, eq.ph.rho_f)
         self.log(f"Written time {name}: {kind} state at d0 = {eq.ph.d0:.6g}; mass imbalance solid "
                  f"{mb['solid_imbalance']:.3e} liquid {mb['liquid_imbalance']:.3e}")
         self.log("Port flows (whole vessel, kg/s, positive = out of the vessel):")
-        flows = port_flows(eq, x)
         for port, f in flows.items():
             if port != "sources":
                 self.log(f"Port {port}: solid {f['solid_kg_s']:.10g} liquid {f['liquid_kg_s']:.10g}")
@@ -155,7 +155,7 @@ def run_coupled(case: Path, meta: dict, show_progress: bool = True):
         log(f"foamgran coupled solver: grid {g.nr}x{g.nz}, {eq.lay.n} unknowns, {params['rheology']}, "
             f"d0 {target:g} 1/s, corner eta {ph.eta_mean} mean, tolerance {TOL:g} (rms of the scaled residual)")
         try:
-            x, state_d0, first_it = _first_stage(case, eq, cfg, resumed, log, writer, progress, seen, cap)
+            x, state_d0, first_it = _first_stage(eq, cfg, resumed, log, writer, progress, seen, cap)
             # a run that goes on keeps the first run's stages (the branch's start is
             # still the first stage's folder)
             stages += _previous_stages(case) if resumed else [[state_d0, 0]]
@@ -209,7 +209,7 @@ def _latest_name(case: Path) -> str:
     return f"{last[0]} (d0 = {last[1]['d0']:.4g})" if last else "(none: nothing had converged)"
 
 
-def _first_stage(case: Path, eq: Equations, cfg, resumed, log: _Log, writer: _Writer, progress, seen: dict,
+def _first_stage(eq: Equations, cfg, resumed, log: _Log, writer: _Writer, progress, seen: dict,
                  cap: int) -> tuple[np.ndarray, float, int]:
     """The stage at eq.ph.d0 from the slice balance's column, or the saved state a
     run goes on from. Returns the state, its d0 and the iteration it converged at."""

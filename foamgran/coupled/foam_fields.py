@@ -68,8 +68,7 @@ def _ints(path: Path) -> np.ndarray:
 
 def read_mesh(case: Path) -> FoamMesh:
     poly = case / "constant" / "polyMesh"
-    points = np.array(re.findall(r"\(([^()]+)\)", _list_body((poly / "points").read_text())), dtype=object)
-    pts = np.array([[float(v) for v in p.split()] for p in points])
+    pts = np.array([p.split() for p in re.findall(r"\(([^()]+)\)", _list_body((poly / "points").read_text()))], dtype=float)
     faces = [[int(v) for v in f.split()] for f in re.findall(r"\d+\(([^()]*)\)", _list_body((poly / "faces").read_text()))]
     owner = _ints(poly / "owner")
     neighbour = _ints(poly / "neighbour")

@@ -60,10 +60,14 @@ def port_flows(eq: Equations, x: np.ndarray) -> dict[str, dict[str, float]]:
 def mass_balance(eq: Equations, x: np.ndarray) -> dict[str, float]:
     """(in - out) / in for each phase over the whole vessel, from port_flows
     (the volume flows in m^3/s of the full 2 pi vessel)."""
-    ports = port_flows(eq, x).values()
+    return balance_of(port_flows(eq, x), eq.ph.rho_s, eq.ph.rho_f)
+
+
+def balance_of(ports: dict[str, dict[str, float]], rho_s: float, rho_f: float) -> dict[str, float]:
+    """mass_balance of port flows already computed."""
     out: dict[str, float] = {}
-    for phase, rho in (("solid", eq.ph.rho_s), ("liquid", eq.ph.rho_f)):
-        vals = [p[f"{phase}_kg_s"] for p in ports]
+    for phase, rho in (("solid", rho_s), ("liquid", rho_f)):
+        vals = [p[f"{phase}_kg_s"] for p in ports.values()]
         inflow = -sum(v for v in vals if v < 0)
         outflow = sum(v for v in vals if v > 0)
         out[f"{phase}_in_m3_s"] = inflow / rho

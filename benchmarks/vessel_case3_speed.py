@@ -1,13 +1,16 @@
 """paper-case3 (Mohr-Coulomb vessel) as shipped: wall time and iterations to convergence.
 
     .venv/bin/python benchmarks/vessel_case3_speed.py [--repeat 3] [--grids 18x41,36x82] [--json FILE]
+        [--solver granularTwoPhaseFoam|coupled]
 
 Each run is a fresh case (`setup --force`) of the preset (phi = phi_w =
 45 deg, d0 = 1e-5 1/s, its d0 continuation 0.1 -> 1e-5), serial; the wall
 time is the solver's, measured by `foamgran run` (mesh generation
 excluded). Prints, per grid, the median of the repeats and the spread, the
 iterations each continuation stage took (last run), the per-phase mass
-imbalance, and P on mid-radius.
+imbalance, and P on mid-radius. `--solver coupled`: the same cases set up
+with `setup vessel --solver coupled` (its iterations are Newton iterations:
+the d0 = 0.1 stage, then the corrector iterations of the arclength to 1e-5).
 """
 
 from __future__ import annotations
@@ -35,12 +38,13 @@ def main() -> int:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--grids", default="18x41,36x82")
     ap.add_argument("--json", type=Path, help="also write the rows here")
+    ap.add_argument("--solver", default="granularTwoPhaseFoam", choices=("granularTwoPhaseFoam", "coupled"))
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-") as tmp:
         for grid in a.grids.split(","):
             case = Path(tmp) / f"c{grid}"
-            stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case3", grid=grid, force=True),
+            stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case3", grid=grid, force=True, solver=a.solver),
                                         a.repeat, grid)
             row = {"grid": grid, "status": sorted({r.status for r in results})} | stats | {
                 "stages": stage_iterations(results[-1].stages, results[-1].iterations)}
@@ -49,7 +53,8 @@ def main() -> int:
                 row |= {"imbalance": {ph: s["mass_balance"][ph]["imbalance"] for ph in ("solid", "liquid")}}
                 row |= mid_radius_columns(s["axial"])
             rows.append(row)
-    print(f"\npaper-case3 (Mohr-Coulomb, d0 = 1e-5 by continuation from 0.1), serial; median of {a.repeat} runs ({load_note()})")
+    how = "arclength" if a.solver == "coupled" else "continuation"
+    print(f"\npaper-case3 (Mohr-Coulomb, d0 = 1e-5 by {how} from 0.1), {a.solver}, serial; median of {a.repeat} runs ({load_note()})")
     print("| grid | end | iterations | wall time (s) median [min-max] | ms/iteration | iterations per stage d0 "
           "(last run) | imbalance solid / liquid | mean P below 0.5 m Pa | "
           + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " |")

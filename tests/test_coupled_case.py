@@ -43,13 +43,17 @@ def test_case3_stopped_resumed_and_posted_on_18x41(build, tmp_path, capsys):
     assert rc == 2 and "--np" in err and len(err.strip().splitlines()) == 1
     assert not (case / "run.json").exists()
 
-    # stop it on the branch, after the first stage and two more converged points
+    # stop it on the branch, once a branch point below the first stage is written
+    # (the log says so after the time folder is in place)
+    # (SIGINT at its default, as a user's Ctrl-C finds it: a background CI job
+    # hands it down ignored, and then nothing would stop the run)
     proc = subprocess.Popen([sys.executable, "-m", "foamgran", "run", str(case), "--quiet"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
-        _wait_for(lambda: "Branch point" in (case / "log.coupled").read_text(errors="replace")
-                  if (case / "log.coupled").exists() else False, 300)
-        time.sleep(3)
+        _wait_for(lambda: "branch-point state" in (case / "log.coupled").read_text(errors="replace")
+                  if (case / "log.coupled").exists() else False, 600)
+        time.sleep(1)
         proc.send_signal(signal.SIGINT)
         _, err = proc.communicate(timeout=120)
     finally:

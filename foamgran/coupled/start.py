@@ -40,12 +40,19 @@ def physics_for(cfg: VesselConfig, phi_deg: float, phi_wall_deg: float, d0: floa
 
 def initial_state(eq: Equations, cfg: VesselConfig, phi_wall_deg: float) -> np.ndarray:
     """The slice balance's column (foamgran.vessel.slice_balance): r_s by depth from
-    the cross-section balance with the wall friction fully mobilised, both phases
-    in plug flow with the zone's flows, p_rgh = 0."""
+    the cross-section balance with the wall friction fully mobilised (the first
+    row: the inflow's), both phases in plug flow with the zone's flows, p_rgh = 0."""
     lay, ph, g = eq.lay, eq.ph, eq.g
     prof = slice_profile(cfg, phi_wall_deg, ph.P_in)
     depth_c = cfg.height - g.yc
     a_row = np.interp(depth_c, prof.depth_m, prof.r_s)
+    # the first row at the inflow's r_s: the inlet-load equation then holds from the
+    # start. Its multiplier lam (a solid source in every cell) otherwise has to
+    # make up the load's residual against the pseudo-time on r_s, and the Newton
+    # step grows as 1/dt (72x164: dp 4e8 x 100 Pa at dt = 1e-6; with this start it
+    # stays bounded, and the d0 = 0.1 stage takes 21 instead of 44 iterations on
+    # 18x41, 24 instead of 30 on 36x82, to the same state)
+    a_row[0] = ph.a_in
     x = np.zeros(lay.n)
     kc = lay.cells[:, 0]
     x[lay.offsets[1] : lay.offsets[2]] = a_row[kc]

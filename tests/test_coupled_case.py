@@ -122,3 +122,12 @@ def test_case2_with_the_coupled_solver_on_18x41(build, tmp_path):
     depth, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
     assert 5e3 < P[np.argmin(np.abs(depth - 11.0))] < 5e4
     assert P[np.argmin(np.abs(depth - 9.0))] > 2 * P[np.argmin(np.abs(depth - 3.0))]
+
+
+def test_a_coupled_case_without_its_mesh_gets_one_line(build, tmp_path, capsys):
+    case = tmp_path / "c"
+    assert cli("setup", "vessel", case, "--grid", "18x41", "--solver", "coupled", capsys=capsys)[0] == 0
+    (case / "constant" / "polyMesh" / "owner").unlink()
+    rc, _, err = cli("run", case, "--quiet", capsys=capsys)
+    assert rc == 2 and "polyMesh" in err and "owner" in err and len(err.strip().splitlines()) == 1
+    assert not (case / "run.json").exists() and not (case / "log.coupled").exists()

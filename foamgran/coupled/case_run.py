@@ -134,6 +134,11 @@ def run_coupled(case: Path, meta: dict, show_progress: bool = True):
     cap = int(params["max_iterations"])
     g = vessel_grid(cfg, int(params["nr"]), int(params["nz"]))
     eq = Equations(g, ph)
+    poly = case / "constant" / "polyMesh"
+    missing = [f for f in ("points", "faces", "owner", "neighbour", "boundary") if not (poly / f).is_file()]
+    if missing:
+        raise UserError(f"CASE: {poly} lacks {', '.join(missing)}; mesh it again with blockMesh, "
+                        f"or set the case up again with `foamgran setup vessel ... --solver coupled --force`")
     mesh = read_mesh(case)
     try:
         cell_index(mesh, g)

@@ -126,7 +126,12 @@ def start_from_slice_balance(case: Path, phi_wall: float) -> dict:
 
 
 def last_continuity_error(case: Path) -> float:
-    lines = [ln for ln in (case / "log.granularTwoPhaseFoam").read_text().splitlines() if ln.startswith("Convergence:")]
+    """The OpenFOAM solver's last local solid continuity error (NaN for a coupled
+    case, which solves continuity exactly and logs no such line)."""
+    log = case / "log.granularTwoPhaseFoam"
+    if not log.is_file():
+        return float("nan")
+    lines = [ln for ln in log.read_text().splitlines() if ln.startswith("Convergence:")]
     if not lines:
         return float("nan")
     m = re.search(r"continuity solid = (\S+)", lines[-1])

@@ -1,6 +1,7 @@
 """paper-case3 (Mohr-Coulomb vessel) against its slice balance, by wall friction angle.
 
     .venv/bin/python benchmarks/vessel_case3_phi_wall.py [--grid 18x41] [--cap 20000] [--d0 1e-5,0.1] [--json FILE]
+        [--solver granularTwoPhaseFoam|coupled]
 
 DESIGN 5 asks what wall friction the paper's ~5.3e3 Pa needs. The slice
 balance (benchmarks/vessel_slice_balance.py) answers for the cross-section
@@ -10,7 +11,9 @@ does not converge: the row is its last iterate) and d0 = 0.1 1/s, the
 smallest of benchmarks/vessel_case3_d0.py that converges. Each row gives
 the mean P on mid-radius below 0.5 m depth and the slice balance's mean
 over the same depths (from the inlet's 5000 Pa), and the 2-D P in the
-first cell below the inlet.
+first cell below the inlet. `--solver coupled`: the cases set up with
+`setup vessel --solver coupled` (it converges at d0 = 1e-5; its cap is on
+Newton iterations, and it logs no local continuity error: "-").
 """
 
 from __future__ import annotations
@@ -33,10 +36,10 @@ INLET_P = 5000.0
 BELOW = 0.5  # m: below the inlet layer
 
 
-def one(tmp: Path, phi_wall: float, d0: float, grid: str, cap: int) -> dict:
+def one(tmp: Path, phi_wall: float, d0: float, grid: str, cap: int, solver: str) -> dict:
     case = tmp / f"phiw_{phi_wall:g}_d0_{d0:g}"
     setup_vessel(case, preset="paper-case3", grid=grid, phi_wall=str(phi_wall), d0=str(d0),
-                 max_iterations=str(cap), force=True)
+                 max_iterations=str(cap), force=True, solver=solver)
     run, ax = run_and_read(case)
     row = {"phi_wall_deg": phi_wall, "d0_per_s": d0} | run
     if ax is not None:
@@ -52,14 +55,15 @@ def one(tmp: Path, phi_wall: float, d0: float, grid: str, cap: int) -> dict:
 def main() -> int:
     ap = case3_arguments(__doc__)
     ap.add_argument("--d0", default=",".join(f"{d:g}" for d in D0), help="comma-separated d0 values [1/s]")
+    ap.add_argument("--solver", default="granularTwoPhaseFoam", choices=("granularTwoPhaseFoam", "coupled"))
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-phiw-") as t:
         for d0 in (float(v) for v in a.d0.split(",")):
             for pw in PHI_WALL:
-                rows.append(one(Path(t), pw, d0, a.grid, a.cap))
+                rows.append(one(Path(t), pw, d0, a.grid, a.cap, a.solver))
                 print(f"  done: phi_w = {pw:g}, d0 = {d0:g}: {rows[-1]['status']}", file=sys.stderr, flush=True)
-    print(f"paper-case3 (phi = 45 deg) by wall friction angle, grid {a.grid}, cap {a.cap} iterations; "
+    print(f"paper-case3 (phi = 45 deg) by wall friction angle, {a.solver}, grid {a.grid}, cap {a.cap} iterations; "
           f"means over mid-radius below {BELOW:g} m depth")
     print("| phi_w (deg) | d0 1/s | end | iterations | solid continuity error | 2-D P first cell Pa | "
           "2-D mean P Pa | slice balance mean P Pa | 2-D / slice |")
@@ -71,7 +75,7 @@ def main() -> int:
         else:
             vals = "- | - | - | -"
         print(f"| {r['phi_wall_deg']:g} | {r['d0_per_s']:g} | {r['status']} | {r['iterations']} | "
-              f"{r['continuity_error']:.2g} | {vals} |")
+              f"{'-' if r['continuity_error'] != r['continuity_error'] else format(r['continuity_error'], '.2g')} | {vals} |")
     if a.json:
         a.json.write_text(json.dumps(rows, indent=1))
     return 0

@@ -19,6 +19,7 @@ Newton iterations, and it logs no local continuity error: "-").
 from __future__ import annotations
 
 import json
+import math
 import sys
 import tempfile
 from pathlib import Path
@@ -26,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from foamgran.vessel.config import load_vessel_config
-from foamgran.vessel.setup import setup_vessel
+from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel
 from foamgran.vessel.slice_balance import slice_profile
 from vessel_case3_attempts import case3_arguments, run_and_read
 
@@ -55,7 +56,7 @@ def one(tmp: Path, phi_wall: float, d0: float, grid: str, cap: int, solver: str)
 def main() -> int:
     ap = case3_arguments(__doc__)
     ap.add_argument("--d0", default=",".join(f"{d:g}" for d in D0), help="comma-separated d0 values [1/s]")
-    ap.add_argument("--solver", default="granularTwoPhaseFoam", choices=("granularTwoPhaseFoam", "coupled"))
+    ap.add_argument("--solver", default=SOLVER, choices=SOLVERS)
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-phiw-") as t:
@@ -75,7 +76,7 @@ def main() -> int:
         else:
             vals = "- | - | - | -"
         print(f"| {r['phi_wall_deg']:g} | {r['d0_per_s']:g} | {r['status']} | {r['iterations']} | "
-              f"{'-' if r['continuity_error'] != r['continuity_error'] else format(r['continuity_error'], '.2g')} | {vals} |")
+              f"{'-' if math.isnan(r['continuity_error']) else format(r['continuity_error'], '.2g')} | {vals} |")
     if a.json:
         a.json.write_text(json.dumps(rows, indent=1))
     return 0

@@ -23,7 +23,7 @@ from pathlib import Path
 
 from channel_speed import load_note, time_cell, timed_runs  # the benchmark beside this one
 from foamgran.post.dispatch import post_case
-from foamgran.vessel.setup import setup_vessel
+from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel
 from vessel_case3_attempts import DEPTHS, mid_radius_columns
 
 
@@ -38,7 +38,7 @@ def main() -> int:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--grids", default="18x41,36x82")
     ap.add_argument("--json", type=Path, help="also write the rows here")
-    ap.add_argument("--solver", default="granularTwoPhaseFoam", choices=("granularTwoPhaseFoam", "coupled"))
+    ap.add_argument("--solver", default=SOLVER, choices=SOLVERS)
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-") as tmp:

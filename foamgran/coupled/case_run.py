@@ -28,10 +28,11 @@ from typing import TextIO
 import numpy as np
 
 from ..errors import UserError
+from ..runner import RUN_META, Progress, RunResult, _keep_previous, _write_run, _written_times
 from ..vessel.config import load_vessel_config, with_inlet_solid_pressure
 from .arclength import BranchPoint, follow_branch
 from .equations import Equations
-from .foam_fields import FoamMesh, cell_index, read_mesh, read_state, write_time
+from .foam_fields import FoamMesh, GridMatch, grid_match, read_mesh, read_state, write_time
 from .grid import vessel_grid
 from .newton import Controls, solve_stage
 from .report import balance_of, port_flows
@@ -80,25 +81,24 @@ def _h_ref(case: Path) -> float:
 
 def _latest_state(case: Path) -> tuple[int, dict] | None:
     """(iteration, saved state) of the newest written time that holds one."""
-    times = sorted((int(p.name) for p in case.iterdir() if p.is_dir() and p.name.isdigit() and p.name != "0"), reverse=True)
-    for t in times:
-        st = read_state(case / str(t))
+    for t in sorted(_written_times(case), key=float, reverse=True):
+        st = read_state(case / t)
         if st is not None:
-            return t, st
+            return int(float(t)), st
     return None
 
 
 class _Writer:
     """Writes converged states as time folders and logs their port flows."""
 
-    def __init__(self, case: Path, mesh: FoamMesh, log: _Log) -> None:
-        self.case, self.mesh, self.log = case, mesh, log
+    def __init__(self, case: Path, mesh: FoamMesh, gm: GridMatch, log: _Log) -> None:
+        self.case, self.mesh, self.gm, self.log = case, mesh, gm, log
         self.h_ref = _h_ref(case)
         self.replaceable: str | None = None  # the branch point written last (replaced by the next)
 
     def write(self, it: int, eq: Equations, x: np.ndarray, kind: str, keep: bool) -> None:
         name = str(it)
-        write_time(self.case, name, eq, x, self.mesh, self.h_ref, {"d0": eq.ph.d0, "kind": kind})
+        write_time(self.case, name, eq, x, self.mesh, self.gm, self.h_ref, {"d0": eq.ph.d0, "kind": kind})
         if self.replaceable and self.replaceable != name:
             shutil.rmtree(self.case / self.replaceable, ignore_errors=True)
         self.replaceable = None if keep else name
@@ -122,8 +122,6 @@ def _convergence(log: _Log, it: int, norm: float, d0: float) -> str:
 
 def run_coupled(case: Path, meta: dict, show_progress: bool = True):
     """Solve the case with the coupled solver; returns and records a runner.RunResult."""
-    from ..runner import Progress, RunResult, _keep_previous, _write_run
-
     params = meta["parameters"]
     cfg, ph = case_physics(case, params)
     target = float(params["d0"])
@@ -141,7 +139,7 @@ def run_coupled(case: Path, meta: dict, show_progress: bool = True):
                         f"or set the case up again with `foamgran setup vessel ... --solver coupled --force`")
     mesh = read_mesh(case)
     try:
-        cell_index(mesh, g)
+        gm = grid_match(mesh, g)
     except ValueError as e:
         raise UserError(f"CASE: {e}; set the case up again with `foamgran setup vessel ... --solver coupled`") from None
     logf = case / LOG
@@ -156,7 +154,7 @@ def run_coupled(case: Path, meta: dict, show_progress: bool = True):
         # overflow in trial steps that the line search then refuses
         warnings.simplefilter("ignore", RuntimeWarning)
         log = _Log(fh)
-        writer = _Writer(case, mesh, log)
+        writer = _Writer(case, mesh, gm, log)
         log(f"foamgran coupled solver: grid {g.nr}x{g.nz}, {eq.lay.n} unknowns, {params['rheology']}, "
             f"d0 {target:g} 1/s, corner eta {ph.eta_mean} mean, tolerance {TOL:g} (rms of the scaled residual)")
         try:
@@ -201,8 +199,6 @@ def run_coupled(case: Path, meta: dict, show_progress: bool = True):
 
 def _previous_stages(case: Path) -> list[list[float]]:
     """The stages of the run.json a run goes on from ([] if unreadable)."""
-    from ..runner import RUN_META
-
     try:
         return [[float(d0), int(it)] for d0, it in json.loads((case / RUN_META).read_text()).get("stages", [])]
     except (OSError, ValueError, TypeError):

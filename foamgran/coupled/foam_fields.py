@@ -95,22 +95,49 @@ def read_mesh(case: Path) -> FoamMesh:
     return FoamMesh(owner, neighbour, centres, areas, acc / cnt[:, None], patches)
 
 
-def cell_index(mesh: FoamMesh, g: Grid) -> tuple[np.ndarray, np.ndarray]:
-    """(k, i) on the coupled grid of every OpenFOAM cell, by nearest centre;
-    ValueError if the two do not describe the same cells."""
+@dataclass(frozen=True)
+class GridMatch:
+    """Where each OpenFOAM cell and face sits on the coupled grid (grid_match)."""
+
+    k: np.ndarray  # (n_cells,) cell row of each OpenFOAM cell
+    i: np.ndarray  # (n_cells,) cell column
+    radial: np.ndarray  # (n_faces,) bool: faces normal to r
+    radial_k: np.ndarray  # row of each radial face
+    radial_i: np.ndarray  # radial face index (at r = rf[i])
+    axial: np.ndarray  # (n_faces,) bool: faces normal to y
+    axial_k: np.ndarray  # axial face index (at y = yf[k])
+    axial_i: np.ndarray  # column of each axial face
+
+
+def grid_match(mesh: FoamMesh, g: Grid) -> GridMatch:
+    """Every OpenFOAM cell and face of the mesh on the coupled grid, by nearest
+    centre (once per run: neither changes); ValueError if the two do not
+    describe the same cells. The wedge and axis faces are neither radial nor axial."""
     c = mesh.cell_centres
     k = np.abs(c[:, 1][:, None] - g.yc[None, :]).argmin(axis=1)
     i = np.abs(c[:, 0][:, None] - g.rc[None, :]).argmin(axis=1)
     ok = (np.abs(c[:, 1] - g.yc[k]) < 0.25 * g.dy[k]) & (np.abs(c[:, 0] - g.rc[i]) < 0.5 * g.dr[i]) & g.cell[k, i]
     if not ok.all() or len(set(zip(k.tolist(), i.tolist()))) != mesh.n_cells or mesh.n_cells != int(g.cell.sum()):
         raise ValueError("the case's mesh is not the coupled grid's (cell centres do not match one to one)")
-    return k, i
+    S, fc = mesh.face_areas, mesh.face_centres
+    mag = np.linalg.norm(S, axis=1)
+    radial = np.abs(S[:, 0]) > 0.9 * mag
+    axial = np.abs(S[:, 1]) > 0.9 * mag
+    r_face = np.hypot(fc[:, 0], fc[:, 2])
+    return GridMatch(
+        k, i,
+        radial,
+        np.abs(fc[radial, 1][:, None] - g.yc[None, :]).argmin(axis=1),  # row by height
+        np.abs(r_face[radial][:, None] - g.rf[None, :]).argmin(axis=1),  # face by radius
+        axial,
+        np.abs(fc[axial, 1][:, None] - g.yf[None, :]).argmin(axis=1),
+        np.abs(r_face[axial][:, None] - g.rc[None, :]).argmin(axis=1),
+    )
 
 
-def cell_velocities(eq: Equations, x: np.ndarray) -> dict[str, np.ndarray]:
-    """(NZ, NR) radial and axial phase velocities of both phases at cell centres."""
-    g = eq.g
-    f = fields(x, eq.lay, eq.ph)
+def cell_velocities(g: Grid, f: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """(NZ, NR) radial and axial phase velocities of both phases at cell centres,
+    from the state's fields f (equations.fields), and the liquid's on the faces."""
     a = f["a"]
     rf = 1 - a
     ufr = f["ufr"].copy()
@@ -132,22 +159,13 @@ def cell_velocities(eq: Equations, x: np.ndarray) -> dict[str, np.ndarray]:
     }
 
 
-def liquid_face_flux(mesh: FoamMesh, g: Grid, ufr: np.ndarray, ufy: np.ndarray) -> np.ndarray:
+def liquid_face_flux(mesh: FoamMesh, gm: GridMatch, ufr: np.ndarray, ufy: np.ndarray) -> np.ndarray:
     """phi.liquid on every OpenFOAM face: the liquid phase velocity of the matching
     MAC face times the face's area vector component; 0 on the wedge and axis faces."""
-    S, c = mesh.face_areas, mesh.face_centres
-    mag = np.linalg.norm(S, axis=1)
+    S = mesh.face_areas
     phi = np.zeros(len(S))
-    radial = np.abs(S[:, 0]) > 0.9 * mag
-    axial = np.abs(S[:, 1]) > 0.9 * mag
-    r_face = np.hypot(c[:, 0], c[:, 2])
-    # radial face: row by height, face index by radius
-    k = np.abs(c[radial, 1][:, None] - g.yc[None, :]).argmin(axis=1)
-    i = np.abs(r_face[radial][:, None] - g.rf[None, :]).argmin(axis=1)
-    phi[radial] = ufr[k, i] * S[radial, 0]
-    kf = np.abs(c[axial, 1][:, None] - g.yf[None, :]).argmin(axis=1)
-    i = np.abs(r_face[axial][:, None] - g.rc[None, :]).argmin(axis=1)
-    phi[axial] = ufy[kf, i] * S[axial, 1]
+    phi[gm.radial] = ufr[gm.radial_k, gm.radial_i] * S[gm.radial, 0]
+    phi[gm.axial] = ufy[gm.axial_k, gm.axial_i] * S[gm.axial, 1]
     return phi
 
 
@@ -179,20 +197,20 @@ def _boundary(mesh: FoamMesh, face_values: Callable[[Patch], str], surface: bool
     return "boundaryField\n{\n" + "\n".join(parts) + "\n}\n"
 
 
-def write_time(case: Path, time_name: str, eq: Equations, x: np.ndarray, mesh: FoamMesh, h_ref: float,
-               state: dict[str, float | str]) -> Path:
+def write_time(case: Path, time_name: str, eq: Equations, x: np.ndarray, mesh: FoamMesh, gm: GridMatch,
+               h_ref: float, state: dict[str, float | str]) -> Path:
     """Write the fields of state x into CASE/<time_name> (made afresh in a hidden
     sibling folder and renamed into place: a reader never sees half a time).
-    h_ref: the height of p_rgh's reference (p = p_rgh + rho_f g (h_ref - y));
-    `state` is saved with x in uniform/coupled.npz."""
+    gm: grid_match(mesh, eq.g); h_ref: the height of p_rgh's reference
+    (p = p_rgh + rho_f g (h_ref - y)); `state` is saved with x in uniform/coupled.npz."""
     g, ph = eq.g, eq.ph
-    k, i = cell_index(mesh, g)
+    k, i = gm.k, gm.i
     f = fields(x, eq.lay, ph)
     a = f["a"][k, i]
     p_rgh = f["p"][k, i]
     y = mesh.cell_centres[:, 1]
     p = p_rgh + ph.rho_f * G * (h_ref - y)
-    v = cell_velocities(eq, x)
+    v = cell_velocities(g, f)
     zero = np.zeros_like(a)
     # the wedge's cells: radial velocity along the cell centre's direction in x-z
     us = np.column_stack([v["us_r"][k, i], v["us_y"][k, i], zero])
@@ -212,7 +230,7 @@ def write_time(case: Path, time_name: str, eq: Equations, x: np.ndarray, mesh: F
         body = _boundary(mesh, lambda pt, vals=vals: _vectors(vals[owner[pt.start : pt.start + pt.size]]))
         (out / name).write_text(_header("volVectorField", name, time_name) + "dimensions      [0 1 -1 0 0 0 0];\n\n"
                                 f"internalField   {_vectors(vals)};\n\n" + body)
-    phi = liquid_face_flux(mesh, g, v["ufr_faces"], v["ufy_faces"])
+    phi = liquid_face_flux(mesh, gm, v["ufr_faces"], v["ufy_faces"])
     n_int = len(mesh.neighbour)
     # (empty patches hold no faces of the finite-volume mesh)
     body = _boundary(mesh, lambda pt: _scalars(phi[pt.start : pt.start + pt.size] if pt.kind != "empty" else phi[:0]),

@@ -1,7 +1,7 @@
 """paper-case3 (Mohr-Coulomb vessel) as shipped: wall time and iterations to convergence.
 
     .venv/bin/python benchmarks/vessel_case3_speed.py [--repeat 3] [--grids 18x41,36x82] [--json FILE]
-        [--solver granularTwoPhaseFoam|coupled]
+        [--solver granularTwoPhaseFoam|coupled] [--wall-cell-shear with-slip|without-slip] [--zones]
 
 Each run is a fresh case (`setup --force`) of the preset (phi = phi_w =
 45 deg, d0 = 1e-5 1/s, its d0 continuation 0.1 -> 1e-5), serial; the wall
@@ -10,7 +10,10 @@ excluded). Prints, per grid, the median of the repeats and the spread, the
 iterations each continuation stage took (last run), the per-phase mass
 imbalance, and P on mid-radius. `--solver coupled`: the same cases set up
 with `setup vessel --solver coupled` (its iterations are Newton iterations:
-the d0 = 0.1 stage, then the corrector iterations of the arclength to 1e-5).
+the d0 = 0.1 stage, then the corrector iterations of the arclength to 1e-5);
+`--wall-cell-shear` is passed to setup; `--zones` runs the case file with fixed
+source zones for inlets 1 and 2 (vessel_case3_stages.zones_config) instead of
+the default one.
 """
 
 from __future__ import annotations
@@ -25,6 +28,8 @@ from channel_speed import load_note, time_cell, timed_runs  # the benchmark besi
 from foamgran.post.dispatch import post_case
 from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel
 from vessel_case3_attempts import DEPTHS, mid_radius_columns
+from vessel_case3_stages import zones_config
+from foamgran.params import WALL_CELL_SHEARS
 
 
 def stage_iterations(stages: list[list[float]], total: int) -> list[tuple[float, int]]:
@@ -39,12 +44,16 @@ def main() -> int:
     ap.add_argument("--grids", default="18x41,36x82")
     ap.add_argument("--json", type=Path, help="also write the rows here")
     ap.add_argument("--solver", default=SOLVER, choices=SOLVERS)
+    ap.add_argument("--wall-cell-shear", choices=WALL_CELL_SHEARS, help="setup's flag (--solver coupled)")
+    ap.add_argument("--zones", action="store_true", help="fixed source zones for inlets 1 and 2")
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-") as tmp:
         for grid in a.grids.split(","):
             case = Path(tmp) / f"c{grid}"
-            stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case3", grid=grid, force=True, solver=a.solver),
+            config = zones_config(Path(tmp) / "zones.toml") if a.zones else None
+            stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case3", grid=grid, force=True, solver=a.solver,
+                                                             config=config, wall_cell_shear=a.wall_cell_shear),
                                         a.repeat, grid)
             row = {"grid": grid, "status": sorted({r.status for r in results})} | stats | {
                 "stages": stage_iterations(results[-1].stages, results[-1].iterations)}
@@ -54,7 +63,10 @@ def main() -> int:
                 row |= mid_radius_columns(s["axial"])
             rows.append(row)
     how = "arclength" if a.solver == "coupled" else "continuation"
-    print(f"\npaper-case3 (Mohr-Coulomb, d0 = 1e-5 by {how} from 0.1), {a.solver}, serial; median of {a.repeat} runs ({load_note()})")
+    extra = "".join([f", --wall-cell-shear {a.wall_cell_shear}" if a.wall_cell_shear else "",
+                     ", fixed source zones" if a.zones else ""])
+    print(f"\npaper-case3 (Mohr-Coulomb, d0 = 1e-5 by {how} from 0.1), {a.solver}{extra}, serial; "
+          f"median of {a.repeat} runs ({load_note()})")
     print("| grid | end | iterations | wall time (s) median [min-max] | ms/iteration | iterations per stage d0 "
           "(last run) | imbalance solid / liquid | mean P below 0.5 m Pa | "
           + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " |")

@@ -56,6 +56,10 @@ def _parser() -> argparse.ArgumentParser:
                     "--solver coupled: Newton iterations, default 5000)")
     ve.add_argument("--solver", metavar="NAME", help="granularTwoPhaseFoam (default, OpenFOAM) | coupled (foamgran's coupled Newton "
                     "solver: case 3 to d0 = 1e-5 by arclength; defaults --regularisation smooth, --eta-interpolation harmonic)")
+    ve.add_argument("--wall-cell-shear", metavar="FORM",
+                    help="--solver coupled: the wall cells' shear rate with-slip (default: the slip at the wall over "
+                    "half a cell, as granularTwoPhaseFoam) | without-slip (their bulk deformation only; case 3 converges "
+                    "on finer grids, README)")
     ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
     ve.add_argument("--map-from", metavar="CASE", type=Path,
@@ -100,7 +104,7 @@ def _validate_setup(a: argparse.Namespace) -> None:
         from .vessel.setup import vessel_spec_from_args
 
         vessel_spec_from_args(a.preset, a.phi, a.phi_wall, a.grid, a.config, a.d0, a.max_iterations,
-                              a.regularisation, a.map_from, a.eta_interpolation, a.solver)
+                              a.regularisation, a.map_from, a.eta_interpolation, a.solver, a.wall_cell_shear)
 
 
 def _cmd_setup(a: argparse.Namespace) -> int:
@@ -116,7 +120,7 @@ def _cmd_setup(a: argparse.Namespace) -> int:
         case = setup_vessel(a.case, preset=a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid,
                             config=a.config, force=a.force, d0=a.d0, max_iterations=a.max_iterations,
                             regularisation=a.regularisation, map_from=a.map_from, eta_interpolation=a.eta_interpolation,
-                            solver=a.solver)
+                            solver=a.solver, wall_cell_shear=a.wall_cell_shear)
     print(f"foamgran: case written to {case}; next: foamgran run {case}")
     return 0
 

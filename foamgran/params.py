@@ -67,6 +67,16 @@ def parse_eta_interpolation(name: str, text: str | None) -> str:
     return parse_choice(name, text, ETA_INTERPOLATIONS, "an interpolation of eta", "linear or harmonic")
 
 
+# Whether a wall cell's shear rate (Delta of Mohr-Coulomb) counts the slip at its
+# wall (the coupled solver only; foamgran.coupled.equations.Physics.wall_slip_in_delta)
+WALL_CELL_SHEARS = ("with-slip", "without-slip")
+
+
+def parse_wall_cell_shear(name: str, text: str | None) -> str:
+    """--wall-cell-shear with-slip|without-slip (None = with-slip)."""
+    return parse_choice(name, text, WALL_CELL_SHEARS, "a wall-cell shear rate", "with-slip or without-slip")
+
+
 def require_positive(name: str, v: float, what: str) -> None:
     if v <= 0:
         raise UserError(f"{name}: {v:g} must be > 0; give {what}")

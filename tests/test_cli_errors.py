@@ -118,6 +118,8 @@ def test_run_and_post_on_missing_case(tmp_path):
         (["--solver", "icoFoam"], "--solver"),
         (["--solver", "coupled", "--regularisation", "max"], "--regularisation"),
         (["--solver", "coupled", "--map-from", "/nonexistent/case"], "--map-from"),
+        (["--solver", "coupled", "--wall-cell-shear", "no-slip"], "--wall-cell-shear"),
+        (["--wall-cell-shear", "without-slip"], "--wall-cell-shear"),  # granularTwoPhaseFoam has no such choice
     ],
 )
 def test_setup_vessel_bad_input(tmp_path, flags, needle):

@@ -10,9 +10,9 @@ import pytest
 
 from foamgran.coupled.arclength import follow_branch
 from foamgran.coupled.equations import Equations
-from foamgran.coupled.grid import vessel_grid
+from foamgran.coupled.grid import INLET, vessel_grid
 from foamgran.coupled.jacobian import ColouredJacobian
-from foamgran.coupled.newton import solve_continuation
+from foamgran.coupled.newton import Controls, solve_continuation, solve_stage
 from foamgran.coupled.start import initial_state, physics_for
 from foamgran.coupled.report import mass_balance, mid_radius_P
 from foamgran.vessel.config import load_vessel_config, with_inlet_solid_pressure
@@ -30,12 +30,15 @@ def _cfg():
     return load_vessel_config(None, warn=lambda m: None)
 
 
-def test_coloured_jacobian_equals_column_by_column_differences():
+@pytest.mark.parametrize("wall_slip_in_delta", [True, False])
+def test_coloured_jacobian_equals_column_by_column_differences(wall_slip_in_delta):
     # Mohr-Coulomb with the wall law, at a perturbed state on a grid wide and tall
     # enough (12x24) that the colouring's 5x5 windows repeat: any dependency beyond
-    # two cells would be credited to the wrong unknown and show here
+    # two cells would be credited to the wrong unknown and show here (with the wall
+    # cells' Delta with and without the slip at the wall)
     cfg = _cfg()
-    eq = Equations(vessel_grid(cfg, 12, 24), physics_for(cfg, 45, 45, 0.1))
+    ph = replace(physics_for(cfg, 45, 45, 0.1), wall_slip_in_delta=wall_slip_in_delta)
+    eq = Equations(vessel_grid(cfg, 12, 24), ph)
     x = initial_state(eq, cfg, 45)
     rng = np.random.default_rng(1)
     kind = eq.lay.kind
@@ -147,3 +150,32 @@ def test_case3_reaches_the_papers_d0_on_18x41_with_the_harmonic_corner_eta():
     sb = slice_profile(cfg, 45.0, 5000.0)
     slice_mean = float(np.interp(depths, sb.depth_m, sb.P_Pa).mean())
     assert slice_mean < P.mean() < 0.2 * 5.3e3
+
+
+def test_the_start_lets_the_main_inlets_liquor_out_through_the_outlet():
+    # initial_state once put the net liquid flow down the bottom cross-section
+    # (inlet 3's upflow in it) through the outlet: liquor entering there
+    cfg = _cfg()
+    eq = Equations(vessel_grid(cfg, 18, 41), physics_for(cfg, 45, 45, 0.1))
+    x = initial_state(eq, cfg, 45)
+    g, ph, lay = eq.g, eq.ph, eq.lay
+    ufo = lay.block(x, "ufo")
+    assert np.all(ufo < 0)  # out, downward
+    a_bottom = lay.cell_field(lay.block(x, "a"))[g.nz - 1, : ufo.size]
+    out = -(ufo * (1 - a_bottom) * g.area_y[: ufo.size]).sum()
+    main_in = (1 - ph.a_in) * ph.u_in * g.area_y[g.ykind[0] == INLET].sum()
+    assert out == pytest.approx(main_in, rel=1e-12)
+
+
+def test_case3_first_stage_on_45x103_converges_without_the_slip_in_the_wall_cells_delta():
+    # With the slip at the wall in the wall cells' Delta (the default, as the OpenFOAM
+    # solver's gradient has it) the d0 = 0.1 stage stalls from 45x103 on, the
+    # residual at the wall column under the inlet (|R| 0.54 after 28 iterations,
+    # README); without it the stage converges (measured: 38 Picard iterations)
+    cfg = _cfg()
+    ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True, wall_slip_in_delta=False)
+    eq = Equations(vessel_grid(cfg, 45, 103), ph)
+    x, st = solve_stage(eq, initial_state(eq, cfg, 45), Controls(1e-8, True, ph.r_loose + 1e-3), max_iter=80)
+    assert st.converged and st.residual <= 1e-8 and st.iterations <= 60
+    mb = mass_balance(eq, x)
+    assert abs(mb["solid_imbalance"]) < 1e-6 and abs(mb["liquid_imbalance"]) < 1e-6

@@ -69,7 +69,8 @@ def case_physics(case: Path, params: dict):
     d0 = params["d0"] if viscous else max(FIRST_D0, params["d0"])
     ph = physics_for(cfg, params["phi"], params["phi_wall"], d0, params["nu_s"] if viscous else None)
     ph = replace(ph, smooth=params.get("regularisation") == "smooth",
-                 eta_mean=ETA_MEAN[params.get("eta_interpolation") or "harmonic"])
+                 eta_mean=ETA_MEAN[params.get("eta_interpolation") or "harmonic"],
+                 wall_slip_in_delta=params.get("wall_cell_shear", "with-slip") == "with-slip")
     return cfg, ph
 
 

@@ -57,6 +57,14 @@ class Physics:
     # harmonic mean (a loose cell, eta = 0, then carries no shear across its
     # corners) or the arithmetic one (it borrows its plastic neighbours' strength)
     eta_mean: str = "harmonic"
+    # whether a wall cell's Delta counts the rate at its wall nodes, which there is
+    # the slip over half a cell (as the OpenFOAM solver's gradient, with the wall's
+    # zero velocity on the wall face, does). Counted, it grows as 1/dr on refinement
+    # (at the inlet's corner 0.72 1/s on 36x82, 1.68 on 72x164), so the wall
+    # column's eta falls with the cell width and from 45x103 on the first stage
+    # stalls there; not counted, the wall cells' Delta is their bulk deformation
+    # and the slip is left to the wall law alone
+    wall_slip_in_delta: bool = True
 
     def threshold(self, rate: np.ndarray) -> np.ndarray:
         return np.sqrt(rate * rate + self.d0 * self.d0) if self.smooth else np.maximum(rate, self.d0)
@@ -174,6 +182,17 @@ def _corner_mean(v: np.ndarray, present: np.ndarray, count: np.ndarray, how: str
     return s4 / count if how == "arithmetic" else count / np.maximum(s4, 1e-300)
 
 
+def _cell_mean(v: np.ndarray, node_kind: np.ndarray, with_walls: bool) -> np.ndarray:
+    """Mean over each cell's four corner nodes of a node field; with_walls False, over
+    the corners that are not wall nodes (a cell with only wall corners gets 0)."""
+    if with_walls:
+        return 0.25 * (v[:-1, :-1] + v[:-1, 1:] + v[1:, :-1] + v[1:, 1:])
+    w = ((node_kind != 2) & (node_kind != -1)).astype(float)
+    vw = v * w
+    n = w[:-1, :-1] + w[:-1, 1:] + w[1:, :-1] + w[1:, 1:]
+    return (vw[:-1, :-1] + vw[:-1, 1:] + vw[1:, :-1] + vw[1:, 1:]) / np.maximum(n, 1.0)
+
+
 def _node_kinds(g: Grid) -> np.ndarray:
     """0 interior, 1 axis, 2 wall (friction law), 3 inlet or outlet (bulk eta, no slip)."""
     nz, nr = g.nz, g.nr
@@ -280,7 +299,7 @@ class Equations:
         dry = 0.5 * (dury + duyr)
         dry[nk == 1] = 0.0  # axis: symmetry
         dry[nk == -1] = 0.0
-        dry_c = 0.25 * (dry[:-1, :-1] + dry[:-1, 1:] + dry[1:, :-1] + dry[1:, 1:])
+        dry_c = _cell_mean(dry, nk, ph.wall_slip_in_delta)
         m = (drr + dtt + dyy) / 3.0
         dev2 = (drr - m) ** 2 + (dtt - m) ** 2 + (dyy - m) ** 2 + 2 * dry_c**2
         shear = np.sqrt(2 * dev2 + 1e-30)

@@ -9,7 +9,7 @@ import numpy as np
 from ..vessel.model import VesselConfig
 from ..vessel.slice_balance import liquid_flow_down, slice_profile
 from .equations import Equations, Physics
-from .grid import OUTLET
+from .grid import INLET, OUTLET
 
 
 def physics_for(cfg: VesselConfig, phi_deg: float, phi_wall_deg: float, d0: float, viscous_nu: float | None = None) -> Physics:
@@ -65,9 +65,14 @@ def initial_state(eq: Equations, cfg: VesselConfig, phi_wall_deg: float) -> np.n
         frac = np.interp(depth_f[kf], prof.depth_m, prof.r_s)
         frac = frac if name == "usy" else 1 - frac
         x[lay.offsets[j] : lay.offsets[j + 1]] = [-flow(depth_f[k]) / (fr * area[k]) for k, fr in zip(kf, frac)]
+    # the outlet's liquid: the main inlet's, through the outlet's faces. (The net
+    # liquid flow down a bottom cross-section is not it: inlet 3's upflow is in
+    # that, and it put the liquor into the vessel through the outlet at the start.)
     j = lay.names.index("ufo")
-    x[lay.offsets[j] : lay.offsets[j + 1]] = -liquid_flow_down(cfg, cfg.height - 1e-9) / (2 * math.pi) / ((1 - a_row[-1]) * area[-1])
-    x[lay.offsets[lay.names.index("uOut")]] = q_s / (a_row[-1] * g.area_y[g.ykind[g.nz] == OUTLET].sum())
+    outlet = g.ykind[g.nz] == OUTLET
+    q_f = (1 - ph.a_in) * ph.u_in * g.area_y[g.ykind[0] == INLET].sum()
+    x[lay.offsets[j] : lay.offsets[j + 1]] = -q_f / ((1 - a_row[-1]) * g.area_y[outlet].sum())
+    x[lay.offsets[lay.names.index("uOut")]] = q_s / (a_row[-1] * g.area_y[outlet].sum())
     return x
 
 

@@ -22,8 +22,8 @@ from typing import Any
 from .. import toolchain
 from ..casefiles import create_case, render_tree, run_utility
 from ..errors import UserError
-from ..params import (friction_angles, parse_choice, parse_count, parse_eta_interpolation, parse_float,
-                      parse_regularisation, require_positive)
+from ..params import (WALL_CELL_SHEARS, friction_angles, parse_choice, parse_count, parse_eta_interpolation,
+                      parse_float, parse_regularisation, parse_wall_cell_shear, require_positive)
 from ..paths import TEMPLATES_DIR
 from .config import DEFAULT_CONFIG, load_vessel_config, with_inlet_solid_pressure
 from .initial import MappedStart, continuation_start, map_fields, mapped_start
@@ -151,6 +151,7 @@ class VesselSpec:
     map_from: MappedStart | None = None  # the fields it starts from (--map-from), else the uniform start
     eta_interpolation: str = "linear"  # of r_s eta to the faces in the solid Laplacian: linear | harmonic
     solver: str = SOLVER  # granularTwoPhaseFoam | coupled (SOLVERS)
+    wall_cell_shear: str = WALL_CELL_SHEARS[0]  # coupled: with-slip | without-slip (params.WALL_CELL_SHEARS)
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -181,6 +182,7 @@ def vessel_spec_from_args(
     map_from: Path | None = None,
     eta_interpolation: str | None = None,
     solver: str | None = None,
+    wall_cell_shear: str | None = None,
 ) -> VesselSpec:
     """Validated spec from CLI values (None = default); UserError names the flag or field.
     The coupled solver's defaults differ: the smooth regularisation (its arclength
@@ -190,7 +192,7 @@ def vessel_spec_from_args(
         raise UserError(f"--preset: '{preset}' is not a preset; use one of: {', '.join(PRESETS)}")
     p = PRESETS[preset]
     given = {"--phi": phi, "--phi-wall": phi_wall, "--d0": d0, "--regularisation": regularisation,
-             "--eta-interpolation": eta_interpolation}
+             "--eta-interpolation": eta_interpolation, "--wall-cell-shear": wall_cell_shear}
     if p.rheology != "MohrCoulomb" and any(v is not None for v in given.values()):
         flag = next(k for k, v in given.items() if v is not None)
         raise UserError(f"{flag}: {preset} is viscous and takes no Mohr-Coulomb parameter; drop {flag} or use --preset paper-case3")
@@ -203,8 +205,12 @@ def vessel_spec_from_args(
     reg = parse_regularisation("--regularisation", "smooth" if mc_coupled and regularisation is None else regularisation)
     eta_int = parse_eta_interpolation("--eta-interpolation",
                                       "harmonic" if mc_coupled and eta_interpolation is None else eta_interpolation)
+    shear = parse_wall_cell_shear("--wall-cell-shear", wall_cell_shear)
     if coupled:
         _check_coupled(p.rheology, dd, reg, map_from)
+    elif wall_cell_shear is not None:
+        raise UserError("--wall-cell-shear: only the coupled solver has this choice; add --solver coupled "
+                        "or drop --wall-cell-shear")
     default_cap = COUPLED_MAX_ITERATIONS if coupled else p.max_iterations
     cap = (default_cap if max_iterations is None
            else parse_count("--max-iterations", max_iterations, "the iteration cap, e.g. 5000"))
@@ -217,11 +223,16 @@ def vessel_spec_from_args(
         cfg = with_inlet_solid_pressure(cfg, None)
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
     start = mapped_start(map_from, cfg.to_dict()) if map_from is not None else None
-    note = coupled_grid_note(p.rheology, nr, nz) if coupled else fine_grid_note(p.rheology, dd, nr, nz, cap)
+    note = coupled_grid_note(p.rheology, nr, nz, shear, _zoned(cfg)) if coupled else fine_grid_note(p.rheology, dd, nr, nz, cap)
     for w in warnings + ([note] if note else []):
         print(w, file=sys.stderr)
     return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start, eta_int,
-                      slv)
+                      slv, shear)
+
+
+def _zoned(cfg: VesselConfig) -> bool:
+    """Inlets 1 and 2 both have a fixed source zone (zone_radius and zone_height)."""
+    return all(s.zone_radius is not None and s.zone_height is not None for s in (cfg.ports.inlet1, cfg.ports.inlet2))
 
 
 def _check_coupled(rheology: str, d0: float, regularisation: str, map_from: Path | None) -> None:
@@ -237,14 +248,16 @@ def _check_coupled(rheology: str, d0: float, regularisation: str, map_from: Path
                         "or give smooth")
 
 
-def coupled_grid_note(rheology: str, nr: int, nz: int) -> str | None:
-    """One line for a coupled Mohr-Coulomb set-up finer than any on which its
-    first stage has converged; None otherwise."""
+def coupled_grid_note(rheology: str, nr: int, nz: int, shear: str = WALL_CELL_SHEARS[0], zoned: bool = False) -> str | None:
+    """One line for a coupled Mohr-Coulomb set-up finer than COUPLED_CONVERGED_GRID
+    without what its first stage has converged with there (the wall cells' shear
+    rate without the slip, and fixed source zones for inlets 1 and 2); None otherwise."""
     gr, gz = COUPLED_CONVERGED_GRID
-    if rheology != "MohrCoulomb" or nr * nz <= gr * gz:
+    if rheology != "MohrCoulomb" or nr * nz <= gr * gz or (shear == "without-slip" and zoned):
         return None
-    return (f"note: the coupled solver's first stage (d0 = 0.1 1/s) has converged on grids up to {gr}x{gz} "
-            f"(README, coupled); on {nr}x{nz} expect the run to end not converged")
+    return (f"note: above {gr}x{gz} the coupled solver's first stage (d0 = 0.1 1/s) has converged only with "
+            f"--wall-cell-shear without-slip and fixed source zones for inlets 1 and 2 (zone_radius, zone_height "
+            f"in the case file; README, coupled); on {nr}x{nz} without them expect the run to end not converged")
 
 
 def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str | None:
@@ -299,11 +312,12 @@ def setup_vessel(
     map_from: Path | None = None,
     eta_interpolation: str | None = None,
     solver: str | None = None,
+    wall_cell_shear: str | None = None,
 ) -> Path:
     """map_from: a vessel case (or one of its time folders) whose fields start
     this one (initial.py); solver: granularTwoPhaseFoam (None) or coupled."""
     spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0, max_iterations, regularisation, map_from,
-                                 eta_interpolation, solver)
+                                 eta_interpolation, solver, wall_cell_shear)
     start = spec.map_from
     toolchain.require_runtime()
     build = toolchain.require_build()

@@ -43,6 +43,10 @@ LOG = f"log.{SOLVER}"
 FIRST_D0 = 0.1  # 1/s: the Mohr-Coulomb stage solved from the start
 TOL = 1e-8  # rms of the scaled residual at which a state is converged
 FIRST_STAGE_ITERATIONS = 200  # Newton iterations the first stage may take
+# turning points the branch may pass before the run gives up on it (the iteration
+# cap bounds it too): on 36x82 with --wall-cell-shear without-slip the branch
+# snakes through four (two pairs, near d0 = 0.0105 and 0.0013) before it reaches 1e-5
+MAX_FOLDS = 12
 ETA_MEAN = {"linear": "arithmetic", "harmonic": "harmonic"}  # --eta-interpolation -> Physics.eta_mean
 
 
@@ -262,7 +266,7 @@ def _branch(eq: Equations, x: np.ndarray, d0_from: float, target: float, height:
             progress.update(count["it"], seen["conv"])
         return count["it"] < cap
 
-    br = follow_branch(e, x, height, d0_stop=target, max_steps=cap, tol=TOL, on_point=on_point)
+    br = follow_branch(e, x, height, d0_stop=target, max_steps=cap, tol=TOL, on_point=on_point, max_folds=MAX_FOLDS)
     if br.ended == "d0 reached":
         seen["status"] = "converged"
     else:

@@ -812,9 +812,9 @@ def test_mohr_coulomb_setup_finer_than_18x41_gets_a_note(capsys):
     assert fine_grid_note("MohrCoulomb", 1e-5, 18, 41, 5000) is None
 
 
-def test_coupled_setup_above_36x82_gets_a_note_unless_set_up_as_it_converged(capsys, tmp_path):
+def test_coupled_setup_above_36x82_gets_a_note_unless_its_sources_are_zoned(capsys, tmp_path):
     """Above 36x82 the coupled first stage has converged (72x164, README) only
-    with the wall cells' shear rate without the slip and fixed source zones."""
+    with fixed source zones for inlets 1 and 2."""
     from foamgran.vessel.setup import coupled_grid_note, vessel_spec_from_args
 
     zoned = tmp_path / "zones.toml"
@@ -823,12 +823,12 @@ def test_coupled_setup_above_36x82_gets_a_note_unless_set_up_as_it_converged(cap
         text = text.replace(port, port + "zone_radius = 0.05\nzone_height = 0.3\n")
     zoned.write_text(text)
     for kwargs, noted in ((dict(grid="72x164"), True), (dict(grid="72x164", wall_cell_shear="without-slip"), True),
-                          (dict(grid="72x164", config=zoned), True),
+                          (dict(grid="72x164", config=zoned), False),
                           (dict(grid="72x164", config=zoned, wall_cell_shear="without-slip"), False),
                           (dict(grid="36x82"), False)):
         vessel_spec_from_args("paper-case3", solver="coupled", **kwargs)
         err = capsys.readouterr().err
         assert ("note:" in err) == noted, (kwargs, err)
         if noted:
-            assert "--wall-cell-shear without-slip" in err and "zone_radius" in err
+            assert "zone_radius" in err and "72x164" in err
     assert coupled_grid_note("viscous", 72, 164) is None

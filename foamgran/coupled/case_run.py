@@ -237,9 +237,9 @@ def _first_stage(eq: Equations, cfg, resumed, log: _Log, writer: _Writer, progre
     floor = ph.r_loose + 1e-3  # r_s held above the loose limit from this start (newton.solve_continuation)
     # Picard in the rheology, as newton.solve_continuation's first stage; where that
     # stalls, exact Newton from the same start. Neither converges every case the
-    # other does (measured: 36x82 with fixed source zones and the wall cells'
-    # shear without the slip stalls with Picard and takes 20 exact iterations;
-    # 18x41 without the zones converges with Picard and stalls exact)
+    # other does (measured: 72x164 with fixed source zones stalls with Picard and
+    # takes 19 exact iterations, 36x82 with them and the wall cells' shear without
+    # the slip 20; 18x41 without the zones converges with Picard and stalls exact)
     xs, res = solve_stage(eq, x, Controls(TOL, True, floor), max_iter=min(FIRST_STAGE_ITERATIONS, cap), monitor=monitor)
     if not res.converged and res.iterations < cap:
         log(f"The Picard steps stalled at residual {res.residual:.3e} after {res.iterations} iterations; "

@@ -223,7 +223,7 @@ def vessel_spec_from_args(
         cfg = with_inlet_solid_pressure(cfg, None)
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
     start = mapped_start(map_from, cfg.to_dict()) if map_from is not None else None
-    note = coupled_grid_note(p.rheology, nr, nz, shear, _zoned(cfg)) if coupled else fine_grid_note(p.rheology, dd, nr, nz, cap)
+    note = coupled_grid_note(p.rheology, nr, nz, _zoned(cfg)) if coupled else fine_grid_note(p.rheology, dd, nr, nz, cap)
     for w in warnings + ([note] if note else []):
         print(w, file=sys.stderr)
     return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start, eta_int,
@@ -248,16 +248,16 @@ def _check_coupled(rheology: str, d0: float, regularisation: str, map_from: Path
                         "or give smooth")
 
 
-def coupled_grid_note(rheology: str, nr: int, nz: int, shear: str = WALL_CELL_SHEARS[0], zoned: bool = False) -> str | None:
+def coupled_grid_note(rheology: str, nr: int, nz: int, zoned: bool = False) -> str | None:
     """One line for a coupled Mohr-Coulomb set-up finer than COUPLED_CONVERGED_GRID
-    without what its first stage has converged with there (the wall cells' shear
-    rate without the slip, and fixed source zones for inlets 1 and 2); None otherwise."""
+    without fixed source zones for inlets 1 and 2, which its first stage has
+    converged with on 72x164 (README); None otherwise."""
     gr, gz = COUPLED_CONVERGED_GRID
-    if rheology != "MohrCoulomb" or nr * nz <= gr * gz or (shear == "without-slip" and zoned):
+    if rheology != "MohrCoulomb" or nr * nz <= gr * gz or zoned:
         return None
     return (f"note: above {gr}x{gz} the coupled solver's first stage (d0 = 0.1 1/s) has converged only with "
-            f"--wall-cell-shear without-slip and fixed source zones for inlets 1 and 2 (zone_radius, zone_height "
-            f"in the case file; README, coupled); on {nr}x{nz} without them expect the run to end not converged")
+            f"fixed source zones for inlets 1 and 2 (zone_radius, zone_height in the case file; README, coupled); "
+            f"on {nr}x{nz} without them expect the run to end not converged")
 
 
 def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str | None:

@@ -58,8 +58,8 @@ def _parser() -> argparse.ArgumentParser:
                     "solver: case 3 to d0 = 1e-5 by arclength; defaults --regularisation smooth, --eta-interpolation harmonic)")
     ve.add_argument("--wall-cell-shear", metavar="FORM",
                     help="--solver coupled: the wall cells' shear rate with-slip (default: the slip at the wall over "
-                    "half a cell, as granularTwoPhaseFoam) | without-slip (their bulk deformation only; case 3 converges "
-                    "on finer grids, README)")
+                    "half a cell, as granularTwoPhaseFoam) | without-slip (their bulk deformation only; with it case 3's "
+                    "first stage converges with Picard steps on 45x103 and, with fixed source zones, on 72x164; README)")
     ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
     ve.add_argument("--map-from", metavar="CASE", type=Path,

@@ -169,9 +169,10 @@ def test_the_start_lets_the_main_inlets_liquor_out_through_the_outlet():
 
 def test_case3_first_stage_on_45x103_converges_without_the_slip_in_the_wall_cells_delta():
     # With the slip at the wall in the wall cells' Delta (the default, as the OpenFOAM
-    # solver's gradient has it) the d0 = 0.1 stage stalls from 45x103 on, the
-    # residual at the wall column under the inlet (|R| 0.54 after 28 iterations,
-    # README); without it the stage converges (measured: 38 Picard iterations)
+    # solver's gradient has it) the d0 = 0.1 stage's Picard steps stall from 45x103
+    # on, the residual at the wall column under the inlet (|R| 0.54 after 28
+    # iterations with the start before its outlet was corrected; notebook, "The wall
+    # cells' shear rate"); without it the stage converges (measured: 38 iterations)
     cfg = _cfg()
     ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True, wall_slip_in_delta=False)
     eq = Equations(vessel_grid(cfg, 45, 103), ph)

@@ -7,6 +7,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+import scipy.sparse as sp
 
 from foamgran.coupled.arclength import follow_branch
 from foamgran.coupled.equations import Equations
@@ -141,6 +142,15 @@ def test_case3_reaches_the_papers_d0_on_18x41_with_the_harmonic_corner_eta():
     assert end.loose == () and end.r_s_min > 0.356
     e = eq.with_physics(replace(eq.ph, d0=1e-5))
     assert np.sqrt(np.mean(e.residual(br.x) ** 2)) < 1e-8
+    # the chord corrector (a Jacobian LU reused while the residual falls fast) lands
+    # on the state a new LU at every corrector iteration lands on, with fewer LUs
+    newton = follow_branch(eq, x, cfg.height, d0_stop=1e-5, max_steps=300, ds_max=5.0, chord=False)
+    assert newton.ended == "d0 reached" and newton.folds == []
+    assert br.factorizations < 0.5 * newton.factorizations
+    depths_mid = (0.5, 3.0, 6.0, 9.0, 11.5)
+    P_chord = np.array(mid_radius_P(e, br.x, depths_mid, cfg.height))
+    P_newton = np.array(mid_radius_P(e, newton.x, depths_mid, cfg.height))
+    assert np.max(np.abs(P_chord - P_newton)) < 1e-4 * P_newton.max()
     mb = mass_balance(e, br.x)
     assert abs(mb["solid_imbalance"]) < 1e-6 and abs(mb["liquid_imbalance"]) < 1e-6
     # the walls carry the column: P below 0.5 m above the fully mobilised slice
@@ -150,6 +160,28 @@ def test_case3_reaches_the_papers_d0_on_18x41_with_the_harmonic_corner_eta():
     sb = slice_profile(cfg, 45.0, 5000.0)
     slice_mean = float(np.interp(depths, sb.depth_m, sb.P_Pa).mean())
     assert slice_mean < P.mean() < 0.2 * 5.3e3
+
+
+def test_the_bordered_solve_matches_the_whole_bordered_system_near_a_singular_jacobian():
+    # _Factored.bordered eliminates the arclength row by hand (two solves with J's
+    # LU); at a fold J is singular. With J a rank-1 change of a regular matrix that
+    # leaves it 1e-12 from singular, the bordered system itself is regular and its
+    # solution must come out as a direct solve of the whole system gives it (plain
+    # bordering, without the refinement, is off by 2e-4 here)
+    from foamgran.coupled.arclength import _Factored
+    rng = np.random.default_rng(3)
+    n = 60
+    M = sp.random(n, n, density=0.1, random_state=rng) + sp.eye(n) * 4
+    u, w = rng.standard_normal(n), rng.standard_normal(n)
+    # J = M - (1 - 1e-12) (M y)(w^T)/(w^T y) with y = M^-1 u: J y = 1e-12 u
+    y = np.linalg.solve(M.toarray(), u)
+    J = sp.csc_matrix(M.toarray() - (1 - 1e-12) * np.outer(M @ y, w) / (w @ y))
+    rs, tz, r = rng.standard_normal(n), rng.standard_normal(n), rng.standard_normal(n)
+    ts, c = 0.3, 0.7
+    A = np.block([[J.toarray(), rs[:, None]], [tz[None, :], np.array([[ts]])]])
+    want = np.linalg.solve(A, -np.concatenate([r, [c]]))
+    dz, dss = _Factored(J).bordered(r, rs, tz, ts, c)
+    assert np.linalg.norm(np.concatenate([dz, [dss]]) - want) < 1e-10 * np.linalg.norm(want)
 
 
 def test_the_start_lets_the_main_inlets_liquor_out_through_the_outlet():

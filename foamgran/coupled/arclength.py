@@ -11,7 +11,11 @@ d0 can pass; the branch may turn down again later).
 
 The corrector needs the true Jacobian, so the rheology is differentiated exactly
 (no Picard) and the smooth regularisation is used: the max() form has a kink at
-Delta = d0 where the Jacobian jumps.
+Delta = d0 where the Jacobian jumps. It is a chord method: the LU of one
+Jacobian serves the iterations after it, and of later steps, until the residual
+falls by less than CHORD_RATE in an iteration; the arclength row is eliminated by
+bordering, with iterative refinement for the nearly singular J at a fold. On
+72x164 a Jacobian and its LU take ~7 s, a chord iteration a fiftieth of that.
 """
 
 from __future__ import annotations
@@ -31,6 +35,13 @@ from .newton import Log, _rms
 from .report import mid_radius_P
 
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)  # mid-radius P samples (m below the top)
+# corrector: a new Jacobian LU when the residual fell by less than this factor in
+# the last iteration (a 72x164 LU costs as much as ~50 chord iterations; on 36x82
+# 0.65 took 42 LUs and 0.5 79 to the same state, 0.8 left the steps too small)
+CHORD_RATE = 0.65
+MAX_CORRECTOR = 30  # corrector iterations per attempt at one step
+GROW_ITERATIONS = 6  # a step that took at most this many iterations lets the next grow
+REFINEMENTS = 3  # of a bordered solve (_Factored.bordered)
 
 
 @dataclass(frozen=True)
@@ -51,24 +62,63 @@ class Branch:
     ended: str  # why the continuation stopped
     seconds: float
     states: list[np.ndarray]  # every point's state, if asked for (keep_states)
+    factorizations: int = 0  # Jacobian LUs built
 
 
-def _tangent(eq: Equations, x: np.ndarray, s: float, scale: np.ndarray) -> np.ndarray:
+class _Factored:
+    """The LU of a column-scaled Jacobian dR/dz and its bordered solve.
+
+    The arclength system [[J, R_s], [t_z, t_s]] is solved by bordering (two solves
+    with J's LU and the constraint eliminated by hand): SuperLU's fill for the
+    bordered matrix, whose last row is dense, is far larger than for J. The same LU
+    is reused by later corrector iterations (chord steps) until their residual
+    stops falling fast: a 72x164 LU costs ~5 s, a solve with it ~0.2 s."""
+
+    def __init__(self, J: sp.csc_matrix) -> None:
+        self.J = J.tocsc()
+        self.lu = spla.splu(self.J)
+
+    def solve(self, b: np.ndarray) -> np.ndarray:
+        return self.lu.solve(b)
+
+    def bordered(self, r: np.ndarray, rs: np.ndarray, tz: np.ndarray, ts: float, c: float) -> tuple[np.ndarray, float]:
+        """(dz, ds) with J dz + R_s ds = -r and tz . dz + ts ds = -c. Near a fold J is
+        almost singular and plain bordering loses digits; a few rounds of iterative
+        refinement on the whole system win them back."""
+        b = self.solve(rs)
+        den = ts - tz @ b
+        dz, dss = np.zeros_like(r), 0.0
+        er, ec = -r, -c
+        for _ in range(REFINEMENTS + 1):
+            a = self.solve(er)
+            e = (ec - tz @ a) / den
+            dz, dss = dz + a - e * b, dss + e
+            er = -r - (self.J @ dz + rs * dss)
+            ec = -c - (tz @ dz + ts * dss)
+            if np.linalg.norm(er) <= 1e-10 * np.linalg.norm(r):
+                break
+        return dz, float(dss)
+
+
+def _jacobian(eq: Equations, x: np.ndarray, s: float, scale: np.ndarray, r: np.ndarray) -> sp.csc_matrix:
+    """Column-scaled Jacobian dR/dz at (x, s), R(x, s) = r. Called only once r has
+    been found not converged: a Jacobian costs ~180 residuals."""
+    return (ColouredJacobian(_at(eq, s))(x, r, picard=False) @ sp.diags(scale)).tocsc()
+
+
+def _ds_derivative(eq: Equations, x: np.ndarray, s: float, r: np.ndarray) -> np.ndarray:
+    """dR/ds at (x, s) by a one-sided difference (one residual)."""
+    h = 1e-5
+    return (_at(eq, s + h).residual(x) - r) / h
+
+
+def _tangent(lu: _Factored, eq: Equations, x: np.ndarray, s: float) -> np.ndarray:
     """Unit tangent (dz, ds) of the branch at (x, s), z = x / scale, towards smaller d0."""
-    J, rs = _linearise(eq, x, s, scale, _at(eq, s).residual(x))
-    tz = spla.spsolve(J.tocsc(), -rs)
+    rs = _ds_derivative(eq, x, s, _at(eq, s).residual(x))
+    tz = lu.solve(-rs)
     v = np.concatenate([tz, [1.0]])
     v /= np.linalg.norm(v)
     return -v if v[-1] > 0 else v
-
-
-def _linearise(eq: Equations, x: np.ndarray, s: float, scale: np.ndarray, r: np.ndarray) -> tuple[sp.csc_matrix, np.ndarray]:
-    """Column-scaled Jacobian dR/dz and dR/ds (one-sided difference) at (x, s), R(x, s) = r.
-    Called only once r has been found not converged: a Jacobian costs ~180 residuals."""
-    J = ColouredJacobian(_at(eq, s))(x, r, picard=False) @ sp.diags(scale)
-    h = 1e-5
-    rs = (_at(eq, s + h).residual(x) - r) / h
-    return J.tocsc(), rs
 
 
 def _at(eq: Equations, s: float) -> Equations:
@@ -83,22 +133,29 @@ def _point(eq: Equations, x: np.ndarray, s: float, its: int, dsds: float, height
     return BranchPoint(math.exp(s), its, dsds, float(a.min()), loose, tuple(float(q) for q in P))
 
 
-def _land(eq: Equations, z_prev: np.ndarray, s_prev: float, z: np.ndarray, s: float, s_stop: float, scale: np.ndarray,
-          tol: float) -> np.ndarray | None:
-    """The state at exactly s_stop, by Newton at fixed d0 from the secant's
-    interpolation between the last two points; None if it does not converge."""
+def _land(eq: Equations, lu: _Factored, z_prev: np.ndarray, s_prev: float, z: np.ndarray, s: float, s_stop: float,
+          scale: np.ndarray, tol: float) -> tuple[np.ndarray | None, int]:
+    """The state at exactly s_stop, by chord-Newton at fixed d0 from the secant's
+    interpolation between the last two points (None if it does not converge), and
+    the LUs it built."""
     w = (s_stop - s_prev) / (s - s_prev)
     zz = z_prev + w * (z - z_prev)
-    for _ in range(10):
-        r = _at(eq, s_stop).residual(zz * scale)
-        if _rms(r) < tol:
-            return zz
-        J, _rs = _linearise(eq, zz * scale, s_stop, scale, r)
-        d = spla.spsolve(J, -r)
+    e = _at(eq, s_stop)
+    prev, age, built = math.inf, -1, 0
+    for _ in range(MAX_CORRECTOR):
+        r = e.residual(zz * scale)
+        norm = _rms(r)
+        if norm < tol:
+            return zz, built
+        if norm > CHORD_RATE * prev:
+            if built and age == 1 and norm >= prev:
+                return None, built
+            lu, age, built = _Factored(_jacobian(eq, zz * scale, s_stop, scale, r)), 0, built + 1
+        d = lu.solve(-r)
         if not np.all(np.isfinite(d)):
-            return None
-        zz = zz + d
-    return zz if _rms(_at(eq, s_stop).residual(zz * scale)) < tol else None
+            return None, built
+        zz, prev, age = zz + d, norm, age + 1
+    return None, built
 
 
 def follow_branch(
@@ -114,20 +171,25 @@ def follow_branch(
     keep_states: bool = False,
     log: Log = None,
     on_point: Callable[["BranchPoint", np.ndarray], bool] | None = None,
+    chord: bool = True,
 ) -> Branch:
     """Follow the branch through the converged state x of eq (eq.ph.d0) towards
     smaller d0. Stops at d0_stop, after max_steps, when the corrector fails at the
     smallest step, or at the max_folds-th turning point. `ds` is the
     step in the scaled unknowns (r_s in 0.01, p in 100 Pa, speeds in u_in).
     on_point(point, state) is called at every converged point (the last: the
-    state landed on d0_stop); if it returns False the continuation stops there."""
+    state landed on d0_stop); if it returns False the continuation stops there.
+    chord: reuse a Jacobian's LU while the corrector's residual falls by at least
+    CHORD_RATE per iteration (False: a new LU at every corrector iteration)."""
     if not eq.ph.smooth:
         raise ValueError("follow_branch needs the smooth regularisation (Physics.smooth): max() has a kink at d0")
     t0 = time.perf_counter()
     scale = ColouredJacobian(eq).typical(x)
     s = math.log(eq.ph.d0)
     z = x / scale
-    v = _tangent(eq, x, s, scale)
+    lu = _Factored(_jacobian(eq, x, s, scale, eq.residual(x)))
+    factorizations = 1
+    v = _tangent(lu, eq, x, s)
     points = [_point(eq, x, s, 0, float(v[-1]), height)]
     folds: list[float] = []
     states = [x.copy()] if keep_states else []
@@ -136,18 +198,25 @@ def follow_branch(
         zz, ss, its, ok = z, s, 0, False
         for _attempt in range(8):
             zz, ss = z + ds * v[:-1], s + ds * v[-1]
-            for its in range(1, 11):
+            prev, age, built = math.inf, -1, 0  # age: iterations since lu was built (-1: before this attempt)
+            for its in range(1, (MAX_CORRECTOR if chord else 10) + 1):
                 r = _at(eq, ss).residual(zz * scale)
                 c = v[:-1] @ (zz - z) + v[-1] * (ss - s) - ds
-                if _rms(r) < tol and abs(c) < 1e-10:
+                norm = _rms(r)
+                if norm < tol and abs(c) < 1e-10:
                     ok = True
                     break
-                J, rs = _linearise(eq, zz * scale, ss, scale, r)
-                A = sp.bmat([[J, sp.csc_matrix(rs[:, None])], [sp.csr_matrix(v[:-1][None, :]), sp.csr_matrix([[v[-1]]])]]).tocsc()
-                d = spla.spsolve(A, -np.concatenate([r, [c]]))
-                if not np.all(np.isfinite(d)) or abs(ss + d[-1] - s) > 0.5:
+                if not chord or (its > 1 and norm > CHORD_RATE * prev):
+                    if chord and (built and age == 1 and norm >= prev or built == 10):
+                        break  # Newton's own step made it worse, or ten LUs: a shorter step
+                    lu, age, built = _Factored(_jacobian(eq, zz * scale, ss, scale, r)), 0, built + 1
+                    factorizations += 1
+                rs = _ds_derivative(eq, zz * scale, ss, r)
+                dz, dss = lu.bordered(r, rs, v[:-1], float(v[-1]), c)
+                age = max(age, 0) + 1
+                if not np.all(np.isfinite(dz)) or abs(ss + dss - s) > 0.5:
                     break  # diverging: a shorter step
-                zz, ss = zz + d[:-1], ss + d[-1]
+                zz, ss, prev = zz + dz, ss + dss, norm
             if ok:
                 break
             ds *= 0.5
@@ -169,19 +238,20 @@ def follow_branch(
         if keep_states:
             states.append(xn)
         if log:
-            log(f"  d0 {p.d0:.5g} its {its} dlnd0/dsigma {p.dsdsigma:+.2e} r_s min {p.r_s_min:.4f} loose {len(p.loose)} P {[round(q) for q in p.P_mid]}")
-        if its <= 3:
+            log(f"  d0 {p.d0:.5g} its {its} LUs {factorizations} ds {ds:.3g} dlnd0/dsigma {p.dsdsigma:+.2e} r_s min {p.r_s_min:.4f} "
+                f"loose {len(p.loose)} P {[round(q) for q in p.P_mid]}")
+        if its <= (GROW_ITERATIONS if chord else 3):
             ds = min(ds * 1.5, ds_max)
         if p.d0 > d0_stop and on_point is not None and on_point(p, xn) is False:
             ended = "stopped by the caller"
             break
         if p.d0 <= d0_stop:
-            z = _land(eq, z_prev, s_prev, z, s, math.log(d0_stop), scale, tol)
-            if z is None:
+            landed, built = _land(eq, lu, z_prev, s_prev, z, s, math.log(d0_stop), scale, tol)
+            factorizations += built
+            if landed is None:
                 ended = "d0 passed, not solved at it"
-                z = zz
             else:  # the last point becomes the state at d0_stop
-                s = math.log(d0_stop)
+                z, s = landed, math.log(d0_stop)
                 ended = "d0 reached"
                 points[-1] = _point(eq, z * scale, s, p.iterations, p.dsdsigma, height)
                 if keep_states:
@@ -192,4 +262,4 @@ def follow_branch(
         if len(folds) >= max_folds:
             ended = f"{len(folds)} turning points"
             break
-    return Branch(points, z * scale, folds, ended, time.perf_counter() - t0, states)
+    return Branch(points, z * scale, folds, ended, time.perf_counter() - t0, states, factorizations)

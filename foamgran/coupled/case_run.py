@@ -278,6 +278,8 @@ def _branch(eq: Equations, x: np.ndarray, d0_from: float, target: float, height:
         return count["it"] < cap
 
     br = follow_branch(e, x, height, d0_stop=target, max_steps=cap, tol=TOL, on_point=on_point, max_folds=MAX_FOLDS)
+    log(f"Branch: {len(br.points) - 1} points, {len(br.folds)} turning points, {br.factorizations} Jacobian LUs, "
+        f"{br.seconds:.0f} s ({br.ended})")
     if br.ended == "d0 reached":
         seen["status"] = "converged"
     else:

@@ -15,7 +15,8 @@ Delta = d0 where the Jacobian jumps. It is a chord method: the LU of one
 Jacobian serves the iterations after it, and of later steps, until the residual
 falls by less than CHORD_RATE in an iteration; the arclength row is eliminated by
 bordering, with iterative refinement for the nearly singular J at a fold. On
-72x164 a Jacobian and its LU take ~7 s, a chord iteration a fiftieth of that.
+72x164 a Jacobian and its LU take ~6 s; a chord iteration (two residuals and a
+few triangular solves) ~0.15 s.
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ from .report import mid_radius_P
 
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)  # mid-radius P samples (m below the top)
 # corrector: a new Jacobian LU when the residual fell by less than this factor in
-# the last iteration (a 72x164 LU costs as much as ~50 chord iterations; on 36x82
+# the last iteration (a 72x164 LU costs as much as ~40 chord iterations; on 36x82
 # 0.65 took 42 LUs and 0.5 79 to the same state, 0.8 left the steps too small)
 CHORD_RATE = 0.65
 MAX_CORRECTOR = 30  # corrector iterations per attempt at one step
@@ -72,7 +73,7 @@ class _Factored:
     with J's LU and the constraint eliminated by hand): SuperLU's fill for the
     bordered matrix, whose last row is dense, is far larger than for J. The same LU
     is reused by later corrector iterations (chord steps) until their residual
-    stops falling fast: a 72x164 LU costs ~5 s, a solve with it ~0.2 s."""
+    stops falling fast."""
 
     def __init__(self, J: sp.csc_matrix) -> None:
         self.J = J.tocsc()

@@ -70,10 +70,10 @@ class _Factored:
     """The LU of a column-scaled Jacobian dR/dz and its bordered solve.
 
     The arclength system [[J, R_s], [t_z, t_s]] is solved by bordering (two solves
-    with J's LU and the constraint eliminated by hand): SuperLU's fill for the
-    bordered matrix, whose last row is dense, is far larger than for J. The same LU
-    is reused by later corrector iterations (chord steps) until their residual
-    stops falling fast."""
+    with J's LU and the constraint eliminated by hand), so that an LU does not
+    hold one step's tangent (the bordered matrix's dense last row) and can serve
+    the steps after it. It is reused by later corrector iterations (chord steps)
+    until their residual stops falling fast."""
 
     def __init__(self, J: sp.csc_matrix) -> None:
         self.J = J.tocsc()

@@ -41,6 +41,7 @@ DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)  # mid-radius P samples (m below the top)
 # 0.65 took 42 LUs and 0.5 79 to the same state, 0.8 left the steps too small)
 CHORD_RATE = 0.65
 MAX_CORRECTOR = 30  # corrector iterations per attempt at one step
+MAX_LUS = 10  # Jacobian LUs per attempt
 GROW_ITERATIONS = 6  # a step that took at most this many iterations lets the next grow
 REFINEMENTS = 3  # of a bordered solve (_Factored.bordered)
 
@@ -101,6 +102,17 @@ class _Factored:
         return dz, float(dss)
 
 
+def _chord_verdict(norm: float, prev: float, age: int, built: int) -> str:
+    """After a chord iteration's residual norm (prev: the one before): "keep" the
+    LU, build a "new" one, or "stop" (the step of an LU built at the last iterate
+    made the residual worse, or MAX_LUS were built)."""
+    if norm <= CHORD_RATE * prev:
+        return "keep"
+    if built and age == 1 and norm >= prev or built == MAX_LUS:
+        return "stop"
+    return "new"
+
+
 def _jacobian(eq: Equations, x: np.ndarray, s: float, scale: np.ndarray, r: np.ndarray) -> sp.csc_matrix:
     """Column-scaled Jacobian dR/dz at (x, s), R(x, s) = r. Called only once r has
     been found not converged: a Jacobian costs ~180 residuals."""
@@ -113,9 +125,10 @@ def _ds_derivative(eq: Equations, x: np.ndarray, s: float, r: np.ndarray) -> np.
     return (_at(eq, s + h).residual(x) - r) / h
 
 
-def _tangent(lu: _Factored, eq: Equations, x: np.ndarray, s: float) -> np.ndarray:
-    """Unit tangent (dz, ds) of the branch at (x, s), z = x / scale, towards smaller d0."""
-    rs = _ds_derivative(eq, x, s, _at(eq, s).residual(x))
+def _tangent(lu: _Factored, eq: Equations, x: np.ndarray, s: float, r: np.ndarray) -> np.ndarray:
+    """Unit tangent (dz, ds) of the branch at (x, s), z = x / scale, towards smaller d0
+    (r: the residual there)."""
+    rs = _ds_derivative(eq, x, s, r)
     tz = lu.solve(-rs)
     v = np.concatenate([tz, [1.0]])
     v /= np.linalg.norm(v)
@@ -148,9 +161,10 @@ def _land(eq: Equations, lu: _Factored, z_prev: np.ndarray, s_prev: float, z: np
         norm = _rms(r)
         if norm < tol:
             return zz, built
-        if norm > CHORD_RATE * prev:
-            if built and age == 1 and norm >= prev:
-                return None, built
+        verdict = _chord_verdict(norm, prev, age, built)
+        if verdict == "stop":
+            return None, built
+        if verdict == "new":
             lu, age, built = _Factored(_jacobian(eq, zz * scale, s_stop, scale, r)), 0, built + 1
         d = lu.solve(-r)
         if not np.all(np.isfinite(d)):
@@ -188,9 +202,10 @@ def follow_branch(
     scale = ColouredJacobian(eq).typical(x)
     s = math.log(eq.ph.d0)
     z = x / scale
-    lu = _Factored(_jacobian(eq, x, s, scale, eq.residual(x)))
+    r0 = eq.residual(x)
+    lu = _Factored(_jacobian(eq, x, s, scale, r0))
     factorizations = 1
-    v = _tangent(lu, eq, x, s)
+    v = _tangent(lu, eq, x, s, r0)
     points = [_point(eq, x, s, 0, float(v[-1]), height)]
     folds: list[float] = []
     states = [x.copy()] if keep_states else []
@@ -207,9 +222,10 @@ def follow_branch(
                 if norm < tol and abs(c) < 1e-10:
                     ok = True
                     break
-                if not chord or (its > 1 and norm > CHORD_RATE * prev):
-                    if chord and (built and age == 1 and norm >= prev or built == 10):
-                        break  # Newton's own step made it worse, or ten LUs: a shorter step
+                verdict = _chord_verdict(norm, prev, age, built) if chord else "new"
+                if verdict == "stop":
+                    break  # a shorter step
+                if verdict == "new":
                     lu, age, built = _Factored(_jacobian(eq, zz * scale, ss, scale, r)), 0, built + 1
                     factorizations += 1
                 rs = _ds_derivative(eq, zz * scale, ss, r)

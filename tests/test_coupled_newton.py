@@ -147,9 +147,7 @@ def test_case3_reaches_the_papers_d0_on_18x41_with_the_harmonic_corner_eta():
     newton = follow_branch(eq, x, cfg.height, d0_stop=1e-5, max_steps=300, ds_max=5.0, chord=False)
     assert newton.ended == "d0 reached" and newton.folds == []
     assert br.factorizations < 0.5 * newton.factorizations
-    depths_mid = (0.5, 3.0, 6.0, 9.0, 11.5)
-    P_chord = np.array(mid_radius_P(e, br.x, depths_mid, cfg.height))
-    P_newton = np.array(mid_radius_P(e, newton.x, depths_mid, cfg.height))
+    P_chord, P_newton = np.array(end.P_mid), np.array(newton.points[-1].P_mid)  # at arclength.DEPTHS
     assert np.max(np.abs(P_chord - P_newton)) < 1e-4 * P_newton.max()
     mb = mass_balance(e, br.x)
     assert abs(mb["solid_imbalance"]) < 1e-6 and abs(mb["liquid_imbalance"]) < 1e-6

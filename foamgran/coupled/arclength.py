@@ -214,7 +214,7 @@ def follow_branch(
         zz, ss, its, ok = z, s, 0, False
         for _attempt in range(8):
             zz, ss = z + ds * v[:-1], s + ds * v[-1]
-            prev, age, built = math.inf, -1, 0  # age: iterations since lu was built (-1: before this attempt)
+            prev, age, built = math.inf, -1, 0  # age: iterations since lu was built (read once built)
             for its in range(1, (MAX_CORRECTOR if chord else 10) + 1):
                 r = _at(eq, ss).residual(zz * scale)
                 c = v[:-1] @ (zz - z) + v[-1] * (ss - s) - ds
@@ -230,7 +230,7 @@ def follow_branch(
                     factorizations += 1
                 rs = _ds_derivative(eq, zz * scale, ss, r)
                 dz, dss = lu.bordered(r, rs, v[:-1], float(v[-1]), c)
-                age = max(age, 0) + 1
+                age += 1
                 if not np.all(np.isfinite(dz)) or abs(ss + dss - s) > 0.5:
                     break  # diverging: a shorter step
                 zz, ss, prev = zz + dz, ss + dss, norm

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Idempotent set-up on Debian 12: everything foamgran needs, nothing twice.
 #  1. Debian packages: openfoam (runtime, v1912), g++/make/dpkg-dev (build),
-#     python3-venv; a deb-src entry so `apt-get source openfoam` works.
+#     python3-venv, libmumps-seq-dev + python3-dev + libopenblas0-serial (the
+#     coupled solver's MUMPS LU); a deb-src entry so `apt-get source openfoam` works.
 #  2. OpenFOAM's source package of the installed version (headers, wmake),
 #     unpacked under ~/.cache/foamgran/src (done by `foamgran build`).
 #  3. The virtual environment .venv with foamgran (editable) and its tests.
@@ -21,6 +22,11 @@ command -v make >/dev/null 2>&1 || need+=(make)
 command -v dpkg-source >/dev/null 2>&1 || need+=(dpkg-dev)
 command -v mpirun >/dev/null 2>&1 || need+=(openmpi-bin)
 python3 -c 'import ensurepip, venv' >/dev/null 2>&1 || need+=(python3-venv)
+# python-mumps compiles against Debian's sequential MUMPS (and Python's headers);
+# OpenBLAS makes MUMPS's dense kernels ~3x faster than the reference BLAS
+[ -e /usr/include/dmumps_c.h ] && [ -e /usr/lib/x86_64-linux-gnu/libdmumps_seq.so ] || need+=(libmumps-seq-dev)
+[ -e /usr/include/python3.11/Python.h ] || need+=(python3-dev)
+[ -d /usr/lib/x86_64-linux-gnu/openblas-serial ] || need+=(libopenblas0-serial)
 
 # `apt-get source` needs a deb-src line for Debian's main archive
 if ! grep -RqsE '^(deb-src|Types:.*deb-src)' /etc/apt/sources.list /etc/apt/sources.list.d/; then
@@ -51,7 +57,9 @@ fi
 if [ ! -f "$stamp" ] || ! cmp -s pyproject.toml "$stamp"; then
     echo "bootstrap: installing foamgran and its Python packages into .venv"
     .venv/bin/python -m pip install -q --upgrade pip >/dev/null
-    .venv/bin/python -m pip install -q -e '.[test]'
+    # the venv first on PATH: python-mumps's build runs a `#!/usr/bin/env python`
+    # script, and a bare `python` may be missing or a pyenv shim that fails there
+    PATH="$PWD/.venv/bin:$PATH" .venv/bin/python -m pip install -q -e '.[test]'
     cp pyproject.toml "$stamp"
 fi
 

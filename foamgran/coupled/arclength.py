@@ -15,8 +15,9 @@ Delta = d0 where the Jacobian jumps. It is a chord method: the LU of one
 Jacobian serves the iterations after it, and of later steps, until the residual
 falls by less than CHORD_RATE in an iteration; the arclength row is eliminated by
 bordering, with iterative refinement for the nearly singular J at a fold. On
-72x164 a Jacobian and its LU take ~6 s; a chord iteration (two residuals and a
-few triangular solves) ~0.15 s.
+72x164 a Jacobian and its LU take ~2 s (1.4 s for the coloured Jacobian, 0.56 s
+for MUMPS's LU; with SuperLU's, 4.3 s, ~6 s); a chord iteration (two residuals
+and a few triangular solves) ~0.07 s.
 """
 
 from __future__ import annotations
@@ -28,8 +29,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
+from . import sparse_lu
 from .equations import Equations
 from .jacobian import ColouredJacobian
 from .newton import Log, _rms
@@ -37,8 +38,9 @@ from .report import mid_radius_P
 
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)  # mid-radius P samples (m below the top)
 # corrector: a new Jacobian LU when the residual fell by less than this factor in
-# the last iteration (a 72x164 LU costs as much as ~40 chord iterations; on 36x82
-# 0.65 took 42 LUs and 0.5 79 to the same state, 0.8 left the steps too small)
+# the last iteration (chosen with SuperLU, when a 72x164 Jacobian and LU cost as
+# much as ~40 chord iterations, ~30 with MUMPS; on 36x82 0.65 took 42 LUs and 0.5
+# 79 to the same state and about the same iterations, 0.8 left the steps too small)
 CHORD_RATE = 0.65
 MAX_CORRECTOR = 30  # corrector iterations per attempt at one step
 MAX_LUS = 10  # Jacobian LUs per attempt
@@ -78,7 +80,7 @@ class _Factored:
 
     def __init__(self, J: sp.csc_matrix) -> None:
         self.J = J.tocsc()
-        self.lu = spla.splu(self.J)
+        self.lu = sparse_lu.LU(self.J)
 
     def solve(self, b: np.ndarray) -> np.ndarray:
         return self.lu.solve(b)

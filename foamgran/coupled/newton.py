@@ -6,7 +6,7 @@ follow the compaction that unbalanced forces drive; momentum stays quasi-static)
     falls (switched evolution relaxation), each step backtracked until the scaled
     residual falls;
   march: implicit Euler steps each solved by Newton, dt growing after easy steps.
-Each linear solve is sparse direct (SciPy's SuperLU). r_s is kept in
+Each linear solve is sparse direct (sparse_lu: MUMPS, or SciPy's SuperLU). r_s is kept in
 [a_min, ALPHA_MAX) and moves by at most max_da per step.
 """
 
@@ -19,9 +19,9 @@ from typing import Callable
 
 import numpy as np
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from ..vessel.model import VesselConfig
+from . import sparse_lu
 from .equations import Equations
 from .grid import Grid, vessel_grid
 from .jacobian import ColouredJacobian
@@ -101,7 +101,7 @@ def solve_stage(eq: Equations, x: np.ndarray, ctl: Controls, max_iter: int = 200
     while norm > tol and it < max_iter:
         it += 1
         J = jac(x, r, picard=picard)
-        dx = spla.spsolve((J + T / dt).tocsc(), -r)
+        dx = sparse_lu.solve(J + T / dt, -r)
         if not np.all(np.isfinite(dx)):
             break
         t = _step_length(dx, eq.lay, max_da)
@@ -160,7 +160,7 @@ def march(
         solved = _rms(ry) <= tol
         for _ in range(newton_iter):
             its += 1
-            dy = spla.spsolve((jac(y, None, picard=picard) + T / dt).tocsc(), -ry)
+            dy = sparse_lu.solve(jac(y, None, picard=picard) + T / dt, -ry)
             if not np.all(np.isfinite(dy)):
                 break
             s = _step_length(dy, eq.lay, max_da)

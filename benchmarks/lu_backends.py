@@ -1,0 +1,98 @@
+"""The coupled Jacobian's sparse LU: MUMPS against SciPy's SuperLU, per grid.
+
+    .venv/bin/python benchmarks/lu_backends.py [--grids 18x41,36x82,72x164] [--repeat 3]
+
+The matrix is the exact (not Picard) Jacobian of paper-case3 (d0 = 0.1, smooth
+regularisation, fixed source zones for inlets 1 and 2, the wall cells' shear
+without the slip: the set-up whose first stage converges on all three grids)
+at its converged d0 = 0.1 state, which a first-stage solve (Picard steps,
+then exact Newton where they stall, as `foamgran run`; untimed) finds first: the matrix the branch's corrector starts from. (At the
+slice balance's start the Jacobian has half the nonzeros, and LUs are ~3x
+cheaper than along the branch.) For each backend of
+foamgran.coupled.sparse_lu: the factorisation and one solve, median [min-max]
+of the repeats, and the relative residual |A x - b| / |b| of the solve (b
+random). Run it on one core (OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import tempfile
+import time
+import warnings
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from foamgran.coupled import sparse_lu
+from foamgran.coupled.equations import Equations
+from foamgran.coupled.grid import vessel_grid
+from foamgran.coupled.jacobian import ColouredJacobian
+from foamgran.coupled.newton import Controls, solve_stage
+from foamgran.coupled.start import initial_state, physics_for
+from foamgran.vessel.config import load_vessel_config
+from vessel_case3_stages import zones_config  # the benchmark beside this one
+
+
+def jacobian(grid: str, zones: Path):
+    cfg = load_vessel_config(zones, warn=lambda m: None)
+    nr, nz = (int(v) for v in grid.split("x"))
+    ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True, wall_slip_in_delta=False)
+    eq = Equations(vessel_grid(cfg, nr, nz), ph)
+    x0 = initial_state(eq, cfg, 45.0)
+    for picard in (True, False):  # as `foamgran run`: exact Newton where the Picard steps stall
+        x, res = solve_stage(eq, x0, Controls(1e-8, picard, ph.r_loose + 1e-3))
+        if res.converged:
+            break
+    if not res.converged:
+        raise SystemExit(f"lu_backends: the {grid} first stage did not converge (|R| {res.residual:.2e})")
+    return ColouredJacobian(eq)(x, eq.residual(x), picard=False).tocsc()
+
+
+def timed(backend: str, A, b: np.ndarray, repeat: int) -> dict:
+    os.environ["FOAMGRAN_LU"] = backend
+    fac, sol = [], []
+    for _ in range(repeat):
+        t = time.perf_counter()
+        lu = sparse_lu.LU(A)
+        fac.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        x = lu.solve(b)
+        sol.append(time.perf_counter() - t)
+        del lu
+    return {"factor": fac, "solve": sol, "residual": float(np.linalg.norm(A @ x - b) / np.linalg.norm(b))}
+
+
+def spread(v: list[float]) -> str:
+    return f"{statistics.median(v):.3f} [{min(v):.3f}-{max(v):.3f}]"
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--grids", default="18x41,36x82,72x164")
+    ap.add_argument("--repeat", type=int, default=3)
+    a = ap.parse_args()
+    warnings.simplefilter("ignore", RuntimeWarning)
+    if sparse_lu.backend() != "mumps":
+        raise SystemExit("lu_backends: python-mumps is not installed (scripts/bootstrap.sh installs it)")
+    print(f"coupled Jacobian (paper-case3, zones, without the slip, at the converged d0 = 0.1 state), sparse LU; median [min-max] of {a.repeat}, "
+          f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}, load average {os.getloadavg()[0]:.1f} at the start")
+    print("| grid | unknowns | nonzeros of A | backend | factorisation (s) | solve (s) | relative residual |")
+    print("|---|---|---|---|---|---|---|")
+    tmp = tempfile.TemporaryDirectory(prefix="foamgran-lu-")
+    zones = zones_config(Path(tmp.name) / "zones.toml")
+    for grid in a.grids.split(","):
+        A = jacobian(grid, zones)
+        b = np.random.default_rng(0).standard_normal(A.shape[0])
+        for backend in ("mumps", "superlu"):
+            t = timed(backend, A, b, a.repeat)
+            print(f"| {grid} | {A.shape[0]} | {A.nnz} | {backend} | {spread(t['factor'])} | {spread(t['solve'])} | "
+                  f"{t['residual']:.1e} |", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

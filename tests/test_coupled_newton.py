@@ -31,12 +31,14 @@ def _cfg():
     return load_vessel_config(None, warn=lambda m: None)
 
 
-@pytest.mark.parametrize("wall_slip_in_delta", [True, False])
-def test_coloured_jacobian_equals_column_by_column_differences(wall_slip_in_delta):
+@pytest.mark.parametrize("wall_slip_in_delta,picard", [(True, False), (False, False), (True, True)])
+def test_coloured_jacobian_equals_column_by_column_differences(wall_slip_in_delta, picard):
     # Mohr-Coulomb with the wall law, at a perturbed state on a grid wide and tall
-    # enough (12x24) that the colouring's 5x5 windows repeat: any dependency beyond
-    # two cells would be credited to the wrong unknown and show here (with the wall
-    # cells' Delta with and without the slip at the wall)
+    # enough (12x24) that the colouring's windows (jacobian.REACH: 5x5 for the
+    # solid velocities, 3x3 for the rest; all 3x3 with the rates frozen) repeat:
+    # any dependency beyond a kind's reach would be credited to the wrong unknown
+    # and show here (with the wall cells' Delta with and without the slip at the
+    # wall, and for the Picard Jacobian)
     cfg = _cfg()
     ph = replace(physics_for(cfg, 45, 45, 0.1), wall_slip_in_delta=wall_slip_in_delta)
     eq = Equations(vessel_grid(cfg, 12, 24), ph)
@@ -46,13 +48,15 @@ def test_coloured_jacobian_equals_column_by_column_differences(wall_slip_in_delt
     x = x + 1e-4 * rng.standard_normal(x.size) * np.where(kind == 0, 1e5, np.where(kind == 1, 10, 1))
     r = eq.residual(x)
     jac = ColouredJacobian(eq)
-    J = jac(x, r).toarray()
+    J = jac(x, r, picard=picard).toarray()
+    frozen = eq.rates(x) if picard else None
+    r = eq.residual(x, frozen)
     h = 1e-7 * np.maximum(np.abs(x), jac.typical(x))
     D = np.empty_like(J)
     for j in range(x.size):
         xp = x.copy()
         xp[j] += h[j]
-        D[:, j] = (eq.residual(xp) - r) / h[j]
+        D[:, j] = (eq.residual(xp, frozen) - r) / h[j]
     assert np.abs(J - D).max() <= 1e-9 * np.abs(D).max()
 
 
@@ -180,6 +184,31 @@ def test_the_bordered_solve_matches_the_whole_bordered_system_near_a_singular_ja
     want = np.linalg.solve(A, -np.concatenate([r, [c]]))
     dz, dss = _Factored(J).bordered(r, rs, tz, ts, c)
     assert np.linalg.norm(np.concatenate([dz, [dss]]) - want) < 1e-10 * np.linalg.norm(want)
+
+
+def test_the_landing_goes_on_from_the_nearer_point_where_the_interpolation_fails():
+    # _land starts at d0_stop from the secant's interpolation between the last two
+    # branch points; where that fails (a 72x164 run: a fresh LU's step made the
+    # residual worse) it starts again from the nearer point. Here the far point is
+    # unusable (NaN), so only the second start can land, on the state at d0_stop
+    import math
+
+    from foamgran.coupled.arclength import _Factored, _jacobian, _land
+    from foamgran.coupled.newton import Controls, solve_stage
+
+    cfg = _cfg()
+    ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True)
+    eq = Equations(vessel_grid(cfg, 18, 41), ph)
+    x, res = solve_stage(eq, initial_state(eq, cfg, 45), Controls(1e-8, True, ph.r_loose + 1e-3))
+    assert res.converged
+    scale = ColouredJacobian(eq).typical(x)
+    s_prev, s_stop = math.log(0.1), math.log(0.099)
+    s_far = s_prev + (s_stop - s_prev) / 0.3  # the interpolation weight is 0.3: the nearer point is x
+    lu = _Factored(_jacobian(eq, x, s_prev, scale, eq.residual(x)))
+    z, built = _land(eq, lu, x / scale, s_prev, np.full(x.size, np.nan), s_far, s_stop, scale, 1e-8)
+    assert z is not None and built >= 1
+    e = eq.with_physics(replace(ph, d0=0.099))
+    assert np.linalg.norm(e.residual(z * scale)) / math.sqrt(x.size) < 1e-8
 
 
 def test_the_start_lets_the_main_inlets_liquor_out_through_the_outlet():

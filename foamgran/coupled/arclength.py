@@ -78,18 +78,31 @@ class _Factored:
     the steps after it. It is reused by later corrector iterations (chord steps)
     until their residual stops falling fast."""
 
-    def __init__(self, J: sp.csc_matrix) -> None:
+    def __init__(self, J: sp.csc_matrix, rs: np.ndarray | None = None) -> None:
         self.J = J.tocsc()
-        self.lu = sparse_lu.LU(self.J)
+        try:
+            self.lu: sparse_lu.LU | None = sparse_lu.LU(self.J)
+        except RuntimeError:  # singular (a diverging iterate's J): its solves are NaN, which fails the attempt
+            self.lu = None
+        # dR/ds where J was taken: the chord keeps it with J (the bordered matrix's
+        # last column), and J^-1 R_s with it, so a chord iteration needs one solve
+        self.rs = rs
+        self._b: tuple[np.ndarray, np.ndarray] | None = None  # (R_s, J^-1 R_s)
 
     def solve(self, b: np.ndarray) -> np.ndarray:
-        return self.lu.solve(b)
+        return self.lu.solve(b) if self.lu is not None else np.full(np.shape(b), np.nan)
+
+    def solve_rs(self, rs: np.ndarray) -> np.ndarray:
+        """J^-1 rs, kept for the last rs it was asked for."""
+        if self._b is None or self._b[0] is not rs:
+            self._b = (rs, self.solve(rs))
+        return self._b[1]
 
     def bordered(self, r: np.ndarray, rs: np.ndarray, tz: np.ndarray, ts: float, c: float) -> tuple[np.ndarray, float]:
         """(dz, ds) with J dz + R_s ds = -r and tz . dz + ts ds = -c. Near a fold J is
         almost singular and plain bordering loses digits; a few rounds of iterative
         refinement on the whole system win them back."""
-        b = self.solve(rs)
+        b = self.solve_rs(rs)
         den = ts - tz @ b
         dz, dss = np.zeros_like(r), 0.0
         er, ec = -r, -c
@@ -117,7 +130,7 @@ def _chord_verdict(norm: float, prev: float, age: int, built: int) -> str:
 
 def _jacobian(eq: Equations, x: np.ndarray, s: float, scale: np.ndarray, r: np.ndarray) -> sp.csc_matrix:
     """Column-scaled Jacobian dR/dz at (x, s), R(x, s) = r. Called only once r has
-    been found not converged: a Jacobian costs ~180 residuals."""
+    been found not converged: a Jacobian costs ~100 residuals (jacobian.py)."""
     return (ColouredJacobian(_at(eq, s))(x, r, picard=False) @ sp.diags(scale)).tocsc()
 
 
@@ -127,11 +140,10 @@ def _ds_derivative(eq: Equations, x: np.ndarray, s: float, r: np.ndarray) -> np.
     return (_at(eq, s + h).residual(x) - r) / h
 
 
-def _tangent(lu: _Factored, eq: Equations, x: np.ndarray, s: float, r: np.ndarray) -> np.ndarray:
-    """Unit tangent (dz, ds) of the branch at (x, s), z = x / scale, towards smaller d0
-    (r: the residual there)."""
-    rs = _ds_derivative(eq, x, s, r)
-    tz = lu.solve(-rs)
+def _tangent(lu: _Factored) -> np.ndarray:
+    """Unit tangent (dz, ds) of the branch where lu's J and R_s were taken, towards
+    smaller d0."""
+    tz = -lu.solve_rs(lu.rs)
     v = np.concatenate([tz, [1.0]])
     v /= np.linalg.norm(v)
     return -v if v[-1] > 0 else v
@@ -151,12 +163,24 @@ def _point(eq: Equations, x: np.ndarray, s: float, its: int, dsds: float, height
 
 def _land(eq: Equations, lu: _Factored, z_prev: np.ndarray, s_prev: float, z: np.ndarray, s: float, s_stop: float,
           scale: np.ndarray, tol: float) -> tuple[np.ndarray | None, int]:
-    """The state at exactly s_stop, by chord-Newton at fixed d0 from the secant's
-    interpolation between the last two points (None if it does not converge), and
-    the LUs it built."""
+    """The state at exactly s_stop, by chord-Newton at fixed d0 (None if it does not
+    converge), and the LUs it built. It starts from the secant's interpolation
+    between the last two points and, where that fails, from the nearer of the two
+    (measured: a 72x164 landing from the interpolation stopped, a fresh LU's step
+    making the residual worse; from the point 0.3 % above d0 Newton took 6)."""
     w = (s_stop - s_prev) / (s - s_prev)
-    zz = z_prev + w * (z - z_prev)
-    e = _at(eq, s_stop)
+    built = 0
+    for start in (z_prev + w * (z - z_prev), z_prev if w < 0.5 else z):
+        zz, n = _chord_newton(_at(eq, s_stop), lu, start, s_stop, eq, scale, tol)
+        built += n
+        if zz is not None:
+            return zz, built
+    return None, built
+
+
+def _chord_newton(e: Equations, lu: _Factored, zz: np.ndarray, s: float, eq: Equations, scale: np.ndarray,
+                  tol: float) -> tuple[np.ndarray | None, int]:
+    """Chord-Newton on e's residual from zz with lu, new LUs by the chord rule."""
     prev, age, built = math.inf, -1, 0
     for _ in range(MAX_CORRECTOR):
         r = e.residual(zz * scale)
@@ -167,7 +191,7 @@ def _land(eq: Equations, lu: _Factored, z_prev: np.ndarray, s_prev: float, z: np
         if verdict == "stop":
             return None, built
         if verdict == "new":
-            lu, age, built = _Factored(_jacobian(eq, zz * scale, s_stop, scale, r)), 0, built + 1
+            lu, age, built = _Factored(_jacobian(eq, zz * scale, s, scale, r)), 0, built + 1
         d = lu.solve(-r)
         if not np.all(np.isfinite(d)):
             return None, built
@@ -205,9 +229,9 @@ def follow_branch(
     s = math.log(eq.ph.d0)
     z = x / scale
     r0 = eq.residual(x)
-    lu = _Factored(_jacobian(eq, x, s, scale, r0))
+    lu = _Factored(_jacobian(eq, x, s, scale, r0), _ds_derivative(eq, x, s, r0))
     factorizations = 1
-    v = _tangent(lu, eq, x, s, r0)
+    v = _tangent(lu)
     points = [_point(eq, x, s, 0, float(v[-1]), height)]
     folds: list[float] = []
     states = [x.copy()] if keep_states else []
@@ -228,10 +252,9 @@ def follow_branch(
                 if verdict == "stop":
                     break  # a shorter step
                 if verdict == "new":
-                    lu, age, built = _Factored(_jacobian(eq, zz * scale, ss, scale, r)), 0, built + 1
+                    lu, age, built = _Factored(_jacobian(eq, zz * scale, ss, scale, r), _ds_derivative(eq, zz * scale, ss, r)), 0, built + 1
                     factorizations += 1
-                rs = _ds_derivative(eq, zz * scale, ss, r)
-                dz, dss = lu.bordered(r, rs, v[:-1], float(v[-1]), c)
+                dz, dss = lu.bordered(r, lu.rs, v[:-1], float(v[-1]), c)
                 age += 1
                 if not np.all(np.isfinite(dz)) or abs(ss + dss - s) > 0.5:
                     break  # diverging: a shorter step

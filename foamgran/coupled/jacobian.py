@@ -1,12 +1,22 @@
 """Sparse Jacobian of the discrete equations by coloured finite differences.
 
-Every local residual row depends only on unknowns within two cells of it (the
+Every local residual row depends only on unknowns within REACH[kind] cells of
+it, in both index directions. The solid velocities reach two cells: the
 Mohr-Coulomb eta of a cell takes its shear rate from the corner nodes, whose
-gradients reach one cell further). Unknowns of one kind whose cell indices agree
-modulo 5 in both directions therefore never meet in one row: they are perturbed
-together, and each row's change is credited to the one unknown of that colour in
-its window. The two global unknowns (discharge speed, load multiplier) get a
-column each; the two global rows are differentiated by hand.
+gradients reach one cell further. Everything else reaches one: the pressure
+gradient, the drag and the upwind fluxes at a face, P and eta of the cells
+beside it, the corner nodes' eta as the mean of their cells; and with the rates
+frozen (Picard) the solid velocities too. Unknowns of one kind whose indices
+agree modulo 2 reach + 1 in both directions therefore never meet in one row:
+they are perturbed together, and each row's change is credited to the one
+unknown of that colour in its window. That is 25 colours for a kind that
+reaches two cells and 9 for one that reaches one: 95 residuals for an exact
+Jacobian and 63 for a Picard one, where a window of 5 for every kind took
+175. (Measured on 18x41, 36x82 and 72x164 states: the Jacobians are the same
+to the bit as with the 5-wide window; the test compares with column-by-column
+differences.) The two global unknowns (discharge speed,
+load multiplier) get a column each; the two global rows are differentiated by
+hand.
 """
 
 from __future__ import annotations
@@ -17,33 +27,45 @@ import scipy.sparse as sp
 from .equations import Equations, fields
 from .grid import INLET, OUTLET
 
-W = 5  # window width: offsets -2 .. +2
+# cells (either index direction) over which an unknown of each kind reaches a row
+REACH = {"p": 1, "a": 1, "usr": 2, "ufr": 1, "usy": 2, "ufy": 1, "ufo": 1}
+REACH_PICARD = dict.fromkeys(REACH, 1)  # the rates frozen: the solid velocities reach one cell too
+PAD = max(REACH.values())
 
 
 class ColouredJacobian:
-    def __init__(self, eq: Equations) -> None:
+    def __init__(self, eq: Equations, reach: dict[str, int] | None = None) -> None:
+        """reach: REACH for both the exact and the Picard Jacobian instead (a test's
+        wider window)."""
         self.eq = eq
         lay = eq.lay
         self.n = lay.n
         self.n_local = lay.n - 2
         loc = lay.loc[: self.n_local]
-        kind = lay.kind[: self.n_local]
-        self.kinds = int(kind.max()) + 1
-        self.colour = kind * W * W + (loc[:, 0] % W) * W + (loc[:, 1] % W)
+        self.kind = lay.kind[: self.n_local]
+        self.kinds = int(self.kind.max()) + 1
+        self.reach = reach
         # index of the unknown of kind t at (k, i), -1 if none
-        kmax, imax = loc[:, 0].max() + 3, loc[:, 1].max() + 3
-        self.at = np.full((self.kinds, kmax + 4, imax + 4), -1, dtype=np.int64)
-        self.at[kind, loc[:, 0] + 2, loc[:, 1] + 2] = np.arange(self.n_local)
+        kmax, imax = loc[:, 0].max() + 1, loc[:, 1].max() + 1
+        self.at = np.full((self.kinds, kmax + 2 * PAD, imax + 2 * PAD), -1, dtype=np.int64)
+        self.at[self.kind, loc[:, 0] + PAD, loc[:, 1] + PAD] = np.arange(self.n_local)
         self.row_loc = loc  # rows share the unknowns' locations
 
-    def _candidates(self, t: int, ck: int, ci: int) -> np.ndarray:
-        """For every local row, the unknown of kind t and colour (ck, ci) in its window."""
+    def _widths(self, picard: bool) -> list[int]:
+        """Window width (2 reach + 1) of each kind."""
+        reach = self.reach or (REACH_PICARD if picard else REACH)
+        return [2 * reach[name] + 1 for name in self.eq.lay.names[: self.kinds]]
+
+    def _candidates(self, t: int, w: int, ck: int, ci: int) -> np.ndarray:
+        """For every local row, the unknown of kind t and colour (ck, ci) in its window
+        of width w."""
+        h = w // 2
         k, i = self.row_loc[:, 0], self.row_loc[:, 1]
-        kk = k - 2 + ((ck - (k - 2)) % W)
-        ii = i - 2 + ((ci - (i - 2)) % W)
-        ok = (kk >= -2) & (ii >= -2) & (kk < self.at.shape[1] - 2) & (ii < self.at.shape[2] - 2)
+        kk = k - h + ((ck - (k - h)) % w)
+        ii = i - h + ((ci - (i - h)) % w)
+        ok = (kk >= -PAD) & (ii >= -PAD) & (kk < self.at.shape[1] - PAD) & (ii < self.at.shape[2] - PAD)
         out = np.full(len(k), -1, dtype=np.int64)
-        out[ok] = self.at[t, kk[ok] + 2, ii[ok] + 2]
+        out[ok] = self.at[t, kk[ok] + PAD, ii[ok] + PAD]
         return out
 
     def __call__(self, x: np.ndarray, r0: np.ndarray | None = None, picard: bool = False) -> sp.csc_matrix:
@@ -55,17 +77,18 @@ class ColouredJacobian:
             r0 = eq.residual(x, frozen)
         h = 1e-7 * np.maximum(np.abs(x), self.typical(x))
         rows, cols, vals = [], [], []
-        for t in range(self.kinds):
-            for ck in range(W):
-                for ci in range(W):
-                    c = t * W * W + ck * W + ci
-                    sel = np.nonzero(self.colour == c)[0]
+        loc = self.row_loc
+        for t, w in enumerate(self._widths(picard)):
+            of_kind = self.kind == t
+            for ck in range(w):
+                for ci in range(w):
+                    sel = np.nonzero(of_kind & (loc[:, 0] % w == ck) & (loc[:, 1] % w == ci))[0]
                     if sel.size == 0:
                         continue
                     xp = x.copy()
                     xp[sel] += h[sel]
                     dr = eq.residual(xp, frozen) - r0
-                    cand = self._candidates(t, ck, ci)
+                    cand = self._candidates(t, w, ck, ci)
                     m = (cand >= 0) & (dr[:nl] != 0)
                     r_idx = np.nonzero(m)[0]
                     rows.append(r_idx)

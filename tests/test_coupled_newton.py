@@ -194,7 +194,6 @@ def test_the_landing_goes_on_from_the_nearer_point_where_the_interpolation_fails
     import math
 
     from foamgran.coupled.arclength import _Factored, _jacobian, _land
-    from foamgran.coupled.newton import Controls, solve_stage
 
     cfg = _cfg()
     ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True)
@@ -209,6 +208,22 @@ def test_the_landing_goes_on_from_the_nearer_point_where_the_interpolation_fails
     assert z is not None and built >= 1
     e = eq.with_physics(replace(ph, d0=0.099))
     assert np.linalg.norm(e.residual(z * scale)) / math.sqrt(x.size) < 1e-8
+
+
+def test_picard_steps_handing_over_to_exact_newton_reach_the_same_state_sooner():
+    # Picard's tail converges linearly; from |R| < exact_below exact Newton's
+    # converges quadratically (foamgran run's first stage: EXACT_BELOW)
+    cfg = _cfg()
+    ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True)
+    eq = Equations(vessel_grid(cfg, 18, 41), ph)
+    x0 = initial_state(eq, cfg, 45)
+    floor = ph.r_loose + 1e-3
+    xp, rp = solve_stage(eq, x0, Controls(1e-8, True, floor))
+    xe, re = solve_stage(eq, x0, Controls(1e-8, True, floor, exact_below=1e-2))
+    assert rp.converged and re.converged
+    assert re.iterations < rp.iterations
+    Pp, Pe = (np.array(mid_radius_P(eq, x, (0.5, 3.0, 6.0, 9.0, 11.5), cfg.height)) for x in (xp, xe))
+    assert np.abs(Pe - Pp).max() < 1e-4 * np.abs(Pp).max()
 
 
 def test_the_start_lets_the_main_inlets_liquor_out_through_the_outlet():

@@ -43,6 +43,9 @@ LOG = f"log.{SOLVER}"
 FIRST_D0 = 0.1  # 1/s: the Mohr-Coulomb stage solved from the start
 TOL = 1e-8  # rms of the scaled residual at which a state is converged
 FIRST_STAGE_ITERATIONS = 200  # Newton iterations the first stage may take
+# the first stage's Picard steps hand over to exact Newton below this residual
+# (72x164, zones, without the slip: 47 iterations, 44 s, instead of 70, 67 s)
+EXACT_BELOW = 1e-2
 # turning points the branch may pass before the run gives up on it (the iteration
 # cap bounds it too): on 36x82 with --wall-cell-shear without-slip the branch
 # snakes through four (two pairs, near d0 = 0.0105 and 0.0013) before it reaches 1e-5
@@ -240,7 +243,8 @@ def _first_stage(eq: Equations, cfg, resumed, log: _Log, writer: _Writer, progre
     # other does (measured: 72x164 with fixed source zones stalls with Picard and
     # takes 19 exact iterations, 36x82 with them and the wall cells' shear without
     # the slip 20; 18x41 without the zones converges with Picard and stalls exact)
-    xs, res = solve_stage(eq, x, Controls(TOL, True, floor), max_iter=min(FIRST_STAGE_ITERATIONS, cap), monitor=monitor)
+    xs, res = solve_stage(eq, x, Controls(TOL, True, floor, exact_below=EXACT_BELOW), max_iter=min(FIRST_STAGE_ITERATIONS, cap),
+                          monitor=monitor)
     if not res.converged and res.iterations < cap:
         log(f"The Picard steps stalled at residual {res.residual:.3e} after {res.iterations} iterations; "
             f"exact Newton from the start")

@@ -54,6 +54,10 @@ class Controls:
     picard: bool = False
     a_min: float = 1e-3
     max_da: float = 0.05
+    # Picard steps: exact Newton from where a full Picard step leaves the residual
+    # below this (0: Picard to the end). Picard's tail is linear (72x164 first
+    # stage: x0.6 per iteration from 1e-2 to 1e-8, 30 iterations)
+    exact_below: float = 0.0
 
 
 def _rms(r: np.ndarray) -> float:
@@ -124,6 +128,10 @@ def solve_stage(eq: Equations, x: np.ndarray, ctl: Controls, max_iter: int = 200
             continue
         grow = min(max(norm / nt, 0.5), 3.0)
         dt = min(dt * (grow if t == 1.0 else min(grow, 1.0)), 1e15)
+        if picard and t == 1.0 and nt < ctl.exact_below:
+            picard = False
+            if log:
+                log(f"  d0 {eq.ph.d0:.3g} it {it:3d}: exact Newton from here (|R| {nt:.3e} < {ctl.exact_below:g})")
         x, r, norm = xt, rt, nt
         hist.append(norm)
         if log:

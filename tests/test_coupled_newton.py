@@ -153,6 +153,12 @@ def test_case3_reaches_the_papers_d0_on_18x41_with_the_harmonic_corner_eta():
     assert br.factorizations < 0.5 * newton.factorizations
     P_chord, P_newton = np.array(end.P_mid), np.array(newton.points[-1].P_mid)  # at arclength.DEPTHS
     assert np.max(np.abs(P_chord - P_newton)) < 1e-4 * P_newton.max()
+    # and the Anderson mixing of the chord steps (the default) to the same state in
+    # fewer corrector iterations than plain chord steps
+    plain = follow_branch(eq, x, cfg.height, d0_stop=1e-5, max_steps=300, ds_max=5.0, anderson=0)
+    assert plain.ended == "d0 reached"
+    assert sum(p.iterations for p in br.points) < sum(p.iterations for p in plain.points)
+    assert np.max(np.abs(P_chord - np.array(plain.points[-1].P_mid))) < 1e-4 * P_newton.max()
     mb = mass_balance(e, br.x)
     assert abs(mb["solid_imbalance"]) < 1e-6 and abs(mb["liquid_imbalance"]) < 1e-6
     # the walls carry the column: P below 0.5 m above the fully mobilised slice

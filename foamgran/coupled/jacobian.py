@@ -31,6 +31,7 @@ from .grid import INLET, OUTLET
 REACH = {"p": 1, "a": 1, "usr": 2, "ufr": 1, "usy": 2, "ufy": 1, "ufo": 1}
 REACH_PICARD = dict.fromkeys(REACH, 1)  # the rates frozen: the solid velocities reach one cell too
 PAD = max(REACH.values())
+_COLOURS: dict[tuple, tuple] = {}  # (id(grid), ...) -> (grid, ColouredJacobian._colours list)
 
 
 class ColouredJacobian:
@@ -68,6 +69,30 @@ class ColouredJacobian:
         out[ok] = self.at[t, kk[ok] + PAD, ii[ok] + PAD]
         return out
 
+    def _colours(self, picard: bool) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+        """Per colour: the unknowns perturbed together, the rows that have one of them
+        in their window, and which one. Kept per grid (the branch builds a
+        ColouredJacobian for every Jacobian; its grid stays)."""
+        key = (id(self.eq.g), tuple(self._widths(picard)))
+        hit = _COLOURS.get(key)
+        if hit is not None and hit[0] is self.eq.g:
+            return hit[1]
+        loc, out = self.row_loc, []
+        for t, w in enumerate(self._widths(picard)):
+            of_kind = self.kind == t
+            for ck in range(w):
+                for ci in range(w):
+                    sel = np.nonzero(of_kind & (loc[:, 0] % w == ck) & (loc[:, 1] % w == ci))[0]
+                    if sel.size == 0:
+                        continue
+                    cand = self._candidates(t, w, ck, ci)
+                    r_cand = np.nonzero(cand >= 0)[0]
+                    out.append((sel, r_cand, cand[r_cand]))
+        if len(_COLOURS) >= 8:  # a few grids at a time (tests, benchmarks)
+            _COLOURS.pop(next(iter(_COLOURS)))
+        _COLOURS[key] = (self.eq.g, out)
+        return out
+
     def __call__(self, x: np.ndarray, r0: np.ndarray | None = None, picard: bool = False) -> sp.csc_matrix:
         """The Jacobian at x; picard: with the rheology's rates frozen at x (eta and the
         wall's eta vary with P but not with the strain rate)."""
@@ -77,23 +102,14 @@ class ColouredJacobian:
             r0 = eq.residual(x, frozen)
         h = 1e-7 * np.maximum(np.abs(x), self.typical(x))
         rows, cols, vals = [], [], []
-        loc = self.row_loc
-        for t, w in enumerate(self._widths(picard)):
-            of_kind = self.kind == t
-            for ck in range(w):
-                for ci in range(w):
-                    sel = np.nonzero(of_kind & (loc[:, 0] % w == ck) & (loc[:, 1] % w == ci))[0]
-                    if sel.size == 0:
-                        continue
-                    xp = x.copy()
-                    xp[sel] += h[sel]
-                    dr = eq.residual(xp, frozen) - r0
-                    cand = self._candidates(t, w, ck, ci)
-                    m = (cand >= 0) & (dr[:nl] != 0)
-                    r_idx = np.nonzero(m)[0]
-                    rows.append(r_idx)
-                    cols.append(cand[m])
-                    vals.append(dr[:nl][m] / h[cand[m]])
+        for sel, r_cand, cand in self._colours(picard):
+            xp = x.copy()
+            xp[sel] += h[sel]
+            dr = (eq.residual(xp, frozen) - r0)[r_cand]
+            m = dr != 0
+            rows.append(r_cand[m])
+            cols.append(cand[m])
+            vals.append(dr[m] / h[cand[m]])
         for j in (n - 2, n - 1):  # global columns
             xp = x.copy()
             xp[j] += h[j]

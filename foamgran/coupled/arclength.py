@@ -17,7 +17,7 @@ falls by less than CHORD_RATE in an iteration; the arclength row is eliminated b
 bordering, with iterative refinement for the nearly singular J at a fold. The
 chord steps of one LU are Anderson-mixed (_Anderson): on 36x82 (default case
 file) the branch took 1239 corrector iterations instead of 1961, to the same
-state. On 72x164 a Jacobian and its LU take ~1.2 s (0.65 s for the coloured
+state. On 72x164 a Jacobian and its LU take ~1 s (0.48 s for the coloured
 Jacobian, 0.56 s for MUMPS's LU; with SuperLU's, 4.3 s); a chord iteration (a
 residual, a triangular solve, a product with J) ~0.05 s.
 """

@@ -211,16 +211,18 @@ def _land(eq: Equations, lu: _Factored, z_prev: np.ndarray, s_prev: float, z: np
     w = (s_stop - s_prev) / (s - s_prev)
     built = 0
     for start in (z_prev + w * (z - z_prev), z_prev if w < 0.5 else z):
-        zz, n = _chord_newton(_at(eq, s_stop), lu, start, s_stop, eq, scale, tol)
+        zz, n = _chord_newton(eq, lu, start, s_stop, scale, tol)
         built += n
         if zz is not None:
             return zz, built
     return None, built
 
 
-def _chord_newton(e: Equations, lu: _Factored, zz: np.ndarray, s: float, eq: Equations, scale: np.ndarray,
+def _chord_newton(eq: Equations, lu: _Factored, zz: np.ndarray, s: float, scale: np.ndarray,
                   tol: float) -> tuple[np.ndarray | None, int]:
-    """Chord-Newton on e's residual from zz with lu, new LUs by the chord rule."""
+    """Chord-Newton at fixed s from zz with lu, new LUs by the chord rule: the state
+    (None if it does not converge) and the LUs built."""
+    e = _at(eq, s)
     prev, age, built = math.inf, -1, 0
     for _ in range(MAX_CORRECTOR):
         r = e.residual(zz * scale)

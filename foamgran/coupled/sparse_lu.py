@@ -27,7 +27,7 @@ PIVOT_TOL = 0.01  # MUMPS's relative threshold for partial pivoting (its default
 
 
 def backend() -> str:
-    """"mumps" or "superlu": what factorize() uses now."""
+    """"mumps" or "superlu": the backend a new LU uses."""
     want = os.environ.get("FOAMGRAN_LU", "").strip().lower()
     if want == "superlu" or _mumps is None:
         return "superlu"

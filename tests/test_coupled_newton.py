@@ -159,6 +159,13 @@ def test_case3_reaches_the_papers_d0_on_18x41_with_the_harmonic_corner_eta():
     assert plain.ended == "d0 reached"
     assert sum(p.iterations for p in br.points) < sum(p.iterations for p in plain.points)
     assert np.max(np.abs(P_chord - np.array(plain.points[-1].P_mid))) < 1e-4 * P_newton.max()
+    # the points on the way converged only to 1e-6 (case_run.POINT_TOL; the last one
+    # still to 1e-8): the same state in fewer corrector iterations
+    loose = follow_branch(eq, x, cfg.height, d0_stop=1e-5, max_steps=300, ds_max=5.0, point_tol=1e-6)
+    assert loose.ended == "d0 reached" and loose.folds == []
+    assert sum(p.iterations for p in loose.points) < sum(p.iterations for p in br.points)
+    assert np.sqrt(np.mean(e.residual(loose.x) ** 2)) < 1e-8
+    assert np.max(np.abs(P_chord - np.array(loose.points[-1].P_mid))) < 1e-4 * P_newton.max()
     mb = mass_balance(e, br.x)
     assert abs(mb["solid_imbalance"]) < 1e-6 and abs(mb["liquid_imbalance"]) < 1e-6
     # the walls carry the column: P below 0.5 m above the fully mobilised slice
@@ -190,6 +197,23 @@ def test_the_bordered_solve_matches_the_whole_bordered_system_near_a_singular_ja
     want = np.linalg.solve(A, -np.concatenate([r, [c]]))
     dz, dss = _Factored(J).bordered(r, rs, tz, ts, c)
     assert np.linalg.norm(np.concatenate([dz, [dss]]) - want) < 1e-10 * np.linalg.norm(want)
+    # single-precision factors (the corrector's): the refinement, with the residual
+    # in double, takes them to the same solution
+    lu = _Factored(J, single=True)
+    dz, dss = lu.bordered(r, rs, tz, ts, c, rtol=1e-10)
+    assert lu.single
+    assert np.linalg.norm(np.concatenate([dz, [dss]]) - want) < 1e-10 * np.linalg.norm(want)
+    # where J's condition number (1e9) is beyond single precision the refinement
+    # cannot get there: the same J is factored again in double
+    U, _ = np.linalg.qr(rng.standard_normal((n, n)))
+    V, _ = np.linalg.qr(rng.standard_normal((n, n)))
+    K = sp.csc_matrix(U @ np.diag(np.logspace(0, -9, n)) @ V.T)
+    A = np.block([[K.toarray(), rs[:, None]], [tz[None, :], np.array([[ts]])]])
+    want = np.linalg.solve(A, -np.concatenate([r, [c]]))
+    lu = _Factored(K, single=True)
+    dz, dss = lu.bordered(r, rs, tz, ts, c, rtol=1e-8)
+    assert not lu.single
+    assert np.linalg.norm(A @ np.concatenate([dz, [dss]]) + np.concatenate([r, [c]])) < 1e-8 * np.linalg.norm(r)
 
 
 def test_the_landing_goes_on_from_the_nearer_point_where_the_interpolation_fails():

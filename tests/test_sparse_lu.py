@@ -58,3 +58,18 @@ def test_singular_matrix(monkeypatch):
         with pytest.raises(RuntimeError):
             sparse_lu.LU(A)
         assert np.isnan(sparse_lu.solve(A, np.ones(3))).all()
+
+
+def test_single_precision_factors_solve_to_single_precision(jacobian):
+    # the arclength corrector's LUs are single precision (arclength.SINGLE): a chord
+    # step is approximate anyway. Solving this Jacobian for a random right-hand side
+    # leaves ~5e-3 of it (double: 1e-11), a measure of what the corrector's
+    # refinement or iteration has to take up
+    b = np.random.default_rng(1).standard_normal(jacobian.shape[0])
+    res = {}
+    for single in (False, True):
+        x = sparse_lu.LU(jacobian, single).solve(b)
+        assert x.dtype == np.float64
+        res[single] = np.linalg.norm(jacobian @ x - b) / np.linalg.norm(b)
+    assert res[False] <= 1e-9
+    assert 1e-7 < res[True] <= 2e-2  # single precision: not the double's 1e-11, and still a usable step

@@ -17,9 +17,10 @@ falls by less than CHORD_RATE in an iteration; the arclength row is eliminated b
 bordering, with iterative refinement for the nearly singular J at a fold. The
 chord steps of one LU are Anderson-mixed (_Anderson): on 36x82 (default case
 file) the branch took 1239 corrector iterations instead of 1961, to the same
-state. On 72x164 a Jacobian and its LU take ~1 s (0.48 s for the coloured
-Jacobian, 0.56 s for MUMPS's LU; with SuperLU's, 4.3 s); a chord iteration (a
-residual, a triangular solve, a product with J) ~0.05 s.
+state. On 72x164 a Jacobian and its LU take ~0.75 s (~0.35 s for the coloured
+Jacobian, 0.40 s for MUMPS's single-precision LU; SuperLU's double one took 4.3 s);
+a chord iteration (a residual, a triangular solve, a product with J, the mixing)
+~0.03 s.
 """
 
 from __future__ import annotations
@@ -49,6 +50,14 @@ MAX_LUS = 10  # Jacobian LUs per attempt
 GROW_ITERATIONS = 6  # a step that took at most this many iterations lets the next grow
 REFINEMENTS = 3  # of a bordered solve (_Factored.bordered)
 ANDERSON_DEPTH = 5  # chord steps mixed (_Anderson); 0: plain chord steps
+# the corrector's LUs are factored in single precision (sparse_lu.LU): a chord
+# step is an approximate Newton step anyway, and on 72x164 a single LU takes 0.34 s
+# instead of 0.53 s and its solve 19 ms instead of 27 ms. Its bordered solve is
+# refined to STEP_RTOL of the residual (inexact Newton; single precision gives
+# ~1e-3 in one solve); where the refinement cannot reach that (near a fold), the
+# same J is factored again in double
+SINGLE = True
+STEP_RTOL = 1e-2
 
 
 @dataclass(frozen=True)
@@ -81,10 +90,11 @@ class _Factored:
     the steps after it. It is reused by later corrector iterations (chord steps)
     until their residual stops falling fast."""
 
-    def __init__(self, J: sp.csc_matrix, rs: np.ndarray | None = None) -> None:
+    def __init__(self, J: sp.csc_matrix, rs: np.ndarray | None = None, single: bool = False) -> None:
         self.J = J.tocsc()
+        self.single = single
         try:
-            self.lu: sparse_lu.LU | None = sparse_lu.LU(self.J)
+            self.lu: sparse_lu.LU | None = sparse_lu.LU(self.J, single)
         except RuntimeError:  # singular (a diverging iterate's J): its solves are NaN, which fails the attempt
             self.lu = None
         # dR/ds where J was taken: the chord keeps it with J (the bordered matrix's
@@ -101,23 +111,38 @@ class _Factored:
             self._b = (rs, self.solve(rs))
         return self._b[1]
 
-    def bordered(self, r: np.ndarray, rs: np.ndarray, tz: np.ndarray, ts: float, c: float) -> tuple[np.ndarray, float]:
-        """(dz, ds) with J dz + R_s ds = -r and tz . dz + ts ds = -c. Near a fold J is
-        almost singular and plain bordering loses digits; a few rounds of iterative
-        refinement on the whole system win them back."""
+    def bordered(self, r: np.ndarray, rs: np.ndarray, tz: np.ndarray, ts: float, c: float,
+                 rtol: float = 1e-10) -> tuple[np.ndarray, float]:
+        """(dz, ds) with J dz + R_s ds = -r and tz . dz + ts ds = -c, to a residual
+        of rtol |r|. Near a fold J is almost singular and plain bordering loses
+        digits; a few rounds of iterative refinement on the whole system win them
+        back."""
+        dz, dss, met = self._bordered(r, rs, tz, ts, c, rtol)
+        if not met and self.single:  # single precision lost too much (near a fold): the same J in double
+            self.single, self._b = False, None
+            try:
+                self.lu = sparse_lu.LU(self.J)
+            except RuntimeError:
+                self.lu = None
+            dz, dss, met = self._bordered(r, rs, tz, ts, c, rtol)
+        return dz, dss
+
+    def _bordered(self, r: np.ndarray, rs: np.ndarray, tz: np.ndarray, ts: float, c: float,
+                  rtol: float) -> tuple[np.ndarray, float, bool]:
         b = self.solve_rs(rs)
         den = ts - tz @ b
         dz, dss = np.zeros_like(r), 0.0
         er, ec = -r, -c
+        target = rtol * np.linalg.norm(r)
         for _ in range(REFINEMENTS + 1):
             a = self.solve(er)
             e = (ec - tz @ a) / den
             dz, dss = dz + a - e * b, dss + e
             er = -r - (self.J @ dz + rs * dss)
             ec = -c - (tz @ dz + ts * dss)
-            if np.linalg.norm(er) <= 1e-10 * np.linalg.norm(r):
-                break
-        return dz, float(dss)
+            if np.linalg.norm(er) <= target:
+                return dz, float(dss), True
+        return dz, float(dss), bool(np.linalg.norm(er) <= target)
 
 
 class _Anderson:
@@ -139,22 +164,36 @@ class _Anderson:
         self.d: np.ndarray | None = None
         self.dY: list[np.ndarray] = []
         self.dD: list[np.ndarray] = []
+        self.G = np.zeros((0, 0))  # dD's Gram matrix, kept as columns come and go
 
     def next(self, y: np.ndarray, d: np.ndarray) -> np.ndarray:
         if self.depth == 0:
             return y + d
         if self.y is not None:
+            new = d - self.d
+            g = np.array([c @ new for c in self.dD] + [new @ new])
+            m = len(self.dD)
+            G = np.empty((m + 1, m + 1))
+            G[:m, :m], G[m, :], G[:, m] = self.G, g, g
             self.dY.append(y - self.y)
-            self.dD.append(d - self.d)
+            self.dD.append(new)
             if len(self.dY) > self.depth:
                 self.dY.pop(0)
                 self.dD.pop(0)
+                G = G[1:, 1:]
+            self.G = G
         self.y, self.d = y, d
         if not self.dD:
             return y + d
-        D = np.column_stack(self.dD)
-        gamma = np.linalg.lstsq(D, d, rcond=1e-10)[0]
-        return y + d - (np.column_stack(self.dY) + D) @ gamma
+        # the least-squares fit of d by the differences, by the normal equations:
+        # 5 dot products of n-vectors per iteration instead of a QR of an n x 5
+        # matrix (3.4 ms on 72x164 with the stacking, ~0.5 ms); rcond 1e-14 on
+        # the Gram matrix is 1e-7 on the differences, plenty for a mixing
+        gamma = np.linalg.lstsq(self.G, np.array([c @ d for c in self.dD]), rcond=1e-14)[0]
+        out = y + d
+        for gm, dy, dd in zip(gamma, self.dY, self.dD):
+            out -= gm * (dy + dd)
+        return out
 
 
 def _chord_verdict(norm: float, prev: float, age: int, built: int) -> str:
@@ -171,7 +210,9 @@ def _chord_verdict(norm: float, prev: float, age: int, built: int) -> str:
 def _jacobian(eq: Equations, x: np.ndarray, s: float, scale: np.ndarray, r: np.ndarray) -> sp.csc_matrix:
     """Column-scaled Jacobian dR/dz at (x, s), R(x, s) = r. Called only once r has
     been found not converged: a Jacobian costs ~100 residuals (jacobian.py)."""
-    return (ColouredJacobian(_at(eq, s))(x, r, picard=False) @ sp.diags(scale)).tocsc()
+    J = ColouredJacobian(_at(eq, s))(x, r, picard=False)  # CSC
+    J.data *= np.repeat(scale, np.diff(J.indptr))  # J diag(scale), without a sparse product
+    return J
 
 
 def _ds_derivative(eq: Equations, x: np.ndarray, s: float, r: np.ndarray) -> np.ndarray:
@@ -233,7 +274,7 @@ def _chord_newton(eq: Equations, lu: _Factored, zz: np.ndarray, s: float, scale:
         if verdict == "stop":
             return None, built
         if verdict == "new":
-            lu, age, built = _Factored(_jacobian(eq, zz * scale, s, scale, r)), 0, built + 1
+            lu, age, built = _Factored(_jacobian(eq, zz * scale, s, scale, r), single=SINGLE), 0, built + 1
         d = lu.solve(-r)
         if not np.all(np.isfinite(d)):
             return None, built
@@ -250,6 +291,7 @@ def follow_branch(
     ds: float = 0.3,
     ds_max: float = 3.0,
     tol: float = 1e-8,
+    point_tol: float | None = None,
     max_folds: int = 4,
     keep_states: bool = False,
     log: Log = None,
@@ -261,6 +303,8 @@ def follow_branch(
     smaller d0. Stops at d0_stop, after max_steps, when the corrector fails at the
     smallest step, or at the max_folds-th turning point. `ds` is the
     step in the scaled unknowns (r_s in 0.01, p in 100 Pa, speeds in u_in).
+    point_tol: the residual to which the points before d0_stop are converged
+    (default tol; the state at d0_stop is always converged to tol).
     on_point(point, state) is called at every converged point (the last: the
     state landed on d0_stop); if it returns False the continuation stops there.
     chord: reuse a Jacobian's LU while the corrector's residual falls by at least
@@ -269,10 +313,11 @@ def follow_branch(
     if not eq.ph.smooth:
         raise ValueError("follow_branch needs the smooth regularisation (Physics.smooth): max() has a kink at d0")
     t0 = time.perf_counter()
+    point_tol = tol if point_tol is None else max(point_tol, tol)
     scale = ColouredJacobian(eq).typical(x)
     s = math.log(eq.ph.d0)
     z = x / scale
-    r0 = eq.residual(x)
+    r0 = _at(eq, s).residual(x)  # at exp(ln d0), as every later residual (else the differences see the rounding)
     lu = _Factored(_jacobian(eq, x, s, scale, r0), _ds_derivative(eq, x, s, r0))
     factorizations = 1
     v = _tangent(lu)
@@ -290,17 +335,18 @@ def follow_branch(
                 r = _at(eq, ss).residual(zz * scale)
                 c = v[:-1] @ (zz - z) + v[-1] * (ss - s) - ds
                 norm = _rms(r)
-                if norm < tol and abs(c) < 1e-10:
+                if norm < point_tol and abs(c) < 1e-10:
                     ok = True
                     break
                 verdict = _chord_verdict(norm, prev, age, built) if chord else "new"
                 if verdict == "stop":
                     break  # a shorter step
                 if verdict == "new":
-                    lu, age, built = _Factored(_jacobian(eq, zz * scale, ss, scale, r), _ds_derivative(eq, zz * scale, ss, r)), 0, built + 1
+                    lu, age, built = _Factored(_jacobian(eq, zz * scale, ss, scale, r), _ds_derivative(eq, zz * scale, ss, r),
+                                               SINGLE), 0, built + 1
                     factorizations += 1
                     mix.reset()
-                dz, dss = lu.bordered(r, lu.rs, v[:-1], float(v[-1]), c)
+                dz, dss = lu.bordered(r, lu.rs, v[:-1], float(v[-1]), c, STEP_RTOL)
                 age += 1
                 y = mix.next(np.append(zz, ss), np.append(dz, dss))
                 if not np.all(np.isfinite(y)) or abs(y[-1] - s) > 0.5:

@@ -50,6 +50,15 @@ EXACT_BELOW = 1e-2
 # cap bounds it too): on 36x82 with --wall-cell-shear without-slip the branch
 # snakes through four (two pairs, near d0 = 0.0105 and 0.0013) before it reaches 1e-5
 MAX_FOLDS = 12
+# the branch's points between the first stage and the case's d0 are converged to
+# POINT_TOL (the last to TOL), and its steps (scaled unknowns) grow to DS_MAX. On
+# 72x164 (zones, without the slip): 1043 corrector iterations and 75 LUs instead of
+# 1751 and 73 (1e-8, 3), to the same end state. At 1e-5 the 36x82 default branch
+# jumps to another one (P ~1e4 Pa): 1e-6 keeps a factor of 10 from that
+POINT_TOL = 1e-6
+DS_MAX = 4.5
+# branch points are written at most this often (s), the first and the last always
+WRITE_EVERY = 10.0
 ETA_MEAN = {"linear": "arithmetic", "harmonic": "harmonic"}  # --eta-interpolation -> Physics.eta_mean
 
 
@@ -97,14 +106,35 @@ def _latest_state(case: Path) -> tuple[int, dict] | None:
 
 
 class _Writer:
-    """Writes converged states as time folders and logs their port flows."""
+    """Writes converged states as time folders and logs their port flows. Branch
+    points come every ~0.1 s on 72x164 and a time folder costs ~0.1 s to write:
+    they are offered (`offer`), and written when WRITE_EVERY seconds have passed
+    since the last write; `flush` writes the one held back (a stopped or failed
+    run keeps its last converged state)."""
 
     def __init__(self, case: Path, mesh: FoamMesh, gm: GridMatch, log: _Log) -> None:
         self.case, self.mesh, self.gm, self.log = case, mesh, gm, log
         self.h_ref = _h_ref(case)
         self.replaceable: str | None = None  # the branch point written last (replaced by the next)
+        self.last_write: float | None = None  # time.monotonic() of the last branch point written
+        self.pending: tuple[int, Equations, np.ndarray, str] | None = None
+
+    def offer(self, it: int, eq: Equations, x: np.ndarray, kind: str) -> None:
+        """A replaceable state: written if it is the first offered or WRITE_EVERY s
+        have passed since the last was written, else held back until then or flush."""
+        now = time.monotonic()
+        if self.last_write is None or now - self.last_write >= WRITE_EVERY:
+            self.write(it, eq, x, kind, keep=False)
+            self.last_write = now
+        else:
+            self.pending = (it, eq, x.copy(), kind)
+
+    def flush(self) -> None:
+        if self.pending is not None:
+            self.write(*self.pending, keep=False)
 
     def write(self, it: int, eq: Equations, x: np.ndarray, kind: str, keep: bool) -> None:
+        self.pending = None
         name = str(it)
         write_time(self.case, name, eq, x, self.mesh, self.gm, self.h_ref, {"d0": eq.ph.d0, "kind": kind})
         if self.replaceable and self.replaceable != name:
@@ -276,12 +306,19 @@ def _branch(eq: Equations, x: np.ndarray, d0_from: float, target: float, height:
         seen["conv"] = _convergence(log, count["it"], norm, p.d0)
         log(f"Branch point: d0 = {p.d0:.6g} r_s min {p.r_s_min:.4f} loose cells {len(p.loose)}")
         landed = abs(p.d0 / target - 1) < 1e-9
-        writer.write(count["it"], ep, xs, "converged" if landed else "branch-point", keep=landed)
+        if landed:
+            writer.write(count["it"], ep, xs, "converged", keep=True)
+        else:
+            writer.offer(count["it"], ep, xs, "branch-point")
         if progress:
             progress.update(count["it"], seen["conv"])
         return count["it"] < cap
 
-    br = follow_branch(e, x, height, d0_stop=target, max_steps=cap, tol=TOL, on_point=on_point, max_folds=MAX_FOLDS)
+    try:
+        br = follow_branch(e, x, height, d0_stop=target, max_steps=cap, tol=TOL, point_tol=POINT_TOL, ds_max=DS_MAX,
+                           on_point=on_point, max_folds=MAX_FOLDS)
+    finally:  # stopped, failed or not: the last converged branch point is on disk
+        writer.flush()
     log(f"Branch: {len(br.points) - 1} points, {len(br.folds)} turning points, {br.factorizations} Jacobian LUs, "
         f"{br.seconds:.0f} s ({br.ended})")
     if br.ended == "d0 reached":

@@ -97,6 +97,10 @@ class Unknowns:
         )
         self.loc = loc.astype(int)
         self.kind = np.repeat(np.arange(len(sizes)), sizes)
+        self.at_cells = Stencil(*self.cells.T)
+        self.at_rfaces = Stencil(*self.rfaces.T)
+        self.at_yfaces = Stencil(*self.yfaces.T)
+        self.at_ofaces = Stencil(*self.ofaces.T)
 
     def block(self, x: np.ndarray, name: str) -> np.ndarray:
         j = self.names.index(name)
@@ -104,8 +108,33 @@ class Unknowns:
 
     def cell_field(self, v: np.ndarray, fill: float = 0.0) -> np.ndarray:
         out = np.full(self.g.cell.shape, fill)
-        out[self.cells[:, 0], self.cells[:, 1]] = v
+        self.at_cells.put(out, v)
         return out
+
+
+class Stencil:
+    """Gathers from 2-D arrays at a fixed set of places (k, i) shifted by (dk, di):
+    stencil.of(arr, dk, di) is arr[k + dk, i + di]. The flat indices are kept per
+    (array width, shift): np.take with them is ~4x faster than indexing with the
+    two index arrays, which was a third of a 72x164 residual's time."""
+
+    def __init__(self, k: np.ndarray, i: np.ndarray) -> None:
+        self.k, self.i = k, i
+        self._flat: dict[tuple[int, int, int], np.ndarray] = {}
+
+    def flat(self, width: int, dk: int = 0, di: int = 0) -> np.ndarray:
+        key = (width, dk, di)
+        f = self._flat.get(key)
+        if f is None:
+            f = self._flat[key] = (self.k + dk) * width + (self.i + di)
+        return f
+
+    def of(self, arr: np.ndarray, dk: int = 0, di: int = 0) -> np.ndarray:
+        return np.take(arr, self.flat(arr.shape[1], dk, di))
+
+    def put(self, arr: np.ndarray, values: np.ndarray) -> None:
+        """arr[k, i] = values."""
+        np.put(arr, self.flat(arr.shape[1]), values)
 
 
 def _upwind(u: np.ndarray, a_minus: np.ndarray, a_plus: np.ndarray) -> np.ndarray:
@@ -121,18 +150,18 @@ def fields(x: np.ndarray, lay: Unknowns, ph: Physics) -> dict[str, np.ndarray]:
     a = lay.cell_field(lay.block(x, "a"))
     usr = np.zeros((nz, nr + 1))
     ufr = g.uf_r_fixed.copy()
-    usr[lay.rfaces[:, 0], lay.rfaces[:, 1]] = lay.block(x, "usr")
-    ufr[lay.rfaces[:, 0], lay.rfaces[:, 1]] = lay.block(x, "ufr")
+    lay.at_rfaces.put(usr, lay.block(x, "usr"))
+    lay.at_rfaces.put(ufr, lay.block(x, "ufr"))
     usy = np.zeros((nz + 1, nr))
     ufy = g.uf_y_fixed.copy()
-    usy[lay.yfaces[:, 0], lay.yfaces[:, 1]] = lay.block(x, "usy")
-    ufy[lay.yfaces[:, 0], lay.yfaces[:, 1]] = lay.block(x, "ufy")
+    lay.at_yfaces.put(usy, lay.block(x, "usy"))
+    lay.at_yfaces.put(ufy, lay.block(x, "ufy"))
     inlet = g.ykind == INLET
     usy[inlet] = -ph.u_in
     ufy[inlet] = -ph.u_in
     u_out = lay.block(x, "uOut")[0]
     usy[g.ykind == OUTLET] = -u_out
-    ufy[lay.ofaces[:, 0], lay.ofaces[:, 1]] = lay.block(x, "ufo")
+    lay.at_ofaces.put(ufy, lay.block(x, "ufo"))
     return {"p": p, "a": a, "usr": usr, "ufr": ufr, "usy": usy, "ufy": ufy, "uOut": u_out, "lam": lay.block(x, "lam")[0]}
 
 
@@ -142,30 +171,30 @@ def volume_fluxes(g: Grid, ph: Physics, f: dict[str, np.ndarray]) -> tuple[np.nd
     is the imposed superficial one. Also returns the r_s above each axial face
     (the bottom row's at the outlet). Shared by the residual and the port flows."""
     nz, nr = g.nz, g.nr
+    c = _constants(g)
     a, usr, ufr, usy, ufy = f["a"], f["usr"], f["ufr"], f["usy"], f["ufy"]
-    area_r = g.rf[None, :] * g.dy[:, None]
+    area_r = c.area_r
     ay = g.area_y[None, :]
     a_r_face = np.zeros((nz, nr + 1))
     a_r_face[:, 1:-1] = _upwind(usr[:, 1:-1], a[:, :-1], a[:, 1:])
     rf_r_face = np.zeros((nz, nr + 1))
     rf_r_face[:, 1:-1] = _upwind(ufr[:, 1:-1], 1 - a[:, :-1], 1 - a[:, 1:])
     qs_r = a_r_face * usr * area_r
-    qf_r = np.where(g.rkind == SCREEN, ufr * area_r, rf_r_face * ufr * area_r)
+    qf_r = np.where(c.screen_r, ufr * area_r, rf_r_face * ufr * area_r)
     a_up = np.zeros((nz + 1, nr))
     a_lo = np.zeros((nz + 1, nr))
     a_up[1:] = a
     a_lo[:-1] = a
     a_y_face = _upwind(usy, a_lo, a_up)  # u > 0 (up): from the cell below
-    a_y_face[g.ykind == INLET] = ph.a_in
-    a_y_face[g.ykind == OUTLET] = a_up[g.ykind == OUTLET]
+    a_y_face[c.inlet_y] = ph.a_in
+    a_y_face[c.outlet_y] = a_up[c.outlet_y]
     rf_y_face = _upwind(ufy, 1 - a_lo, 1 - a_up)
-    rf_y_face[g.ykind == INLET] = 1 - ph.a_in
-    rf_y_face[g.ykind == OUTLET] = 1 - a_up[g.ykind == OUTLET]  # the bottom cell's, either way
+    rf_y_face[c.inlet_y] = 1 - ph.a_in
+    rf_y_face[c.outlet_y] = 1 - a_up[c.outlet_y]  # the bottom cell's, either way
     qs_y = a_y_face * usy * ay
-    qf_y = np.where(g.ykind == INLET3, ufy * ay, rf_y_face * ufy * ay)
-    wall_y = (g.ykind == WALL) | (g.ykind == NONE)
-    qs_y = np.where(wall_y | (g.ykind == INLET3), 0.0, qs_y)
-    qf_y = np.where(wall_y, 0.0, qf_y)
+    qf_y = np.where(c.inlet3_y, ufy * ay, rf_y_face * ufy * ay)
+    qs_y = np.where(c.wall_y | c.inlet3_y, 0.0, qs_y)
+    qf_y = np.where(c.wall_y, 0.0, qf_y)
     return qs_r, qf_r, qs_y, qf_y, a_up
 
 
@@ -215,6 +244,79 @@ def _node_kinds(g: Grid) -> np.ndarray:
     return kind
 
 
+class _GridConstants:
+    """What the residual takes from the grid alone, computed once per grid (the
+    branch builds an Equations for every d0 it tries): the unknowns' layout, the
+    node kinds, the faces' geometry, the masks of the stress gradients."""
+
+    def __init__(self, g: Grid) -> None:
+        nz, nr = g.nz, g.nr
+        self.lay = lay = Unknowns(g)
+        self.node_kind = nk = _node_kinds(g)
+        S = lay.at_rfaces
+        k, i = S.k, S.i
+        self.r_drc = g.rc[i] - g.rc[i - 1]
+        self.r_rc, self.r_rc_m, self.r_rf, self.r_dy = g.rc[i], g.rc[i - 1], g.rf[i], g.dy[k]
+        Y = lay.at_yfaces
+        k, i = Y.k, Y.i
+        self.y_dyc = g.yc[k - 1] - g.yc[k]
+        self.y_ar, self.y_rf1, self.y_rf = g.area_y[i], g.rf[i + 1], g.rf[i]
+        # stresses: d u_r / d y at the nodes from the radial faces above and below,
+        # d u_y / d r from the axial faces left and right (where they exist)
+        exists_r = g.rkind != NONE
+        self.up_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
+        self.lo_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
+        self.up_ok[1:] = exists_r
+        self.lo_ok[:-1] = exists_r
+        self.both = self.up_ok & self.lo_ok
+        y_up = np.zeros(nz + 1)
+        y_lo = np.zeros(nz + 1)
+        y_up[1:] = g.yc
+        y_up[0] = g.yf[0]
+        y_lo[:-1] = g.yc
+        y_lo[-1] = g.yf[-1]
+        yf = g.yf[:, None]
+        self.dy_both, self.dy_lo, self.dy_up = (y_up - y_lo)[:, None], yf - y_lo[:, None], y_up[:, None] - yf
+        exists_y = g.ykind != NONE
+        self.le_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
+        self.ri_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
+        self.le_ok[:, 1:] = exists_y
+        self.ri_ok[:, :-1] = exists_y
+        self.two = self.le_ok & self.ri_ok
+        r_le = np.zeros(nr + 1)
+        r_ri = np.zeros(nr + 1)
+        r_le[1:] = g.rc
+        r_ri[:-1] = g.rc
+        r_ri[-1] = g.rf[-1]
+        rf = g.rf[None, :]
+        self.dr_two, self.dr_le, self.dr_ri = (r_ri - r_le)[None, :], rf - r_le[None, :], r_ri[None, :] - rf
+        self.axis_or_none = (nk == 1) | (nk == -1)
+        # the cells around each node (padded by one cell on every side)
+        self.cnt = np.zeros((nz + 2, nr + 2))
+        self.cnt[1:-1, 1:-1] = g.cell
+        cnt = self.cnt
+        self.c4 = np.maximum(cnt[:-1, :-1] + cnt[:-1, 1:] + cnt[1:, :-1] + cnt[1:, 1:], 1)
+        # volume_fluxes
+        self.area_r = g.rf[None, :] * g.dy[:, None]
+        self.screen_r = g.rkind == SCREEN
+        self.inlet_y, self.outlet_y, self.inlet3_y = g.ykind == INLET, g.ykind == OUTLET, g.ykind == INLET3
+        self.wall_y = (g.ykind == WALL) | (g.ykind == NONE)
+
+
+_CONSTANTS: dict[int, tuple[Grid, _GridConstants]] = {}
+
+
+def _constants(g: Grid) -> _GridConstants:
+    hit = _CONSTANTS.get(id(g))
+    if hit is not None and hit[0] is g:
+        return hit[1]
+    if len(_CONSTANTS) >= 8:  # a few grids at a time (tests, benchmarks)
+        _CONSTANTS.pop(next(iter(_CONSTANTS)))
+    c = _GridConstants(g)
+    _CONSTANTS[id(g)] = (g, c)
+    return c
+
+
 class Equations:
     """Residual R(x) of the discrete equations, scaled so that every row is O(1)
     for an O(1) relative error: momentum by r_s (rho_s - rho_f) g at r_s = 0.5,
@@ -222,8 +324,9 @@ class Equations:
 
     def __init__(self, g: Grid, ph: Physics) -> None:
         self.g, self.ph = g, ph
-        self.lay = Unknowns(g)
-        self.node_kind = _node_kinds(g)
+        self.c = _constants(g)
+        self.lay = self.c.lay
+        self.node_kind = self.c.node_kind
         self.f_scale = 0.5 * (ph.rho_s - ph.rho_f) * G
         self.c_scale = ph.u_in * np.where(g.cell, g.area_y[None, :], 1.0)
         self.q_in = ph.a_in * ph.u_in * g.area_y[g.ykind[0] == INLET].sum()
@@ -249,56 +352,30 @@ class Equations:
         drr = (usr[:, 1:] - usr[:, :-1]) / dr[None, :]
         dtt = 0.5 * (usr[:, 1:] + usr[:, :-1]) / g.rc[None, :]
         dyy = (usy[:-1, :] - usy[1:, :]) / dy[:, None]
+        c = self.c
         # d u_r / d y at the nodes (kf, i), from the radial faces above and below
-        dury = np.zeros((nz + 1, nr + 1))
-        up_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
-        lo_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
-        exists_r = g.rkind != NONE
-        up_ok[1:] = exists_r
-        lo_ok[:-1] = exists_r
         u_up = np.zeros((nz + 1, nr + 1))
         u_lo = np.zeros((nz + 1, nr + 1))
         u_up[1:] = usr
         u_lo[:-1] = usr
-        y_up = np.zeros(nz + 1)
-        y_lo = np.zeros(nz + 1)
-        y_up[1:] = g.yc
-        y_up[0] = g.yf[0]
-        y_lo[:-1] = g.yc
-        y_lo[-1] = g.yf[-1]
-        yf = g.yf[:, None]
-        both = up_ok & lo_ok
         dury = np.where(
-            both,
-            (u_up - u_lo) / (y_up - y_lo)[:, None],
-            np.where(lo_ok, (0.0 - u_lo) / (yf - y_lo[:, None]), np.where(up_ok, u_up / (y_up[:, None] - yf), 0.0)),
+            c.both,
+            (u_up - u_lo) / c.dy_both,
+            np.where(c.lo_ok, (0.0 - u_lo) / c.dy_lo, np.where(c.up_ok, u_up / c.dy_up, 0.0)),
         )
         # d u_y / d r at the nodes, from the axial faces left and right
-        exists_y = g.ykind != NONE
-        le_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
-        ri_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
-        le_ok[:, 1:] = exists_y
-        ri_ok[:, :-1] = exists_y
         u_le = np.zeros((nz + 1, nr + 1))
         u_ri = np.zeros((nz + 1, nr + 1))
         u_le[:, 1:] = usy
         u_ri[:, :-1] = usy
-        r_le = np.zeros(nr + 1)
-        r_ri = np.zeros(nr + 1)
-        r_le[1:] = g.rc
-        r_ri[:-1] = g.rc
-        r_ri[-1] = g.rf[-1]
-        rf = g.rf[None, :]
-        two = le_ok & ri_ok
         duyr = np.where(
-            two,
-            (u_ri - u_le) / (r_ri - r_le)[None, :],
-            np.where(le_ok, (0.0 - u_le) / (rf - r_le[None, :]), np.where(ri_ok, u_ri / (r_ri[None, :] - rf), 0.0)),
+            c.two,
+            (u_ri - u_le) / c.dr_two,
+            np.where(c.le_ok, (0.0 - u_le) / c.dr_le, np.where(c.ri_ok, u_ri / c.dr_ri, 0.0)),
         )
         nk = self.node_kind
         dry = 0.5 * (dury + duyr)
-        dry[nk == 1] = 0.0  # axis: symmetry
-        dry[nk == -1] = 0.0
+        dry[c.axis_or_none] = 0.0  # axis: symmetry
         dry_c = _cell_mean(dry, nk, ph.wall_slip_in_delta)
         m = (drr + dtt + dyy) / 3.0
         dev2 = (drr - m) ** 2 + (dtt - m) ** 2 + (dyy - m) ** 2 + 2 * dry_c**2
@@ -308,9 +385,7 @@ class Equations:
         # node eta: mean of the cells around (bulk), the wall law at walls
         pad = np.zeros((nz + 2, nr + 2))
         pad[1:-1, 1:-1] = etae
-        cnt = np.zeros((nz + 2, nr + 2))
-        cnt[1:-1, 1:-1] = g.cell
-        c4 = np.maximum(cnt[:-1, :-1] + cnt[:-1, 1:] + cnt[1:, :-1] + cnt[1:, 1:], 1)
+        cnt, c4 = c.cnt, c.c4
         eta_n = _corner_mean(pad, cnt, c4, ph.eta_mean)
         if ph.wall_law:
             pp = np.zeros((nz + 2, nr + 2))
@@ -336,51 +411,58 @@ class Equations:
         st = self.stresses(fields(x, self.lay, self.ph))
         return {"shear": st["shear"], "rate": st["rate"]}
 
-    def residual(self, x: np.ndarray, frozen: dict[str, np.ndarray] | None = None) -> np.ndarray:
+    def residual(self, x: np.ndarray, frozen: dict[str, np.ndarray] | None = None,
+                 stresses: dict[str, np.ndarray] | None = None) -> np.ndarray:
+        """R(x); frozen: the rates of the Picard linearisation (stresses()).
+        stresses: those of a state with the same r_s and solid velocities (they
+        depend on nothing else), instead of computing them again (a Jacobian's
+        columns of p and the liquid velocities)."""
         g, ph, lay = self.g, self.ph, self.lay
         nz, nr = g.nz, g.nr
         f = fields(x, lay, ph)
-        st = self.stresses(f, frozen)
+        st = self.stresses(f, frozen) if stresses is None else stresses
         p, a, usr, ufr, usy, ufy = f["p"], f["a"], f["usr"], f["ufr"], f["usy"], f["ufy"]
         P = st["P"]
         Pi = a * P
         drel_y = ufy - usy
         drel_r = ufr - usr
         # --- radial faces (k, i), i = 1 .. NR-1 between (k, i-1) and (k, i)
-        k, i = lay.rfaces[:, 0], lay.rfaces[:, 1]
-        drc = g.rc[i] - g.rc[i - 1]
-        af = 0.5 * (a[k, i - 1] + a[k, i])
-        dp = (p[k, i] - p[k, i - 1]) / drc
-        dPi = (Pi[k, i] - Pi[k, i - 1]) / drc
-        dvy = 0.25 * (drel_y[k, i - 1] + drel_y[k + 1, i - 1] + drel_y[k, i] + drel_y[k + 1, i])
-        dv = np.sqrt(drel_r[k, i] ** 2 + dvy**2 + 1e-30)
+        c = self.c
+        S = lay.at_rfaces
+        drc = c.r_drc
+        af = 0.5 * (S.of(a, 0, -1) + S.of(a))
+        dp = (S.of(p) - S.of(p, 0, -1)) / drc
+        dPi = (S.of(Pi) - S.of(Pi, 0, -1)) / drc
+        dvy = 0.25 * (S.of(drel_y, 0, -1) + S.of(drel_y, 1, -1) + S.of(drel_y) + S.of(drel_y, 1, 0))
+        drel = S.of(drel_r)
+        dv = np.sqrt(drel**2 + dvy**2 + 1e-30)
         K = ph.darcy * af**2 / (1 - af) + ph.forchheimer * af * dv
         trr, ttt, tyy, tr_ = st["trr"], st["ttt"], st["tyy"], st["try"]
         Fr = (
-            (g.rc[i] * trr[k, i] - g.rc[i - 1] * trr[k, i - 1]) / (g.rf[i] * drc)
-            + (tr_[k, i] - tr_[k + 1, i]) / g.dy[k]
-            - 0.5 * (ttt[k, i - 1] + ttt[k, i]) / g.rf[i]
+            (c.r_rc * S.of(trr) - c.r_rc_m * S.of(trr, 0, -1)) / (c.r_rf * drc)
+            + (S.of(tr_) - S.of(tr_, 1, 0)) / c.r_dy
+            - 0.5 * (S.of(ttt, 0, -1) + S.of(ttt)) / c.r_rf
         )
         src = g.source * ph.rho_f
-        sf = 0.5 * (src[k, i - 1] + src[k, i])
-        r_usr = -af * dp - dPi + Fr + K * drel_r[k, i]
-        r_ufr = -(1 - af) * dp - K * drel_r[k, i] - sf * ufr[k, i]
+        sf = 0.5 * (S.of(src, 0, -1) + S.of(src))
+        r_usr = -af * dp - dPi + Fr + K * drel
+        r_ufr = -(1 - af) * dp - K * drel - sf * S.of(ufr)
         # --- axial faces (kf, i) between (kf-1, i) above and (kf, i) below
-        k, i = lay.yfaces[:, 0], lay.yfaces[:, 1]
-        dyc = g.yc[k - 1] - g.yc[k]
-        af = 0.5 * (a[k - 1, i] + a[k, i])
-        dp = (p[k - 1, i] - p[k, i]) / dyc
-        dPi = (Pi[k - 1, i] - Pi[k, i]) / dyc
-        dvr = 0.25 * (drel_r[k - 1, i] + drel_r[k - 1, i + 1] + drel_r[k, i] + drel_r[k, i + 1])
-        dv = np.sqrt(drel_y[k, i] ** 2 + dvr**2 + 1e-30)
+        S = lay.at_yfaces
+        dyc = c.y_dyc
+        af = 0.5 * (S.of(a, -1, 0) + S.of(a))
+        dp = (S.of(p, -1, 0) - S.of(p)) / dyc
+        dPi = (S.of(Pi, -1, 0) - S.of(Pi)) / dyc
+        dvr = 0.25 * (S.of(drel_r, -1, 0) + S.of(drel_r, -1, 1) + S.of(drel_r) + S.of(drel_r, 0, 1))
+        drel = S.of(drel_y)
+        dv = np.sqrt(drel**2 + dvr**2 + 1e-30)
         K = ph.darcy * af**2 / (1 - af) + ph.forchheimer * af * dv
-        ar = g.area_y[i]
-        Fy = (g.rf[i + 1] * tr_[k, i + 1] - g.rf[i] * tr_[k, i]) / ar + (tyy[k - 1, i] - tyy[k, i]) / dyc
+        Fy = (c.y_rf1 * S.of(tr_, 0, 1) - c.y_rf * S.of(tr_)) / c.y_ar + (S.of(tyy, -1, 0) - S.of(tyy)) / dyc
         sv = src * g.source_v
-        sf = 0.5 * (src[k - 1, i] + src[k, i])
-        svf = 0.5 * (sv[k - 1, i] + sv[k, i])
-        r_usy = -af * dp - dPi - af * (ph.rho_s - ph.rho_f) * G + Fy + K * drel_y[k, i]
-        r_ufy = -(1 - af) * dp - K * drel_y[k, i] + (-svf - sf * ufy[k, i])
+        sf = 0.5 * (S.of(src, -1, 0) + S.of(src))
+        svf = 0.5 * (S.of(sv, -1, 0) + S.of(sv))
+        r_usy = -af * dp - dPi - af * (ph.rho_s - ph.rho_f) * G + Fy + K * drel
+        r_ufy = -(1 - af) * dp - K * drel + (-svf - sf * S.of(ufy))
         # --- outlet faces: liquid momentum over the half cell, p_rgh = 0 on the face
         k, i = lay.ofaces[:, 0], lay.ofaces[:, 1]
         kc = k - 1
@@ -396,8 +478,8 @@ class Equations:
         vol = g.volume
         cont_s = (qs_r[:, 1:] - qs_r[:, :-1]) + (qs_y[:-1] - qs_y[1:]) + f["lam"] * vol
         cont_f = (qf_r[:, 1:] - qf_r[:, :-1]) + (qf_y[:-1] - qf_y[1:]) - g.source * vol
-        kc, ic = lay.cells[:, 0], lay.cells[:, 1]
-        cs = self.c_scale[kc, ic]
+        C = lay.at_cells
+        cs = C.of(self.c_scale)
         # --- globals
         out = g.ykind == OUTLET
         q_out = (a_up[out] * f["uOut"] * np.broadcast_to(ay, out.shape)[out]).sum()
@@ -409,8 +491,8 @@ class Equations:
         fs = self.f_scale
         return np.concatenate(
             [
-                cont_f[kc, ic] / cs,  # rows at the p unknowns
-                cont_s[kc, ic] / cs,  # rows at the a unknowns
+                C.of(cont_f) / cs,  # rows at the p unknowns
+                C.of(cont_s) / cs,  # rows at the a unknowns
                 r_usr / fs,
                 r_ufr / fs,
                 r_usy / fs,

@@ -74,12 +74,14 @@ def read_mesh(case: Path) -> FoamMesh:
     neighbour = _ints(poly / "neighbour")
     centres = np.empty((len(faces), 3))
     areas = np.empty((len(faces), 3))
-    for j, f in enumerate(faces):
-        v = pts[f]
-        c = v.mean(axis=0)
+    sizes = np.array([len(f) for f in faces])
+    for size in np.unique(sizes):  # the faces of one vertex count at once
+        js = np.nonzero(sizes == size)[0]
+        v = pts[np.array([faces[j] for j in js])]  # (faces, vertices, 3)
+        c = v.mean(axis=1)
         # area vector of the polygon by a fan of triangles about its vertex mean
-        areas[j] = 0.5 * np.cross(v - c, np.roll(v, -1, axis=0) - c).sum(axis=0)
-        centres[j] = c
+        areas[js] = 0.5 * np.cross(v - c[:, None], np.roll(v, -1, axis=1) - c[:, None]).sum(axis=1)
+        centres[js] = c
     n_cells = int(max(owner.max(), neighbour.max() if neighbour.size else 0)) + 1
     acc = np.zeros((n_cells, 3))
     cnt = np.zeros(n_cells)
@@ -170,11 +172,12 @@ def liquid_face_flux(mesh: FoamMesh, gm: GridMatch, ufr: np.ndarray, ufy: np.nda
 
 
 def _scalars(values: np.ndarray) -> str:
-    return f"nonuniform List<scalar>\n{len(values)}\n(\n" + "\n".join(f"{v:.10g}" for v in values) + "\n)"
+    # (Python floats: formatting NumPy scalars one by one is ~3x slower)
+    return f"nonuniform List<scalar>\n{len(values)}\n(\n" + "\n".join(map("{:.10g}".format, np.asarray(values).tolist())) + "\n)"
 
 
 def _vectors(values: np.ndarray) -> str:
-    rows = "\n".join(f"({u:.10g} {v:.10g} {w:.10g})" for u, v, w in values)
+    rows = "\n".join(map("({:.10g} {:.10g} {:.10g})".format, *np.asarray(values).T.tolist()))
     return f"nonuniform List<vector>\n{len(values)}\n(\n{rows}\n)"
 
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -44,21 +45,21 @@ class Grid:
     source_v: np.ndarray  # (NZ, NR) downward speed of that source's liquor (m/s)
     row_screen: tuple[str | None, ...] = ()  # (NZ,) the screen (port name) on each row's wall, if any
 
-    @property
+    @cached_property  # (read only: a residual reads them ~100 times per Jacobian)
     def dr(self) -> np.ndarray:
         return np.diff(self.rf)
 
-    @property
+    @cached_property  # (read only: a residual reads them ~100 times per Jacobian)
     def dy(self) -> np.ndarray:
         return -np.diff(self.yf)
 
-    @property
+    @cached_property  # (read only: a residual reads them ~100 times per Jacobian)
     def volume(self) -> np.ndarray:
         """(NZ, NR) cell volumes per radian (zero where no cell)."""
         v = np.outer(self.dy, 0.5 * np.diff(self.rf**2))
         return np.where(self.cell, v, 0.0)
 
-    @property
+    @cached_property  # (read only: a residual reads them ~100 times per Jacobian)
     def area_y(self) -> np.ndarray:
         """(NR,) axial face areas per radian."""
         return 0.5 * np.diff(self.rf**2)

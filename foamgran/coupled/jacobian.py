@@ -51,6 +51,7 @@ class ColouredJacobian:
         self.at = np.full((self.kinds, kmax + 2 * PAD, imax + 2 * PAD), -1, dtype=np.int64)
         self.at[self.kind, loc[:, 0] + PAD, loc[:, 1] + PAD] = np.arange(self.n_local)
         self.row_loc = loc  # rows share the unknowns' locations
+        self._stress_free = {lay.names.index(k) for k in ("p", "ufr", "ufy", "ufo")}
 
     def _widths(self, picard: bool) -> list[int]:
         """Window width (2 reach + 1) of each kind."""
@@ -101,11 +102,15 @@ class ColouredJacobian:
         if r0 is None or frozen is not None:  # the caller's r0 is the unfrozen residual
             r0 = eq.residual(x, frozen)
         h = 1e-7 * np.maximum(np.abs(x), self.typical(x))
+        # the stresses depend on r_s and the solid velocities alone: a colour of p
+        # or of a liquid velocity reuses x's (36 of the 95 residuals, 36 of 63 Picard)
+        base = eq.stresses(fields(x, eq.lay, eq.ph), frozen)
         rows, cols, vals = [], [], []
         for sel, r_cand, cand in self._colours(picard):
             xp = x.copy()
             xp[sel] += h[sel]
-            dr = (eq.residual(xp, frozen) - r0)[r_cand]
+            st = base if self.kind[sel[0]] in self._stress_free else None
+            dr = (eq.residual(xp, frozen, st) - r0)[r_cand]
             m = dr != 0
             rows.append(r_cand[m])
             cols.append(cand[m])

@@ -31,16 +31,11 @@ def _cfg():
     return load_vessel_config(None, warn=lambda m: None)
 
 
-@pytest.mark.parametrize("wall_slip_in_delta,picard", [(True, False), (False, False), (True, True)])
-def test_coloured_jacobian_equals_column_by_column_differences(wall_slip_in_delta, picard):
-    # Mohr-Coulomb with the wall law, at a perturbed state on a grid wide and tall
-    # enough (12x24) that the colouring's windows (jacobian.REACH: 5x5 for the
-    # solid velocities, 3x3 for the rest; all 3x3 with the rates frozen) repeat:
-    # any dependency beyond a kind's reach would be credited to the wrong unknown
-    # and show here (with the wall cells' Delta with and without the slip at the
-    # wall, and for the Picard Jacobian)
+def _jacobian_and_differences(wall_slip_in_delta: bool, picard: bool, d0: float, smooth: bool):
+    """The coloured Jacobian and column-by-column differences at a perturbed 12x24
+    state (Mohr-Coulomb with the wall law)."""
     cfg = _cfg()
-    ph = replace(physics_for(cfg, 45, 45, 0.1), wall_slip_in_delta=wall_slip_in_delta)
+    ph = replace(physics_for(cfg, 45, 45, d0), wall_slip_in_delta=wall_slip_in_delta, smooth=smooth)
     eq = Equations(vessel_grid(cfg, 12, 24), ph)
     x = initial_state(eq, cfg, 45)
     rng = np.random.default_rng(1)
@@ -57,7 +52,32 @@ def test_coloured_jacobian_equals_column_by_column_differences(wall_slip_in_delt
         xp = x.copy()
         xp[j] += h[j]
         D[:, j] = (eq.residual(xp, frozen) - r) / h[j]
+    return J, D
+
+
+@pytest.mark.parametrize("wall_slip_in_delta,picard,d0,smooth",
+                         [(True, False, 0.1, False), (False, False, 0.1, False), (True, True, 0.1, False),
+                          (True, False, 1e-5, True), (False, False, 1e-5, True)])
+def test_coloured_jacobian_equals_column_by_column_differences(wall_slip_in_delta, picard, d0, smooth):
+    # On a grid wide and tall enough (12x24) that the colouring's windows
+    # (jacobian.WINDOW: 5x4 and 4x5 for the solid velocities, 3x3 for the rest; all
+    # 3x3 with the rates frozen) repeat, any dependency outside a kind's window
+    # would be credited to the wrong unknown and show here (with the wall cells'
+    # Delta with and without the slip at the wall, and for the Picard Jacobian).
+    # At d0 = 1e-5 with the smooth threshold every cell's eta varies with its rate
+    # (with max() at d0 = 0.1 it does not where the rate is below d0)
+    J, D = _jacobian_and_differences(wall_slip_in_delta, picard, d0, smooth)
     assert np.abs(J - D).max() <= 1e-9 * np.abs(D).max()
+
+
+@pytest.mark.parametrize("name,window", [("usr", ((-2, 2), (-1, 1))), ("usr", ((-1, 1), (-1, 2))),
+                                         ("usy", ((-1, 1), (-2, 2))), ("usy", ((-1, 2), (-1, 1)))])
+def test_a_solid_velocity_window_one_cell_narrower_misses_dependencies(name, window, monkeypatch):
+    # each of the solid velocities' windows is as narrow as it can be, both ways
+    from foamgran.coupled import jacobian
+    monkeypatch.setitem(jacobian.WINDOW, name, window)
+    J, D = _jacobian_and_differences(True, False, 1e-5, True)
+    assert np.abs(J - D).max() > 1e-6 * np.abs(D).max()
 
 
 def test_case2_converges_and_agrees_with_the_openfoam_solver_on_18x41():

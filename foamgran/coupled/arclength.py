@@ -41,10 +41,13 @@ from .report import mid_radius_P
 
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)  # mid-radius P samples (m below the top)
 # corrector: a new Jacobian LU when the residual fell by less than this factor in
-# the last iteration (chosen with SuperLU, when a 72x164 Jacobian and LU cost as
-# much as ~40 chord iterations, ~30 with MUMPS; on 36x82 0.65 took 42 LUs and 0.5
-# 79 to the same state and about the same iterations, 0.8 left the steps too small)
-CHORD_RATE = 0.65
+# the last iteration. With single-precision LUs, points to 1e-6 and steps to 4.5
+# (case_run), a 72x164 Jacobian and LU cost ~28 chord iterations; 72x164 (zones,
+# without the slip) took 1051 iterations and 74 LUs at 0.65, 1144 and 62 at 0.75,
+# 1191 and 64 at 0.8; 36x82 (default case file) 754 / 79, 763 / 71, 829 / 65; the
+# same end states. (Before, with SuperLU, on 36x82 0.65 took 42 LUs and 0.5 79,
+# and 0.8 left the steps too small)
+CHORD_RATE = 0.75
 MAX_CORRECTOR = 30  # corrector iterations per attempt at one step
 MAX_LUS = 10  # Jacobian LUs per attempt
 GROW_ITERATIONS = 6  # a step that took at most this many iterations lets the next grow

@@ -1,22 +1,24 @@
 """Sparse Jacobian of the discrete equations by coloured finite differences.
 
-Every local residual row depends only on unknowns within REACH[kind] cells of
-it, in both index directions. The solid velocities reach two cells: the
+Every local residual row depends only on unknowns in a window of index offsets
+from it, per kind (WINDOW). The solid velocities reach two cells: the
 Mohr-Coulomb eta of a cell takes its shear rate from the corner nodes, whose
-gradients reach one cell further. Everything else reaches one: the pressure
-gradient, the drag and the upwind fluxes at a face, P and eta of the cells
-beside it, the corner nodes' eta as the mean of their cells; and with the rates
-frozen (Picard) the solid velocities too. Unknowns of one kind whose indices
-agree modulo 2 reach + 1 in both directions therefore never meet in one row:
-they are perturbed together, and each row's change is credited to the one
-unknown of that colour in its window. That is 25 colours for a kind that
-reaches two cells and 9 for one that reaches one: 95 residuals for an exact
-Jacobian and 63 for a Picard one, where a window of 5 for every kind took
-175. (Measured on 18x41, 36x82 and 72x164 states: the Jacobians are the same
-to the bit as with the 5-wide window; the test compares with column-by-column
-differences.) The two global unknowns (discharge speed,
-load multiplier) get a column each; the two global rows are differentiated by
-hand.
+gradients reach one cell further; but not two both ways: a radial solid
+velocity reaches rows from 2 below to 2 above it and from 1 to its left to 2 to
+its right (column offsets -2..2 in k, -1..2 in i; the axial one the transpose,
+-1..2 in k, -2..2 in i; measured, column by column, on 12x24 states with and
+without the slip in the wall cells' Delta). Everything else reaches one: the
+pressure gradient, the drag and the upwind fluxes at a face, P and eta of the
+cells beside it, the corner nodes' eta as the mean of their cells; and with the
+rates frozen (Picard) the solid velocities too. Unknowns of one kind whose
+indices agree modulo the window's widths never meet in one row: they are
+perturbed together, and each row's change is credited to the one unknown of
+that colour in its window. That is 5 x 4 = 20 colours for each solid velocity
+and 3 x 3 = 9 for the other kinds: 85 residuals for an exact Jacobian and 63 for
+a Picard one (a 5 x 5 window for the solid velocities took 95, one for every
+kind 175). The test compares with column-by-column differences. The two global
+unknowns (discharge speed, load multiplier) get a column each; the two global
+rows are differentiated by hand.
 """
 
 from __future__ import annotations
@@ -27,17 +29,19 @@ import scipy.sparse as sp
 from .equations import Equations, fields
 from .grid import INLET, OUTLET
 
-# cells (either index direction) over which an unknown of each kind reaches a row
-REACH = {"p": 1, "a": 1, "usr": 2, "ufr": 1, "usy": 2, "ufy": 1, "ufo": 1}
-REACH_PICARD = dict.fromkeys(REACH, 1)  # the rates frozen: the solid velocities reach one cell too
-PAD = max(REACH.values())
+Window = tuple[tuple[int, int], tuple[int, int]]  # (lowest, highest) column offset from a row in k, in i
+_ONE: Window = ((-1, 1), (-1, 1))
+WINDOW: dict[str, Window] = {"p": _ONE, "a": _ONE, "usr": ((-2, 2), (-1, 2)), "ufr": _ONE, "usy": ((-1, 2), (-2, 2)),
+                             "ufy": _ONE, "ufo": _ONE}
+WINDOW_PICARD: dict[str, Window] = dict.fromkeys(WINDOW, _ONE)  # the rates frozen: the solid velocities reach one cell too
+PAD = 2  # the largest offset of any window
 _COLOURS: dict[tuple, tuple] = {}  # (id(grid), ...) -> (grid, ColouredJacobian._colours list)
 
 
 class ColouredJacobian:
     def __init__(self, eq: Equations, reach: dict[str, int] | None = None) -> None:
-        """reach: REACH for both the exact and the Picard Jacobian instead (a test's
-        wider window)."""
+        """reach: cells each kind reaches in both directions, for both the exact and
+        the Picard Jacobian, instead of WINDOW (a test's wider or narrower window)."""
         self.eq = eq
         lay = eq.lay
         self.n = lay.n
@@ -53,18 +57,21 @@ class ColouredJacobian:
         self.row_loc = loc  # rows share the unknowns' locations
         self._stress_free = {lay.names.index(k) for k in ("p", "ufr", "ufy", "ufo")}
 
-    def _widths(self, picard: bool) -> list[int]:
-        """Window width (2 reach + 1) of each kind."""
-        reach = self.reach or (REACH_PICARD if picard else REACH)
-        return [2 * reach[name] + 1 for name in self.eq.lay.names[: self.kinds]]
+    def _windows(self, picard: bool) -> list[Window]:
+        """Each kind's window of column offsets from a row."""
+        names = self.eq.lay.names[: self.kinds]
+        if self.reach:
+            return [((-self.reach[k], self.reach[k]), (-self.reach[k], self.reach[k])) for k in names]
+        table = WINDOW_PICARD if picard else WINDOW
+        return [table[k] for k in names]
 
-    def _candidates(self, t: int, w: int, ck: int, ci: int) -> np.ndarray:
-        """For every local row, the unknown of kind t and colour (ck, ci) in its window
-        of width w."""
-        h = w // 2
+    def _candidates(self, t: int, win: Window, ck: int, ci: int) -> np.ndarray:
+        """For every local row, the unknown of kind t and colour (ck, ci) in its window."""
+        (lk, hk), (li, hi) = win
+        wk, wi = hk - lk + 1, hi - li + 1
         k, i = self.row_loc[:, 0], self.row_loc[:, 1]
-        kk = k - h + ((ck - (k - h)) % w)
-        ii = i - h + ((ci - (i - h)) % w)
+        kk = k + lk + ((ck - (k + lk)) % wk)
+        ii = i + li + ((ci - (i + li)) % wi)
         ok = (kk >= -PAD) & (ii >= -PAD) & (kk < self.at.shape[1] - PAD) & (ii < self.at.shape[2] - PAD)
         out = np.full(len(k), -1, dtype=np.int64)
         out[ok] = self.at[t, kk[ok] + PAD, ii[ok] + PAD]
@@ -74,19 +81,21 @@ class ColouredJacobian:
         """Per colour: the unknowns perturbed together, the rows that have one of them
         in their window, and which one. Kept per grid (the branch builds a
         ColouredJacobian for every Jacobian; its grid stays)."""
-        key = (id(self.eq.g), tuple(self._widths(picard)))
+        key = (id(self.eq.g), tuple(self._windows(picard)))
         hit = _COLOURS.get(key)
         if hit is not None and hit[0] is self.eq.g:
             return hit[1]
         loc, out = self.row_loc, []
-        for t, w in enumerate(self._widths(picard)):
+        for t, win in enumerate(self._windows(picard)):
             of_kind = self.kind == t
-            for ck in range(w):
-                for ci in range(w):
-                    sel = np.nonzero(of_kind & (loc[:, 0] % w == ck) & (loc[:, 1] % w == ci))[0]
+            (lk, hk), (li, hi) = win
+            wk, wi = hk - lk + 1, hi - li + 1
+            for ck in range(wk):
+                for ci in range(wi):
+                    sel = np.nonzero(of_kind & (loc[:, 0] % wk == ck) & (loc[:, 1] % wi == ci))[0]
                     if sel.size == 0:
                         continue
-                    cand = self._candidates(t, w, ck, ci)
+                    cand = self._candidates(t, win, ck, ci)
                     r_cand = np.nonzero(cand >= 0)[0]
                     out.append((sel, r_cand, cand[r_cand]))
         if len(_COLOURS) >= 8:  # a few grids at a time (tests, benchmarks)

@@ -55,29 +55,46 @@ def _jacobian_and_differences(wall_slip_in_delta: bool, picard: bool, d0: float,
     return J, D
 
 
+def _row_error(J: np.ndarray, D: np.ndarray) -> float:
+    """The largest |J - D| relative to its row's largest |D| (rows differ by 1e5
+    in scale: p against r_s rows)."""
+    row = np.abs(D).max(axis=1, keepdims=True)
+    return float((np.abs(J - D) / np.where(row > 0, row, 1.0)).max())
+
+
 @pytest.mark.parametrize("wall_slip_in_delta,picard,d0,smooth",
                          [(True, False, 0.1, False), (False, False, 0.1, False), (True, True, 0.1, False),
                           (True, False, 1e-5, True), (False, False, 1e-5, True)])
 def test_coloured_jacobian_equals_column_by_column_differences(wall_slip_in_delta, picard, d0, smooth):
     # On a grid wide and tall enough (12x24) that the colouring's windows
-    # (jacobian.WINDOW: 5x4 and 4x5 for the solid velocities, 3x3 for the rest; all
-    # 3x3 with the rates frozen) repeat, any dependency outside a kind's window
+    # (jacobian.WINDOW: 5x4 and 4x5 for the solid velocities, 3x3 for r_s, 2x2 for
+    # p and the liquid velocities; with the rates frozen 3x3 for the solid ones)
+    # repeat, any dependency outside a kind's window
     # would be credited to the wrong unknown and show here (with the wall cells'
     # Delta with and without the slip at the wall, and for the Picard Jacobian).
     # At d0 = 1e-5 with the smooth threshold every cell's eta varies with its rate
     # (with max() at d0 = 0.1 it does not where the rate is below d0)
     J, D = _jacobian_and_differences(wall_slip_in_delta, picard, d0, smooth)
     assert np.abs(J - D).max() <= 1e-9 * np.abs(D).max()
+    assert _row_error(J, D) <= 1e-6  # measured 1.8e-7 in every case
 
 
 @pytest.mark.parametrize("name,window", [("usr", ((-2, 2), (-1, 1))), ("usr", ((-1, 1), (-1, 2))),
-                                         ("usy", ((-1, 1), (-2, 2))), ("usy", ((-1, 2), (-1, 1)))])
-def test_a_solid_velocity_window_one_cell_narrower_misses_dependencies(name, window, monkeypatch):
-    # each of the solid velocities' windows is as narrow as it can be, both ways
+                                         ("usy", ((-1, 1), (-2, 2))), ("usy", ((-1, 2), (-1, 1))),
+                                         ("a", ((-1, 1), (0, 1))), ("a", ((-1, 0), (-1, 1))),
+                                         ("p", ((-1, 0), (0, 0))), ("p", ((0, 0), (-1, 0))),
+                                         ("ufr", ((-1, 0), (1, 1))), ("ufr", ((0, 0), (0, 1))),
+                                         ("ufy", ((0, 1), (0, 0))), ("ufy", ((1, 1), (-1, 0))),
+                                         ("ufo", ((0, 1), (0, 0))), ("ufo", ((1, 1), (-1, 0)))])
+def test_a_window_one_cell_narrower_misses_dependencies(name, window, monkeypatch):
+    # each kind's window is as narrow as it can be, both ways: one cell less and
+    # some row's entries are credited to the wrong unknown (measured: from 9e-5 of
+    # the row's largest, ufo's and ufy's radial reach through the Forchheimer
+    # term, to 1.0; a right window leaves 1.8e-7)
     from foamgran.coupled import jacobian
     monkeypatch.setitem(jacobian.WINDOW, name, window)
     J, D = _jacobian_and_differences(True, False, 1e-5, True)
-    assert np.abs(J - D).max() > 1e-6 * np.abs(D).max()
+    assert _row_error(J, D) > 2e-5
 
 
 def test_case2_converges_and_agrees_with_the_openfoam_solver_on_18x41():

@@ -58,7 +58,7 @@ MAX_FOLDS = 12
 POINT_TOL = 1e-6
 DS_MAX = 4.5
 # branch points are written at most this often (s), the first and the last always
-WRITE_EVERY = 10.0
+WRITE_EVERY = 30.0
 ETA_MEAN = {"linear": "arithmetic", "harmonic": "harmonic"}  # --eta-interpolation -> Physics.eta_mean
 
 

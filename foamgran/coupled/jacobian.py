@@ -4,19 +4,19 @@ Every local residual row depends only on unknowns in a window of index offsets
 from it, per kind (WINDOW). The solid velocities reach two cells: the
 Mohr-Coulomb eta of a cell takes its shear rate from the corner nodes, whose
 gradients reach one cell further; but not two both ways: a radial solid
-velocity reaches rows from 2 below to 2 above it and from 1 to its left to 2 to
-its right (column offsets -2..2 in k, -1..2 in i; the axial one the transpose,
--1..2 in k, -2..2 in i; measured, column by column, on 12x24 states with and
-without the slip in the wall cells' Delta). Everything else reaches one: the
-pressure gradient, the drag and the upwind fluxes at a face, P and eta of the
-cells beside it, the corner nodes' eta as the mean of their cells; and with the
-rates frozen (Picard) the solid velocities too. Unknowns of one kind whose
-indices agree modulo the window's widths never meet in one row: they are
-perturbed together, and each row's change is credited to the one unknown of
-that colour in its window. That is 5 x 4 = 20 colours for each solid velocity
-and 3 x 3 = 9 for the other kinds: 85 residuals for an exact Jacobian and 63 for
-a Picard one (a 5 x 5 window for the solid velocities took 95, one for every
-kind 175). The test compares with column-by-column differences. The two global
+velocity sits from 2 below to 2 above the rows it enters and from 1 to their
+left to 2 to their right (column offsets -2..2 in k, -1..2 in i; the axial one
+the transpose). r_s reaches one cell both ways (P, the upwind fluxes, the
+corner means), and so do the solid velocities with the rates frozen (Picard).
+p and the liquid velocities enter only the faces and cells beside them:
+windows two wide each way (p: -1..0 in k and i; the radial liquid velocity -1..0
+in k, 0..1 in i; the axial and outlet ones 0..1 in k, -1..0 in i). Unknowns of
+one kind whose indices agree modulo the window's widths never meet in one
+row: they are perturbed together, and each row's change is credited to the one
+unknown of that colour in its window. That is 5 x 4 = 20 colours for each
+solid velocity, 9 for r_s and 4 for each of the others: 65 residuals for an
+exact Jacobian and 43 for a Picard one (3 x 3 windows, 5 x 5 for the solid
+velocities, took 95 and 63; 5 x 5 for every kind 175). The test compares with column-by-column differences. The two global
 unknowns (discharge speed, load multiplier) get a column each; the two global
 rows are differentiated by hand.
 """
@@ -31,9 +31,13 @@ from .grid import INLET, OUTLET
 
 Window = tuple[tuple[int, int], tuple[int, int]]  # (lowest, highest) column offset from a row in k, in i
 _ONE: Window = ((-1, 1), (-1, 1))
-WINDOW: dict[str, Window] = {"p": _ONE, "a": _ONE, "usr": ((-2, 2), (-1, 2)), "ufr": _ONE, "usy": ((-1, 2), (-2, 2)),
-                             "ufy": _ONE, "ufo": _ONE}
-WINDOW_PICARD: dict[str, Window] = dict.fromkeys(WINDOW, _ONE)  # the rates frozen: the solid velocities reach one cell too
+# measured column by column on 12x24 states of both case files, with and without
+# the slip in the wall cells' Delta (exact: d0 = 1e-5, smooth threshold; Picard:
+# d0 = 0.1); the test checks them, and that each is as narrow as it can be
+_LIQUID = {"p": ((-1, 0), (-1, 0)), "ufr": ((-1, 0), (0, 1)), "ufy": ((0, 1), (-1, 0)), "ufo": ((0, 1), (-1, 0))}
+WINDOW: dict[str, Window] = {"a": _ONE, "usr": ((-2, 2), (-1, 2)), "usy": ((-1, 2), (-2, 2))} | _LIQUID
+# the rates frozen: the solid velocities reach one cell
+WINDOW_PICARD: dict[str, Window] = {"a": _ONE, "usr": _ONE, "usy": _ONE} | _LIQUID
 PAD = 2  # the largest offset of any window
 _COLOURS: dict[tuple, tuple] = {}  # (id(grid), ...) -> (grid, ColouredJacobian._colours list)
 

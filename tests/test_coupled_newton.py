@@ -196,11 +196,12 @@ def test_case3_reaches_the_papers_d0_on_18x41_with_the_harmonic_corner_eta():
     assert plain.ended == "d0 reached"
     assert sum(p.iterations for p in br.points) < sum(p.iterations for p in plain.points)
     assert np.max(np.abs(P_chord - np.array(plain.points[-1].P_mid))) < 1e-4 * P_newton.max()
-    # the points on the way converged only to 1e-6 (case_run.POINT_TOL; the last one
-    # still to 1e-8): the same state in fewer corrector iterations
-    loose = follow_branch(eq, x, cfg.height, d0_stop=1e-5, max_steps=300, ds_max=5.0, point_tol=1e-6)
-    assert loose.ended == "d0 reached" and loose.folds == []
-    assert sum(p.iterations for p in loose.points) < sum(p.iterations for p in br.points)
+    # the points on the way converged only to 1e-6 (case_run.POINT_TOL; the last
+    # one still to 1e-8): the same state in fewer corrector iterations
+    tight = follow_branch(eq, x, cfg.height, d0_stop=1e-5, max_steps=300, ds_max=3.0)
+    loose = follow_branch(eq, x, cfg.height, d0_stop=1e-5, max_steps=300, ds_max=3.0, point_tol=1e-6)
+    assert tight.ended == loose.ended == "d0 reached" and loose.folds == []
+    assert sum(p.iterations for p in loose.points) < sum(p.iterations for p in tight.points)
     assert np.sqrt(np.mean(e.residual(loose.x) ** 2)) < 1e-8
     assert np.max(np.abs(P_chord - np.array(loose.points[-1].P_mid))) < 1e-4 * P_newton.max()
     mb = mass_balance(e, br.x)

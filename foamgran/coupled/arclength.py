@@ -53,6 +53,9 @@ MAX_LUS = 10  # Jacobian LUs per attempt
 GROW_ITERATIONS = 6  # a step that took at most this many iterations lets the next grow
 REFINEMENTS = 3  # of a bordered solve (_Factored.bordered)
 ANDERSON_DEPTH = 5  # chord steps mixed (_Anderson); 0: plain chord steps
+# a converged corrector point farther than max(JUMP_STEPS ds, JUMP_UNITS) (scaled
+# unknowns) from its predictor is refused and the step halved
+JUMP_STEPS, JUMP_UNITS = 2.0, 1.0
 # the corrector's LUs are factored in single precision (sparse_lu.LU): a chord
 # step is an approximate Newton step anyway, and on 72x164 a single LU takes 0.34 s
 # instead of 0.53 s and its solve 19 ms instead of 27 ms. Its bordered solve is
@@ -332,6 +335,7 @@ def follow_branch(
         zz, ss, its, ok = z, s, 0, False
         for _attempt in range(8):
             zz, ss = z + ds * v[:-1], s + ds * v[-1]
+            pred = np.append(zz, ss)
             prev, age, built = math.inf, -1, 0  # age: iterations since lu was built (read once built)
             mix = _Anderson(anderson if chord else 0)
             for its in range(1, (MAX_CORRECTOR if chord else 10) + 1):
@@ -339,7 +343,13 @@ def follow_branch(
                 c = v[:-1] @ (zz - z) + v[-1] * (ss - s) - ds
                 norm = _rms(r)
                 if norm < point_tol and abs(c) < 1e-10:
-                    ok = True
+                    # a corrector that lands far from its predictor has left the
+                    # branch: a shorter step. (36x82, default case file, from a
+                    # first stage 8e-9 from another: 3.4 scaled units from a step
+                    # of 0.36, after which d0 rose past the second turning point
+                    # without end, at point_tol 1e-6 and at 1e-8 alike; the runs
+                    # that stayed on the branch moved at most 0.6)
+                    ok = float(np.linalg.norm(np.append(zz, ss) - pred)) <= max(JUMP_STEPS * ds, JUMP_UNITS)
                     break
                 verdict = _chord_verdict(norm, prev, age, built) if chord else "new"
                 if verdict == "stop":

@@ -106,11 +106,11 @@ def _latest_state(case: Path) -> tuple[int, dict] | None:
 
 
 class _Writer:
-    """Writes converged states as time folders and logs their port flows. Branch
-    points come every ~0.1 s on 72x164 and a time folder costs ~0.1 s to write:
-    they are offered (`offer`), and written when WRITE_EVERY seconds have passed
-    since the last write; `flush` writes the one held back (a stopped or failed
-    run keeps its last converged state)."""
+    """Writes converged states as time folders and logs their port flows. A
+    72x164 branch has ~120 points, and writing every one cost 17.7 s of a 243 s
+    run (cProfile): they are offered (`offer`), and written when WRITE_EVERY
+    seconds have passed since the last write; `flush` writes the one held back
+    (a stopped or failed run keeps its last converged state)."""
 
     def __init__(self, case: Path, mesh: FoamMesh, gm: GridMatch, log: _Log) -> None:
         self.case, self.mesh, self.gm, self.log = case, mesh, gm, log

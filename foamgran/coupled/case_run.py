@@ -52,9 +52,10 @@ EXACT_BELOW = 1e-2
 MAX_FOLDS = 12
 # the branch's points between the first stage and the case's d0 are converged to
 # POINT_TOL (the last to TOL), and its steps (scaled unknowns) grow to DS_MAX. On
-# 72x164 (zones, without the slip): 1043 corrector iterations and 75 LUs instead of
-# 1751 and 73 (1e-8, 3), to the same end state. At 1e-5 the 36x82 default branch
-# jumps to another one (P ~1e4 Pa): 1e-6 keeps a factor of 10 from that
+# 72x164 (zones, without the slip; CHORD_RATE 0.65): 1043 corrector iterations and
+# 75 LUs instead of 1751 and 73 (1e-8, 3), to the same end state. At 1e-5, before
+# the corrector refused far landings (arclength.JUMP_STEPS), the 36x82 default
+# branch jumped to another one (P ~1e4 Pa)
 POINT_TOL = 1e-6
 DS_MAX = 4.5
 # branch points are written at most this often (s), the first and the last always

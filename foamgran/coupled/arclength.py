@@ -130,7 +130,7 @@ class _Factored:
                 self.lu = sparse_lu.LU(self.J)
             except RuntimeError:
                 self.lu = None
-            dz, dss, met = self._bordered(r, rs, tz, ts, c, rtol)
+            dz, dss, _ = self._bordered(r, rs, tz, ts, c, rtol)
         return dz, dss
 
     def _bordered(self, r: np.ndarray, rs: np.ndarray, tz: np.ndarray, ts: float, c: float,
@@ -215,7 +215,7 @@ def _chord_verdict(norm: float, prev: float, age: int, built: int) -> str:
 
 def _jacobian(eq: Equations, x: np.ndarray, s: float, scale: np.ndarray, r: np.ndarray) -> sp.csc_matrix:
     """Column-scaled Jacobian dR/dz at (x, s), R(x, s) = r. Called only once r has
-    been found not converged: a Jacobian costs ~100 residuals (jacobian.py)."""
+    been found not converged: a Jacobian costs 65 residuals (jacobian.py)."""
     J = ColouredJacobian(_at(eq, s))(x, r, picard=False)  # CSC
     J.data *= np.repeat(scale, np.diff(J.indptr))  # J diag(scale), without a sparse product
     return J

@@ -16,9 +16,9 @@ row: they are perturbed together, and each row's change is credited to the one
 unknown of that colour in its window. That is 5 x 4 = 20 colours for each
 solid velocity, 9 for r_s and 4 for each of the others: 65 residuals for an
 exact Jacobian and 43 for a Picard one (3 x 3 windows, 5 x 5 for the solid
-velocities, took 95 and 63; 5 x 5 for every kind 175). The test compares with column-by-column differences. The two global
-unknowns (discharge speed, load multiplier) get a column each; the two global
-rows are differentiated by hand.
+velocities, took 95 and 63; 5 x 5 for every kind 175). The test compares with
+column-by-column differences. The two global unknowns (discharge speed, load
+multiplier) get a column each; the two global rows are differentiated by hand.
 """
 
 from __future__ import annotations
@@ -39,6 +39,11 @@ WINDOW: dict[str, Window] = {"a": _ONE, "usr": ((-2, 2), (-1, 2)), "usy": ((-1, 
 # the rates frozen: the solid velocities reach one cell
 WINDOW_PICARD: dict[str, Window] = {"a": _ONE, "usr": _ONE, "usy": _ONE} | _LIQUID
 PAD = 2  # the largest offset of any window
+
+
+def _widths(win: Window) -> tuple[int, int]:
+    (lk, hk), (li, hi) = win
+    return hk - lk + 1, hi - li + 1
 _COLOURS: dict[tuple, tuple] = {}  # (id(grid), ...) -> (grid, ColouredJacobian._colours list)
 
 
@@ -71,8 +76,8 @@ class ColouredJacobian:
 
     def _candidates(self, t: int, win: Window, ck: int, ci: int) -> np.ndarray:
         """For every local row, the unknown of kind t and colour (ck, ci) in its window."""
-        (lk, hk), (li, hi) = win
-        wk, wi = hk - lk + 1, hi - li + 1
+        (lk, _), (li, _) = win
+        wk, wi = _widths(win)
         k, i = self.row_loc[:, 0], self.row_loc[:, 1]
         kk = k + lk + ((ck - (k + lk)) % wk)
         ii = i + li + ((ci - (i + li)) % wi)
@@ -92,8 +97,7 @@ class ColouredJacobian:
         loc, out = self.row_loc, []
         for t, win in enumerate(self._windows(picard)):
             of_kind = self.kind == t
-            (lk, hk), (li, hi) = win
-            wk, wi = hk - lk + 1, hi - li + 1
+            wk, wi = _widths(win)
             for ck in range(wk):
                 for ci in range(wi):
                     sel = np.nonzero(of_kind & (loc[:, 0] % wk == ck) & (loc[:, 1] % wi == ci))[0]

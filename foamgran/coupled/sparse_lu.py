@@ -67,10 +67,9 @@ class LU:
         return self._lu.solve(b)
 
 
-def solve(A: sp.spmatrix, b: np.ndarray, single: bool = False) -> np.ndarray:
-    """A^-1 b by one factorisation (single: LU's); NaN where A is singular (as
-    scipy's spsolve)."""
+def solve(A: sp.spmatrix, b: np.ndarray) -> np.ndarray:
+    """A^-1 b by one factorisation; NaN where A is singular (as scipy's spsolve)."""
     try:
-        return LU(A, single).solve(b)
+        return LU(A).solve(b)
     except RuntimeError:  # a singular matrix: both backends raise it
         return np.full(np.shape(b), np.nan)

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .grid import INLET, INLET3, INTERIOR, NONE, OUTLET, SCREEN, WALL, Grid
+from .grid import INLET, INLET3, INTERIOR, NONE, OUTLET, SCREEN, WALL, Grid, per_grid
 
 G = 9.81
 
@@ -303,18 +303,11 @@ class _GridConstants:
         self.wall_y = (g.ykind == WALL) | (g.ykind == NONE)
 
 
-_CONSTANTS: dict[int, tuple[Grid, _GridConstants]] = {}
+_CONSTANTS: dict[tuple, tuple[Grid, _GridConstants]] = {}
 
 
 def _constants(g: Grid) -> _GridConstants:
-    hit = _CONSTANTS.get(id(g))
-    if hit is not None and hit[0] is g:
-        return hit[1]
-    if len(_CONSTANTS) >= 8:  # a few grids at a time (tests, benchmarks)
-        _CONSTANTS.pop(next(iter(_CONSTANTS)))
-    c = _GridConstants(g)
-    _CONSTANTS[id(g)] = (g, c)
-    return c
+    return per_grid(_CONSTANTS, g, (), lambda: _GridConstants(g))
 
 
 class Equations:

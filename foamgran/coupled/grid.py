@@ -16,13 +16,17 @@ at (rf[i], yf[kf]).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TypeVar
 
 import numpy as np
 
 from ..vessel.mesh import _radial_faces, _source_layers, _source_rings, vessel_layout
 from ..vessel.model import LENGTH_TOL, VesselConfig
+
+T = TypeVar("T")
 
 # face kinds
 NONE, INTERIOR, AXIS, WALL, SCREEN, INLET, OUTLET, INLET3 = range(8)
@@ -63,6 +67,23 @@ class Grid:
     def area_y(self) -> np.ndarray:
         """(NR,) axial face areas per radian."""
         return 0.5 * np.diff(self.rf**2)
+
+
+_PER_GRID_KEPT = 8  # entries a per-grid store keeps (a few grids at a time: tests, benchmarks)
+
+
+def per_grid(store: dict, g: Grid, key: tuple, build: Callable[[], T]) -> T:
+    """What build() makes for grid g and key, kept in store: computed once per grid
+    object (the entry holds the grid, so a new grid at a reused id() is a miss)."""
+    k = (id(g),) + key
+    hit = store.get(k)
+    if hit is not None and hit[0] is g:
+        return hit[1]
+    if len(store) >= _PER_GRID_KEPT:
+        store.pop(next(iter(store)))
+    value = build()
+    store[k] = (g, value)
+    return value
 
 
 def vessel_grid(cfg: VesselConfig, nr: int, nz: int) -> Grid:

@@ -27,7 +27,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from .equations import Equations, fields
-from .grid import INLET, OUTLET
+from .grid import INLET, OUTLET, per_grid
 
 Window = tuple[tuple[int, int], tuple[int, int]]  # (lowest, highest) column offset from a row in k, in i
 _ONE: Window = ((-1, 1), (-1, 1))
@@ -44,7 +44,7 @@ PAD = 2  # the largest offset of any window
 def _widths(win: Window) -> tuple[int, int]:
     (lk, hk), (li, hi) = win
     return hk - lk + 1, hi - li + 1
-_COLOURS: dict[tuple, tuple] = {}  # (id(grid), ...) -> (grid, ColouredJacobian._colours list)
+_COLOURS: dict[tuple, tuple] = {}  # grid.per_grid's store of ColouredJacobian._colours lists
 
 
 class ColouredJacobian:
@@ -90,12 +90,12 @@ class ColouredJacobian:
         """Per colour: the unknowns perturbed together, the rows that have one of them
         in their window, and which one. Kept per grid (the branch builds a
         ColouredJacobian for every Jacobian; its grid stays)."""
-        key = (id(self.eq.g), tuple(self._windows(picard)))
-        hit = _COLOURS.get(key)
-        if hit is not None and hit[0] is self.eq.g:
-            return hit[1]
+        windows = self._windows(picard)
+        return per_grid(_COLOURS, self.eq.g, tuple(windows), lambda: self._build_colours(windows))
+
+    def _build_colours(self, windows: list[Window]) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
         loc, out = self.row_loc, []
-        for t, win in enumerate(self._windows(picard)):
+        for t, win in enumerate(windows):
             of_kind = self.kind == t
             wk, wi = _widths(win)
             for ck in range(wk):
@@ -106,9 +106,6 @@ class ColouredJacobian:
                     cand = self._candidates(t, win, ck, ci)
                     r_cand = np.nonzero(cand >= 0)[0]
                     out.append((sel, r_cand, cand[r_cand]))
-        if len(_COLOURS) >= 8:  # a few grids at a time (tests, benchmarks)
-            _COLOURS.pop(next(iter(_COLOURS)))
-        _COLOURS[key] = (self.eq.g, out)
         return out
 
     def __call__(self, x: np.ndarray, r0: np.ndarray | None = None, picard: bool = False) -> sp.csc_matrix:
@@ -120,7 +117,7 @@ class ColouredJacobian:
             r0 = eq.residual(x, frozen)
         h = 1e-7 * np.maximum(np.abs(x), self.typical(x))
         # the stresses depend on r_s and the solid velocities alone: a colour of p
-        # or of a liquid velocity reuses x's (36 of the 95 residuals, 36 of 63 Picard)
+        # or of a liquid velocity reuses x's (16 of the 65 residuals, 16 of 43 Picard)
         base = eq.stresses(fields(x, eq.lay, eq.ph), frozen)
         rows, cols, vals = [], [], []
         for sel, r_cand, cand in self._colours(picard):

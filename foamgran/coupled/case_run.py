@@ -23,7 +23,7 @@ import time
 import warnings
 from dataclasses import replace
 from pathlib import Path
-from typing import TextIO
+from typing import Callable, TextIO
 
 import numpy as np
 
@@ -34,8 +34,9 @@ from .arclength import BranchPoint, follow_branch
 from .equations import Equations
 from .foam_fields import FoamMesh, GridMatch, grid_match, read_mesh, read_state, write_time
 from .grid import vessel_grid
-from .newton import Controls, solve_stage
+from .newton import Controls, Monitor, StageResult, solve_stage
 from .report import balance_of, port_flows
+from .sequencing import coarser_grid, prolong_r_s
 from .start import initial_state, physics_for
 
 SOLVER = "coupled"
@@ -46,6 +47,11 @@ FIRST_STAGE_ITERATIONS = 200  # Newton iterations the first stage may take
 # the first stage's Picard steps hand over to exact Newton below this residual
 # (72x164, zones, without the slip: 47 iterations, 44 s, instead of 70, 67 s)
 EXACT_BELOW = 1e-2
+# Newton iterations the first stage may take from a coarser grid's r_s before it
+# starts again from the column (sequencing.py: 72x164 from 36x82 takes 13, 36x82
+# from 18x41 10-12, 54x123 from 27x61 12; where it did not converge, the Picard
+# steps stopped after 18-44, at residuals of 0.95-3.8)
+SEQUENCED_ITERATIONS = 30
 # turning points the branch may pass before the run gives up on it (the iteration
 # cap bounds it too): on 36x82 with --wall-cell-shear without-slip the branch
 # snakes through four (two pairs, near d0 = 0.0105 and 0.0013) before it reaches 1e-5
@@ -55,9 +61,13 @@ MAX_FOLDS = 12
 # 72x164 (zones, without the slip; CHORD_RATE 0.65): 1043 corrector iterations and
 # 75 LUs instead of 1751 and 73 (1e-8, 3), to the same end state. At 1e-5, before
 # the corrector refused far landings (arclength.JUMP_STEPS), the 36x82 default
-# branch jumped to another one (P ~1e4 Pa)
+# branch jumped to another one (P ~1e4 Pa). The cap, branch iterations / LUs:
+# 72x164 (zones, without the slip) 1143 / 67 at 4.5, 1083 / 62 at 6, 910 / 69 at
+# 9, 902 / 65 at 12 and at 16 (not reached there); a whole run's iterations at 4.5
+# / 12: 36x82 default case file 808 / 684, with the zones without the slip 715 /
+# 621, 18x41 342 / 292 and 304 / 340; the same end states everywhere
 POINT_TOL = 1e-6
-DS_MAX = 4.5
+DS_MAX = 12.0
 # branch points are written at most this often (s), the first and the last always
 WRITE_EVERY = 30.0
 ETA_MEAN = {"linear": "arithmetic", "harmonic": "harmonic"}  # --eta-interpolation -> Physics.eta_mean
@@ -259,7 +269,6 @@ def _first_stage(eq: Equations, cfg, resumed, log: _Log, writer: _Writer, progre
         return np.asarray(st["x"]), float(st["d0"]), it
     ph = eq.ph
     wall_deg = 0.0 if ph.viscous_nu is not None else math.degrees(ph.phi_wall)
-    x = initial_state(eq, cfg, wall_deg)
     log(f"Threshold continuation: d0 = {ph.d0:g}" if ph.viscous_nu is None else "Viscous chips: one Newton stage")
 
     def monitor(it: int, norm: float) -> None:
@@ -268,28 +277,66 @@ def _first_stage(eq: Equations, cfg, resumed, log: _Log, writer: _Writer, progre
         if progress:
             progress.update(it, seen["conv"])
 
+    xs, res = solve_first_stage(eq, cfg, wall_deg, cap, monitor, log)
+    seen["it"] = res.iterations
+    if not res.converged:
+        seen["status"], seen["detail"] = "not_converged", (
+            f"the stage at d0 = {ph.d0:g} did not converge: rms residual {res.residual:.2e} after {res.iterations} iterations")
+        return xs, ph.d0, res.iterations
+    writer.write(res.iterations, eq, xs, "first-stage", keep=True)
+    return xs, ph.d0, res.iterations
+
+
+def solve_first_stage(eq: Equations, cfg, wall_deg: float, cap: int, monitor: Monitor = None,
+                      log: Callable[[str], None] = lambda line: None) -> tuple[np.ndarray, StageResult]:
+    """The first stage on eq's grid: Mohr-Coulomb from the r_s of the same stage on
+    the grid half as fine (sequencing.py; solved so in turn), where that converges
+    within SEQUENCED_ITERATIONS; otherwise, and for viscous chips, from the slice
+    balance's column, each attempt within FIRST_STAGE_ITERATIONS and all within cap.
+    monitor(it, norm) sees this grid's iterations (None on the coarse grids, whose
+    iterations the log gives); res.iterations counts this grid's, all attempts'."""
+    ph = eq.ph
     floor = ph.r_loose + 1e-3  # r_s held above the loose limit from this start (newton.solve_continuation)
+    x = initial_state(eq, cfg, wall_deg)
+    picard = Controls(TOL, True, floor, exact_below=EXACT_BELOW)
+    coarse = coarser_grid(cfg, eq.g) if ph.viscous_nu is None else None
+    done = 0
+    if coarse is not None:
+        ec = Equations(coarse, ph)
+        t0 = time.monotonic()
+        xc, rc = solve_first_stage(ec, cfg, wall_deg, 2 * FIRST_STAGE_ITERATIONS, None, log)
+        log(f"Grid sequencing: the stage on {coarse.nr}x{coarse.nz} {'converged' if rc.converged else 'did not converge'} "
+            f"in {rc.iterations} iterations ({time.monotonic() - t0:.1f} s)")
+        if rc.converged:
+            start = x.copy()
+            start[eq.lay.offsets[1] : eq.lay.offsets[2]] = np.maximum(prolong_r_s(ec, xc, eq), floor)
+            xs, res = solve_stage(eq, start, picard, max_iter=min(SEQUENCED_ITERATIONS, cap), monitor=monitor)
+            if res.converged:
+                return xs, res
+            done = res.iterations
+            log(f"From the {coarse.nr}x{coarse.nz} stage's r_s the stage did not converge (residual {res.residual:.3e} "
+                f"after {done} iterations); from the column")
+    if done and done >= cap:
+        return xs, res
+
+    def shifted(by: int):
+        return None if monitor is None else (lambda it, norm: monitor(by + it, norm))
+
     # Picard in the rheology, as newton.solve_continuation's first stage; where that
     # stalls, exact Newton from the same start. Neither converges every case the
     # other does (measured: 72x164 with fixed source zones stalls with Picard and
     # takes 19 exact iterations, 36x82 with them and the wall cells' shear without
     # the slip 20; 18x41 without the zones converges with Picard and stalls exact)
-    xs, res = solve_stage(eq, x, Controls(TOL, True, floor, exact_below=EXACT_BELOW), max_iter=min(FIRST_STAGE_ITERATIONS, cap),
-                          monitor=monitor)
-    if not res.converged and res.iterations < cap:
+    xs, res = solve_stage(eq, x, picard, max_iter=min(FIRST_STAGE_ITERATIONS, cap - done), monitor=shifted(done))
+    done += res.iterations
+    if not res.converged and done < cap:
         log(f"The Picard steps stalled at residual {res.residual:.3e} after {res.iterations} iterations; "
             f"exact Newton from the start")
-        done = res.iterations
         xs, res = solve_stage(eq, x, Controls(TOL, False, floor), max_iter=min(FIRST_STAGE_ITERATIONS, cap - done),
-                              monitor=lambda it, norm: monitor(done + it, norm))
-        res.iterations += done
-    seen["it"] = res.iterations
-    if not res.converged:
-        seen["status"], seen["detail"] = "not_converged", (
-            f"the stage at d0 = {ph.d0:g} did not converge: rms residual {res.residual:.2e} after {res.iterations} iterations")
-        return x, ph.d0, res.iterations
-    writer.write(res.iterations, eq, xs, "first-stage", keep=True)
-    return xs, ph.d0, res.iterations
+                              monitor=shifted(done))
+        done += res.iterations
+    res.iterations = done
+    return xs, res
 
 
 def _branch(eq: Equations, x: np.ndarray, d0_from: float, target: float, height: float, log: _Log, writer: _Writer,

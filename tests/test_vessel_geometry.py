@@ -830,5 +830,5 @@ def test_coupled_setup_above_36x82_gets_a_note_unless_its_sources_are_zoned(caps
         err = capsys.readouterr().err
         assert ("note:" in err) == noted, (kwargs, err)
         if noted:
-            assert "zone_radius" in err and "72x164" in err
+            assert "zone_radius = 0.05" in err and "--config" in err and "72x164" in err
     assert coupled_grid_note("viscous", 72, 164) is None

@@ -256,8 +256,10 @@ def coupled_grid_note(rheology: str, nr: int, nz: int, zoned: bool = False) -> s
     if rheology != "MohrCoulomb" or nr * nz <= gr * gz or zoned:
         return None
     return (f"note: above {gr}x{gz} the coupled solver's first stage (d0 = 0.1 1/s) has converged only with "
-            f"fixed source zones for inlets 1 and 2 (zone_radius, zone_height in the case file; README, coupled); "
-            f"on {nr}x{nz} without them expect the run to end not converged")
+            f"fixed source zones for inlets 1 and 2 (the one-layer sources loosen the chips to the loose limit); "
+            f"on {nr}x{nz} without them expect the run to end not converged; to fix it, add zone_radius = 0.05 "
+            f"and zone_height = 0.3 under [ports.inlet1] and [ports.inlet2] of a copy of the case file and pass "
+            f"it as --config (README, coupled)")
 
 
 def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str | None:

@@ -5,13 +5,13 @@
 The matrix is the exact (not Picard) Jacobian of paper-case3 (d0 = 0.1, smooth
 regularisation, fixed source zones for inlets 1 and 2, the wall cells' shear
 without the slip: the set-up whose first stage converges on all three grids)
-at its converged d0 = 0.1 state, which a first-stage solve (Picard steps,
-then exact Newton where they stall, as `foamgran run`; untimed) finds first: the matrix the branch's corrector starts from. (At the
+at its converged d0 = 0.1 state, which the first-stage solve of `foamgran run`
+(case_run.solve_first_stage; untimed) finds first: the matrix the branch's corrector starts from. (At the
 slice balance's start the Jacobian has half the nonzeros, and LUs are ~3x
 cheaper than along the branch.) For each backend of
-foamgran.coupled.sparse_lu: the factorisation and one solve, median [min-max]
-of the repeats, and the relative residual |A x - b| / |b| of the solve (b
-random). Run it on one core (OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1).
+foamgran.coupled.sparse_lu (MUMPS also in single precision, as the branch's
+corrector factors): the factorisation and one solve, median [min-max] of the
+repeats, and the relative residual |A x - b| / |b| of the solve (b random). Run it on one core (OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1).
 """
 
 from __future__ import annotations
@@ -31,8 +31,8 @@ from foamgran.coupled import sparse_lu
 from foamgran.coupled.equations import Equations
 from foamgran.coupled.grid import vessel_grid
 from foamgran.coupled.jacobian import ColouredJacobian
-from foamgran.coupled.newton import Controls, solve_stage
-from foamgran.coupled.start import initial_state, physics_for
+from foamgran.coupled.case_run import solve_first_stage
+from foamgran.coupled.start import physics_for
 from foamgran.vessel.config import load_vessel_config
 from vessel_case3_stages import zones_config  # the benchmark beside this one
 
@@ -42,22 +42,18 @@ def jacobian(grid: str, zones: Path):
     nr, nz = (int(v) for v in grid.split("x"))
     ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True, wall_slip_in_delta=False)
     eq = Equations(vessel_grid(cfg, nr, nz), ph)
-    x0 = initial_state(eq, cfg, 45.0)
-    for picard in (True, False):  # as `foamgran run`: exact Newton where the Picard steps stall
-        x, res = solve_stage(eq, x0, Controls(1e-8, picard, ph.r_loose + 1e-3))
-        if res.converged:
-            break
+    x, res = solve_first_stage(eq, cfg, 45.0, 1000)
     if not res.converged:
         raise SystemExit(f"lu_backends: the {grid} first stage did not converge (|R| {res.residual:.2e})")
     return ColouredJacobian(eq)(x, eq.residual(x), picard=False).tocsc()
 
 
-def timed(backend: str, A, b: np.ndarray, repeat: int) -> dict:
+def timed(backend: str, A, b: np.ndarray, repeat: int, single: bool = False) -> dict:
     os.environ["FOAMGRAN_LU"] = backend
     fac, sol = [], []
     for _ in range(repeat):
         t = time.perf_counter()
-        lu = sparse_lu.LU(A)
+        lu = sparse_lu.LU(A, single)
         fac.append(time.perf_counter() - t)
         t = time.perf_counter()
         x = lu.solve(b)
@@ -78,7 +74,8 @@ def main() -> int:
     warnings.simplefilter("ignore", RuntimeWarning)
     if sparse_lu.backend() != "mumps":
         raise SystemExit("lu_backends: python-mumps is not installed (scripts/bootstrap.sh installs it)")
-    print(f"coupled Jacobian (paper-case3, zones, without the slip, at the converged d0 = 0.1 state), sparse LU; median [min-max] of {a.repeat}, "
+    print(f"coupled Jacobian (paper-case3, zones, without the slip, at the converged d0 = 0.1 state), sparse LU "
+          f"(MUMPS ordering {sparse_lu.ORDERING}); median [min-max] of {a.repeat}, "
           f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}, load average {os.getloadavg()[0]:.1f} at the start")
     print("| grid | unknowns | nonzeros of A | backend | factorisation (s) | solve (s) | relative residual |")
     print("|---|---|---|---|---|---|---|")
@@ -87,9 +84,10 @@ def main() -> int:
     for grid in a.grids.split(","):
         A = jacobian(grid, zones)
         b = np.random.default_rng(0).standard_normal(A.shape[0])
-        for backend in ("mumps", "superlu"):
-            t = timed(backend, A, b, a.repeat)
-            print(f"| {grid} | {A.shape[0]} | {A.nnz} | {backend} | {spread(t['factor'])} | {spread(t['solve'])} | "
+        for backend, single in (("mumps", False), ("mumps", True), ("superlu", False)):
+            t = timed(backend, A, b, a.repeat, single)
+            name = f"{backend}, single" if single else backend
+            print(f"| {grid} | {A.shape[0]} | {A.nnz} | {name} | {spread(t['factor'])} | {spread(t['solve'])} | "
                   f"{t['residual']:.1e} |", flush=True)
     return 0
 

@@ -12,6 +12,19 @@ from foamgran.cli import main
 HAVE_OPENFOAM = shutil.which("blockMesh") is not None
 
 
+def zoned_config(out: Path, radius: float = 0.05, height: float = 0.3) -> Path:
+    """The default case file with fixed-size source zones for inlets 1 and 2
+    (README: the coupled solver's 72x164 set-up), written to out."""
+    from foamgran.vessel.config import DEFAULT_CONFIG
+
+    text = DEFAULT_CONFIG.read_text()
+    for port in ("[ports.inlet1]\n", "[ports.inlet2]\n"):
+        assert port in text, port
+        text = text.replace(port, f"{port}zone_radius = {radius}\nzone_height = {height}\n")
+    out.write_text(text)
+    return out
+
+
 def cli(*args: str | Path, capsys=None) -> tuple[int, str, str]:
     """Run `foamgran ARGS` in-process; returns (exit code, stdout, stderr)."""
     rc = main([str(a) for a in args])

@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from conftest import zoned_config
 from foamgran.errors import UserError
 from foamgran.vessel.config import (
     DEFAULT_CONFIG,
@@ -817,11 +818,7 @@ def test_coupled_setup_above_36x82_gets_a_note_unless_its_sources_are_zoned(caps
     with fixed source zones for inlets 1 and 2."""
     from foamgran.vessel.setup import coupled_grid_note, vessel_spec_from_args
 
-    zoned = tmp_path / "zones.toml"
-    text = DEFAULT_CONFIG.read_text()
-    for port in ("[ports.inlet1]\n", "[ports.inlet2]\n"):
-        text = text.replace(port, port + "zone_radius = 0.05\nzone_height = 0.3\n")
-    zoned.write_text(text)
+    zoned = zoned_config(tmp_path / "zones.toml")
     for kwargs, noted in ((dict(grid="72x164"), True), (dict(grid="72x164", wall_cell_shear="without-slip"), True),
                           (dict(grid="72x164", config=zoned), False),
                           (dict(grid="72x164", config=zoned, wall_cell_shear="without-slip"), False),

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from conftest import zoned_config
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.slice_balance import slice_profile
 
@@ -106,15 +107,9 @@ def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_run
     # same liquor flow must dip the axis P below inlets 1 and 2 far less.
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.config import DEFAULT_CONFIG
     from foamgran.vessel.setup import setup_vessel
 
-    text = DEFAULT_CONFIG.read_text()
-    for v in ("1.27", "0.95"):
-        line = next(ln for ln in text.splitlines() if ln.startswith(f"velocity = {v} "))
-        text = text.replace(line, f"{line}\nzone_radius = 0.05\nzone_height = 0.3")
-    config = tmp_path / "spread.toml"
-    config.write_text(text)
+    config = zoned_config(tmp_path / "spread.toml")
     point = vessel_runs(preset="paper-case2", grid="18x41")
     case = setup_vessel(tmp_path / "spread", preset="paper-case2", grid="18x41", config=config)
     run_case(case, show_progress=False)

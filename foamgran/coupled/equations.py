@@ -277,6 +277,10 @@ class _GridConstants:
         y_lo[-1] = g.yf[-1]
         yf = g.yf[:, None]
         self.dy_both, self.dy_lo, self.dy_up = (y_up - y_lo)[:, None], yf - y_lo[:, None], y_up[:, None] - yf
+        # zero only in the node rows whose masks never read them (the bottom's dy_lo,
+        # the top's dy_up): 1 there, so that np.where's unused branch has no 0/0
+        for d in (self.dy_lo, self.dy_up):
+            d[d == 0] = 1.0
         exists_y = g.ykind != NONE
         self.le_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
         self.ri_ok = np.zeros((nz + 1, nr + 1), dtype=bool)
@@ -290,6 +294,8 @@ class _GridConstants:
         r_ri[-1] = g.rf[-1]
         rf = g.rf[None, :]
         self.dr_two, self.dr_le, self.dr_ri = (r_ri - r_le)[None, :], rf - r_le[None, :], r_ri[None, :] - rf
+        for d in (self.dr_le, self.dr_ri):  # zero only on the axis / the outermost face: as above
+            d[d == 0] = 1.0
         self.axis_or_none = (nk == 1) | (nk == -1)
         # the cells around each node (padded by one cell on every side)
         self.cnt = np.zeros((nz + 2, nr + 2))

@@ -49,24 +49,31 @@ class Grid:
     source_v: np.ndarray  # (NZ, NR) downward speed of that source's liquor (m/s)
     row_screen: tuple[str | None, ...] = ()  # (NZ,) the screen (port name) on each row's wall, if any
 
-    @cached_property  # (read only: a residual reads them ~100 times per Jacobian)
+    # computed once per grid (a residual reads them ~100 times per Jacobian), and
+    # read-only, so that no caller can change the grid under another
+    @cached_property
     def dr(self) -> np.ndarray:
-        return np.diff(self.rf)
+        return _read_only(np.diff(self.rf))
 
-    @cached_property  # (read only: a residual reads them ~100 times per Jacobian)
+    @cached_property
     def dy(self) -> np.ndarray:
-        return -np.diff(self.yf)
+        return _read_only(-np.diff(self.yf))
 
-    @cached_property  # (read only: a residual reads them ~100 times per Jacobian)
+    @cached_property
     def volume(self) -> np.ndarray:
         """(NZ, NR) cell volumes per radian (zero where no cell)."""
         v = np.outer(self.dy, 0.5 * np.diff(self.rf**2))
-        return np.where(self.cell, v, 0.0)
+        return _read_only(np.where(self.cell, v, 0.0))
 
-    @cached_property  # (read only: a residual reads them ~100 times per Jacobian)
+    @cached_property
     def area_y(self) -> np.ndarray:
         """(NR,) axial face areas per radian."""
-        return 0.5 * np.diff(self.rf**2)
+        return _read_only(0.5 * np.diff(self.rf**2))
+
+
+def _read_only(a: np.ndarray) -> np.ndarray:
+    a.flags.writeable = False
+    return a
 
 
 _PER_GRID_KEPT = 8  # entries a per-grid store keeps (a few grids at a time: tests, benchmarks)

@@ -261,7 +261,7 @@ def _latest_name(case: Path) -> str:
 
 def _first_stage(eq: Equations, cfg, resumed, log: _Log, writer: _Writer, progress, seen: dict,
                  cap: int) -> tuple[np.ndarray, float, int]:
-    """The stage at eq.ph.d0 from the slice balance's column, or the saved state a
+    """The stage at eq.ph.d0 (solve_first_stage), written as a time folder, or the saved state a
     run goes on from. Returns the state, its d0 and the iteration it converged at."""
     if resumed is not None:
         it, st = resumed
@@ -279,11 +279,11 @@ def _first_stage(eq: Equations, cfg, resumed, log: _Log, writer: _Writer, progre
 
     xs, res = solve_first_stage(eq, cfg, wall_deg, cap, monitor, log)
     seen["it"] = res.iterations
-    if not res.converged:
+    if res.converged:
+        writer.write(res.iterations, eq, xs, "first-stage", keep=True)
+    else:
         seen["status"], seen["detail"] = "not_converged", (
             f"the stage at d0 = {ph.d0:g} did not converge: rms residual {res.residual:.2e} after {res.iterations} iterations")
-        return xs, ph.d0, res.iterations
-    writer.write(res.iterations, eq, xs, "first-stage", keep=True)
     return xs, ph.d0, res.iterations
 
 

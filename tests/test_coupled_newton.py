@@ -322,3 +322,45 @@ def test_case3_first_stage_on_45x103_converges_without_the_slip_in_the_wall_cell
     assert st.converged and st.residual <= 1e-8 and st.iterations <= 60
     mb = mass_balance(eq, x)
     assert abs(mb["solid_imbalance"]) < 1e-6 and abs(mb["liquid_imbalance"]) < 1e-6
+
+
+def test_when_every_step_from_the_secant_fails_the_branch_goes_on_from_the_tangent(monkeypatch):
+    # near a turning point the secant can point off the branch, and a cap of 12 on
+    # the step (case_run.DS_MAX) made a 72x164 run end "corrector failed". After
+    # ATTEMPTS failed steps the corrector takes the tangent at the last point again.
+    # Here every landing of the first step is refused (the far-landing guard set to
+    # refuse all) until the tangent is taken again: the branch must go on, say so,
+    # and land on the state an undisturbed branch lands on
+    from foamgran.coupled import arclength
+
+    cfg = _cfg()
+    ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True)
+    eq = Equations(vessel_grid(cfg, 18, 41), ph)
+    x, res = solve_stage(eq, initial_state(eq, cfg, 45), Controls(1e-8, True, ph.r_loose + 1e-3))
+    assert res.converged
+    ref = follow_branch(eq, x, cfg.height, d0_stop=0.05, max_steps=100, ds_max=3.0)
+    assert ref.ended == "d0 reached"
+
+    guard = (arclength.JUMP_STEPS, arclength.JUMP_UNITS)
+    tangent = arclength._tangent
+    calls = {"n": 0}
+
+    def restoring(lu):
+        calls["n"] += 1
+        if calls["n"] == 2:  # the restart's tangent: landings are judged as usual again
+            monkeypatch.setattr(arclength, "JUMP_STEPS", guard[0])
+            monkeypatch.setattr(arclength, "JUMP_UNITS", guard[1])
+        return tangent(lu)
+
+    monkeypatch.setattr(arclength, "JUMP_STEPS", -1.0)
+    monkeypatch.setattr(arclength, "JUMP_UNITS", -1.0)
+    monkeypatch.setattr(arclength, "_tangent", restoring)
+    lines: list[str] = []
+    br = follow_branch(eq, x, cfg.height, d0_stop=0.05, max_steps=100, ds_max=3.0, log=lines.append)
+    assert calls["n"] == 2
+    assert sum("the steps from the secant failed; from the tangent" in line for line in lines) == 1
+    assert br.ended == "d0 reached"
+    assert br.restarts == 1 and ref.restarts == 0
+    assert br.factorizations > ref.factorizations  # the tangent's own J
+    P, P_ref = np.array(br.points[-1].P_mid), np.array(ref.points[-1].P_mid)
+    assert np.max(np.abs(P - P_ref)) < 1e-6 * P_ref.max()

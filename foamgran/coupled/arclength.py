@@ -49,6 +49,7 @@ DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)  # mid-radius P samples (m below the top)
 # and 0.8 left the steps too small)
 CHORD_RATE = 0.75
 MAX_CORRECTOR = 30  # corrector iterations per attempt at one step
+ATTEMPTS = 8  # attempts at one step, each with half the last one's length, before the tangent is taken again
 MAX_LUS = 10  # Jacobian LUs per attempt
 GROW_ITERATIONS = 6  # a step that took at most this many iterations lets the next grow
 REFINEMENTS = 3  # of a bordered solve (_Factored.bordered)
@@ -85,6 +86,7 @@ class Branch:
     seconds: float
     states: list[np.ndarray]  # every point's state, if asked for (keep_states)
     factorizations: int = 0  # Jacobian LUs built
+    restarts: int = 0  # steps taken again from the tangent after every step from the secant failed
 
 
 class _Factored:
@@ -331,9 +333,27 @@ def follow_branch(
     folds: list[float] = []
     states = [x.copy()] if keep_states else []
     ended = "steps"
+    ds_start = ds
+    restarts = 0
     for _ in range(max_steps):
         zz, ss, its, ok = z, s, 0, False
-        for _attempt in range(8):
+        for attempt in range(2 * ATTEMPTS):
+            if attempt == ATTEMPTS:
+                # every step from the secant failed: near a turning point it can
+                # point off the branch. Once more from the tangent at the last
+                # point (its own J, in double), oriented along the secant, from
+                # the first step's length (72x164, zones, with the slip: the run
+                # ended "corrector failed" at d0 = 8.7e-4 with the cap 12; from
+                # that point and a fresh tangent the branch went on through two
+                # turning points to 1e-5)
+                r = _at(eq, s).residual(z * scale)
+                lu = _Factored(_jacobian(eq, z * scale, s, scale, r), _ds_derivative(eq, z * scale, s, r))
+                factorizations += 1
+                restarts += 1
+                t = _tangent(lu)
+                v, ds = (t if t @ v >= 0 else -t), min(ds_start, ds_max)
+                if log:
+                    log(f"  d0 {math.exp(s):.5g}: the steps from the secant failed; from the tangent, ds {ds:.3g}")
             zz, ss = z + ds * v[:-1], s + ds * v[-1]
             pred = np.append(zz, ss)
             prev, age, built = math.inf, -1, 0  # age: iterations since lu was built (read once built)
@@ -410,4 +430,4 @@ def follow_branch(
         if len(folds) >= max_folds:
             ended = f"{len(folds)} turning points"
             break
-    return Branch(points, z * scale, folds, ended, time.perf_counter() - t0, states, factorizations)
+    return Branch(points, z * scale, folds, ended, time.perf_counter() - t0, states, factorizations, restarts)

@@ -61,13 +61,13 @@ MAX_FOLDS = 12
 # 72x164 (zones, without the slip; CHORD_RATE 0.65): 1043 corrector iterations and
 # 75 LUs instead of 1751 and 73 (1e-8, 3), to the same end state. At 1e-5, before
 # the corrector refused far landings (arclength.JUMP_STEPS), the 36x82 default
-# branch jumped to another one (P ~1e4 Pa). The cap, branch iterations / LUs:
-# 72x164 (zones, without the slip) 1143 / 67 at 4.5, 1083 / 62 at 6, 910 / 69 at
-# 9, 902 / 65 at 12 and at 16 (not reached there); a whole run's iterations at 4.5
-# / 12: 36x82 default case file 808 / 684, with the zones without the slip 715 /
-# 621, 18x41 342 / 292 and 304 / 340; the same end states everywhere
+# branch jumped to another one (P ~1e4 Pa). A larger cap (72x164, zones, without
+# the slip: 902 corrector iterations at 12 against 1143 at 4.5) missed a turning
+# point with the slip (72x164, zones: at 6 d0 rose past the second one without
+# end; at 9 and 12 the corrector failed, at d0 = 3.2e-3 past the first and at
+# 8.7e-4 by it), so it stays 4.5 (there: 1464 iterations, 280 s, four turning points)
 POINT_TOL = 1e-6
-DS_MAX = 12.0
+DS_MAX = 4.5
 # branch points are written at most this often (s), the first and the last always
 WRITE_EVERY = 30.0
 ETA_MEAN = {"linear": "arithmetic", "harmonic": "harmonic"}  # --eta-interpolation -> Physics.eta_mean
@@ -367,7 +367,8 @@ def _branch(eq: Equations, x: np.ndarray, d0_from: float, target: float, height:
                            on_point=on_point, max_folds=MAX_FOLDS)
     finally:  # stopped, failed or not: the last converged branch point is on disk
         writer.flush()
-    log(f"Branch: {len(br.points) - 1} points, {len(br.folds)} turning points, {br.factorizations} Jacobian LUs, "
+    restarts = f", {br.restarts} steps again from the tangent" if br.restarts else ""
+    log(f"Branch: {len(br.points) - 1} points, {len(br.folds)} turning points, {br.factorizations} Jacobian LUs{restarts}, "
         f"{br.seconds:.0f} s ({br.ended})")
     if br.ended == "d0 reached":
         seen["status"] = "converged"

@@ -309,7 +309,8 @@ def follow_branch(
 ) -> Branch:
     """Follow the branch through the converged state x of eq (eq.ph.d0) towards
     smaller d0. Stops at d0_stop, after max_steps, when the corrector fails at the
-    smallest step, or at the max_folds-th turning point. `ds` is the
+    smallest step (along the secant, then once more along the tangent taken
+    again at the last point), or at the max_folds-th turning point. `ds` is the
     step in the scaled unknowns (r_s in 0.01, p in 100 Pa, speeds in u_in).
     point_tol: the residual to which the points before d0_stop are converged
     (default tol; the state at d0_stop is always converged to tol).

@@ -6,12 +6,13 @@ The matrix is the exact (not Picard) Jacobian of paper-case3 (d0 = 0.1, smooth
 regularisation, fixed source zones for inlets 1 and 2, the wall cells' shear
 without the slip: the set-up whose first stage converges on all three grids)
 at its converged d0 = 0.1 state, which the first-stage solve of `foamgran run`
-(case_run.solve_first_stage; untimed) finds first: the matrix the branch's corrector starts from. (At the
-slice balance's start the Jacobian has half the nonzeros, and LUs are ~3x
-cheaper than along the branch.) For each backend of
+(case_run.solve_first_stage; untimed) finds first: the matrix the branch's
+corrector starts from. (At the slice balance's start the Jacobian has half the
+nonzeros, and LUs are ~3x cheaper than along the branch.) For each backend of
 foamgran.coupled.sparse_lu (MUMPS also in single precision, as the branch's
 corrector factors): the factorisation and one solve, median [min-max] of the
-repeats, and the relative residual |A x - b| / |b| of the solve (b random). Run it on one core (OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1).
+repeats, and the relative residual |A x - b| / |b| of the solve (b random).
+Run it on one core (OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1).
 """
 
 from __future__ import annotations

@@ -238,6 +238,14 @@ def _tangent(lu: _Factored) -> np.ndarray:
     return -v if v[-1] > 0 else v
 
 
+def _tangent_at(eq: Equations, x: np.ndarray, s: float, scale: np.ndarray) -> tuple[_Factored, np.ndarray]:
+    """The double-precision LU of the Jacobian at the converged state x (s = ln d0)
+    and the branch's unit tangent there, towards smaller d0."""
+    r = _at(eq, s).residual(x)  # at exp(ln d0), as every later residual (else the differences see the rounding)
+    lu = _Factored(_jacobian(eq, x, s, scale, r), _ds_derivative(eq, x, s, r))
+    return lu, _tangent(lu)
+
+
 def _at(eq: Equations, s: float) -> Equations:
     return eq.with_physics(replace(eq.ph, d0=math.exp(s)))
 
@@ -326,10 +334,8 @@ def follow_branch(
     scale = ColouredJacobian(eq).typical(x)
     s = math.log(eq.ph.d0)
     z = x / scale
-    r0 = _at(eq, s).residual(x)  # at exp(ln d0), as every later residual (else the differences see the rounding)
-    lu = _Factored(_jacobian(eq, x, s, scale, r0), _ds_derivative(eq, x, s, r0))
+    lu, v = _tangent_at(eq, x, s, scale)
     factorizations = 1
-    v = _tangent(lu)
     points = [_point(eq, x, s, 0, float(v[-1]), height)]
     folds: list[float] = []
     states = [x.copy()] if keep_states else []
@@ -347,11 +353,9 @@ def follow_branch(
                 # ended "corrector failed" at d0 = 8.7e-4 with the cap 12; from
                 # that point and a fresh tangent the branch went on through two
                 # turning points to 1e-5)
-                r = _at(eq, s).residual(z * scale)
-                lu = _Factored(_jacobian(eq, z * scale, s, scale, r), _ds_derivative(eq, z * scale, s, r))
+                lu, t = _tangent_at(eq, z * scale, s, scale)
                 factorizations += 1
                 restarts += 1
-                t = _tangent(lu)
                 v, ds = (t if t @ v >= 0 else -t), min(ds_start, ds_max)
                 if log:
                     log(f"  d0 {math.exp(s):.5g}: the steps from the secant failed; from the tangent, ds {ds:.3g}")

@@ -1,7 +1,7 @@
 """paper-case3 (Mohr-Coulomb vessel) as shipped: wall time and iterations to convergence.
 
     .venv/bin/python benchmarks/vessel_case3_speed.py [--repeat 3] [--grids 18x41,36x82] [--json FILE]
-        [--solver granularTwoPhaseFoam|coupled] [--wall-cell-shear with-slip|without-slip] [--zones]
+        [--solver granularTwoPhaseFoam|coupled] [--wall-cell-shear with-slip|without-slip] [--point-sources]
 
 Each run is a fresh case (`setup --force`) of the preset (phi = phi_w =
 45 deg, d0 = 1e-5 1/s, its d0 continuation 0.1 -> 1e-5), serial; the wall
@@ -11,9 +11,10 @@ iterations each continuation stage took (last run), the per-phase mass
 imbalance, and P on mid-radius. `--solver coupled`: the same cases set up
 with `setup vessel --solver coupled` (its iterations are Newton iterations:
 the d0 = 0.1 stage, then the corrector iterations of the arclength to 1e-5);
-`--wall-cell-shear` is passed to setup; `--zones` runs the case file with fixed
-source zones for inlets 1 and 2 (vessel_case3_stages.zones_config) instead of
-the default one.
+`--wall-cell-shear` is passed to setup; `--point-sources` runs the default case
+file without its source zones for inlets 1 and 2 (one cell layer within the pipe
+radius, the default before the zones); `--zones` with zones of 0.05 m x 0.3 m
+(vessel_case3_stages.zones_config), wider than the default's.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from channel_speed import load_note, time_cell, timed_runs  # the benchmark besi
 from foamgran.post.dispatch import post_case
 from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel
 from vessel_case3_attempts import DEPTHS, mid_radius_columns
+from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
 from vessel_case3_stages import zones_config
 from foamgran.params import WALL_CELL_SHEARS
 
@@ -45,13 +47,19 @@ def main() -> int:
     ap.add_argument("--json", type=Path, help="also write the rows here")
     ap.add_argument("--solver", default=SOLVER, choices=SOLVERS)
     ap.add_argument("--wall-cell-shear", choices=WALL_CELL_SHEARS, help="setup's flag (--solver coupled)")
-    ap.add_argument("--zones", action="store_true", help="fixed source zones for inlets 1 and 2")
+    sources = ap.add_mutually_exclusive_group()
+    sources.add_argument("--zones", action="store_true", help="source zones of 0.05 m x 0.3 m for inlets 1 and 2")
+    sources.add_argument("--point-sources", action="store_true",
+                    help="inlets 1 and 2 without source zones (the cells within the pipe radius, one layer)")
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-") as tmp:
         for grid in a.grids.split(","):
             case = Path(tmp) / f"c{grid}"
             config = zones_config(Path(tmp) / "zones.toml") if a.zones else None
+            if a.point_sources:
+                config = Path(tmp) / "point_sources.toml"
+                config.write_text(source_zone_text(DEFAULT_CONFIG.read_text(), None))
             stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case3", grid=grid, force=True, solver=a.solver,
                                                              config=config, wall_cell_shear=a.wall_cell_shear),
                                         a.repeat, grid)
@@ -64,7 +72,8 @@ def main() -> int:
             rows.append(row)
     how = "arclength" if a.solver == "coupled" else "continuation"
     extra = "".join([f", --wall-cell-shear {a.wall_cell_shear}" if a.wall_cell_shear else "",
-                     ", fixed source zones" if a.zones else ""])
+                     ", inlets 1 and 2 without source zones" if a.point_sources else "",
+                     ", source zones 0.05 m x 0.3 m" if a.zones else ""])
     print(f"\npaper-case3 (Mohr-Coulomb, d0 = 1e-5 by {how} from 0.1), {a.solver}{extra}, serial; "
           f"median of {a.repeat} runs ({load_note()})")
     print("| grid | end | iterations | wall time (s) median [min-max] | ms/iteration | iterations per stage d0 "

@@ -42,22 +42,17 @@ import numpy as np
 
 from foamgran.post.logs import VESSEL_CONVERGENCE, convergence_history
 from foamgran.post.vessel import kept_stages
+from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
 from foamgran.vessel.setup import setup_vessel
 from vessel_case3_attempts import DEPTHS, _edit, case3_arguments, mid_radius_columns
 
-DEFAULT_CONFIG = Path(__file__).resolve().parents[1] / "foamgran" / "data" / "vessel_default.toml"
-ZONES = "zone_radius = 0.05\nzone_height = 0.3\n"
+ZONES = (0.05, 0.3)  # zone_radius, zone_height (m) of this benchmark's source zones
 
 
 def zones_config(out: Path) -> Path:
-    """The default case file with fixed-size source zones for inlets 1 and 2."""
-    text = DEFAULT_CONFIG.read_text()
-    for port in ("[ports.inlet1]\n", "[ports.inlet2]\n"):
-        head, sep, rest = text.partition(port)
-        if not sep:
-            raise SystemExit(f"benchmark: {port.strip()} not found in {DEFAULT_CONFIG}")
-        text = head + sep + ZONES + rest
-    out.write_text(text)
+    """The default case file with source zones of 0.05 m x 0.3 m for inlets 1 and
+    2 (wider than the default's 8.9 mm pipe radius; as this benchmark measured)."""
+    out.write_text(source_zone_text(DEFAULT_CONFIG.read_text(), ZONES))
     return out
 
 

@@ -2,8 +2,9 @@
 
     .venv/bin/python benchmarks/vessel_source_loosening.py
 
-For each grid the solver puts liquid inlets 1 and 2 into a zone of axis cells
-(radius a, one cell layer of height H; foamgran/vessel/mesh.py). The liquor
+For each grid a case file without source zones puts liquid inlets 1 and 2 into
+a zone of axis cells (radius a, one cell layer of height H;
+foamgran/vessel/mesh.py). The liquor
 leaves that zone through the chips and its drag pushes them off the axis; the
 bed stress Pi = r_s P at the zone's edge is lower than the column's by dPi
 (foamgran/vessel/source_loosening.py: potential flow from a uniform volume
@@ -61,7 +62,10 @@ def main() -> int:
     rows = []
     zr, zh = FIXED
     fixed = replace(cfg, ports=replace(cfg.ports, **{n: replace(s, zone_radius=zr, zone_height=zh) for n, s in inlets.items()}))
-    zones = [(f"{nr}x{nz}", vessel_mesh_context(cfg, nr, nz)["ports"]) for nr, nz in GRIDS]
+    # the one-layer zones within the pipe radius (the case file without zone_ lines)
+    point = replace(cfg, ports=replace(cfg.ports, **{n: replace(s, zone_radius=None, zone_height=None)
+                                                      for n, s in inlets.items()}))
+    zones = [(f"{nr}x{nz}", vessel_mesh_context(point, nr, nz)["ports"]) for nr, nz in GRIDS]
     zones += [(f"{nr}x{nz}, zone r < {zr:g} m, {zh:g} m", vessel_mesh_context(fixed, nr, nz)["ports"]) for nr, nz in GRIDS]
     for name, ports in zones:
         for n, s in inlets.items():

@@ -12,16 +12,21 @@ from foamgran.cli import main
 HAVE_OPENFOAM = shutil.which("blockMesh") is not None
 
 
-def zoned_config(out: Path, radius: float = 0.05, height: float = 0.3) -> Path:
-    """The default case file with fixed-size source zones for inlets 1 and 2
-    (README: the coupled solver's 72x164 set-up), written to out."""
-    from foamgran.vessel.config import DEFAULT_CONFIG
+def zoned_config(out: Path, radius: float, height: float) -> Path:
+    """The default case file with source zones of this size (m) for inlets 1
+    and 2, written to out."""
+    from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
 
-    text = DEFAULT_CONFIG.read_text()
-    for port in ("[ports.inlet1]\n", "[ports.inlet2]\n"):
-        assert port in text, port
-        text = text.replace(port, f"{port}zone_radius = {radius}\nzone_height = {height}\n")
-    out.write_text(text)
+    out.write_text(source_zone_text(DEFAULT_CONFIG.read_text(), (radius, height)))
+    return out
+
+
+def point_source_config(out: Path) -> Path:
+    """The default case file without source zones for inlets 1 and 2 (the cells
+    within the pipe radius in one cell layer), written to out."""
+    from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
+
+    out.write_text(source_zone_text(DEFAULT_CONFIG.read_text(), None))
     return out
 
 

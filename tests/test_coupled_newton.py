@@ -278,6 +278,34 @@ def test_the_landing_goes_on_from_the_nearer_point_where_the_interpolation_fails
     assert np.linalg.norm(e.residual(z * scale)) / math.sqrt(x.size) < 1e-8
 
 
+def test_a_slow_chord_newton_takes_a_new_lu_before_it_runs_out_of_iterations(monkeypatch):
+    # The landing's chord-Newton keeps an LU while the residual falls by 0.75 an
+    # iteration; where that rate cannot reach tol in the iterations left, it takes
+    # an LU at the iterate (36x82, pipe-radius zones: both landings went at 0.71
+    # and stopped at 1.3e-8 and 5.3e-8 of 1e-8). Here: the LU of the d0 = 0.1
+    # state, solving at d0 = 0.05 and 0.03 in 12 iterations.
+    import math
+
+    from foamgran.coupled import arclength
+
+    cfg = _cfg()
+    ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True)
+    eq = Equations(vessel_grid(cfg, 18, 41), ph)
+    x, res = solve_stage(eq, initial_state(eq, cfg, 45), Controls(1e-8, True, ph.r_loose + 1e-3))
+    assert res.converged
+    scale = ColouredJacobian(eq).typical(x)
+    lu = arclength._Factored(arclength._jacobian(eq, x, math.log(0.1), scale, eq.residual(x)), single=True)
+    monkeypatch.setattr(arclength, "MAX_CORRECTOR", 12)
+    for d0 in (0.05, 0.03):
+        z, built = arclength._chord_newton(eq, lu, x / scale, math.log(d0), scale, 1e-8)
+        assert z is not None and built >= 1, d0
+        e = eq.with_physics(replace(ph, d0=d0))
+        assert np.linalg.norm(e.residual(z * scale)) / math.sqrt(x.size) < 1e-8
+    monkeypatch.setattr(arclength, "_too_slow", lambda *a: False)  # the rule before
+    for d0 in (0.05, 0.03):
+        assert arclength._chord_newton(eq, lu, x / scale, math.log(d0), scale, 1e-8)[0] is None, d0
+
+
 def test_picard_steps_handing_over_to_exact_newton_reach_the_same_state_sooner():
     # Picard's tail converges linearly; from |R| < exact_below exact Newton's
     # converges quadratically (foamgran run's first stage: EXACT_BELOW)

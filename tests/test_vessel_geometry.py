@@ -27,13 +27,14 @@ from typing import Any
 import numpy as np
 import pytest
 
-from conftest import zoned_config
+from conftest import point_source_config, zoned_config
 from foamgran.errors import UserError
 from foamgran.vessel.config import (
     DEFAULT_CONFIG,
     load_vessel_config,
     parse_vessel_config,
     side_flow_warning,
+    source_zone_text,
     with_inlet_solid_pressure,
 )
 from foamgran.vessel.mesh import allocate_cells, minimum_grid, source_rings, vessel_mesh_context
@@ -57,6 +58,11 @@ PATCHES = {
 
 def default_data() -> dict[str, Any]:
     return tomllib.loads(DEFAULT_CONFIG.read_text())
+
+
+def point_source_data() -> dict[str, Any]:
+    """The default case file without inlets 1 and 2's source zones."""
+    return tomllib.loads(source_zone_text(DEFAULT_CONFIG.read_text(), None))
 
 
 # --------------------------------------------------------------------------- config
@@ -269,8 +275,9 @@ def test_too_coarse_grid_names_grid_and_smallest_grid():
     for nr, nz in ((5, 41), (18, 5), (1, 1)):
         with pytest.raises(UserError, match=r"^--grid: .* give at least --grid 6x6$"):
             vessel_mesh_context(cfg, nr, nz)
-    # Axis sources 0.1 m apart in one row need enough layers to be in separate cells.
-    data = default_data()
+    # Axis sources 0.1 m apart in one row need enough layers to be in separate
+    # cells (one-layer sources: a 0.3 m zone would reach the other source).
+    data = point_source_data()
     data["ports"]["inlet2"]["depth"] = 3.1
     close = parse_vessel_config(data)
     nr, nz = minimum_grid(close)
@@ -296,13 +303,18 @@ def test_port_velocities_give_table1_flow_rates():
         assert p["mass_source_kg_m3_s"] * p["zone_volume_m3"] == pytest.approx(1000 * v * 2.5e-4, rel=EXACT)
 
 
-@pytest.mark.parametrize("grid, rings, layers", [((18, 41), 4, 1), ((36, 82), 9, 2), ((72, 164), 17, 4)])
-def test_fixed_size_source_zones(grid, rings, layers):
-    # zone_radius 0.05 m, zone_height 0.3 m: the cells with centres within 0.05 m
-    # of the axis and 3.0-3.3 m (5.0-5.3 m) deep, the same liquor flow in each.
+@pytest.mark.parametrize("radius, grid, rings, layers", [
+    (0.0089, (18, 41), 1, 1), (0.0089, (36, 82), 2, 2), (0.0089, (72, 164), 3, 4),  # the default's
+    (0.05, (18, 41), 4, 1), (0.05, (36, 82), 9, 2), (0.05, (72, 164), 17, 4)])
+def test_fixed_size_source_zones(radius, grid, rings, layers):
+    # zone_radius (the default's 8.9 mm, the pipe's, or 0.05 m), zone_height
+    # 0.3 m: the cells with centres within zone_radius of the axis and 3.0-3.3 m
+    # (5.0-5.3 m) deep, the same liquor flow in each.
     data = default_data()
-    for name in ("inlet1", "inlet2"):
-        data["ports"][name] |= {"zone_radius": 0.05, "zone_height": 0.3}
+    assert all(data["ports"][n]["zone_radius"] == 0.0089 and data["ports"][n]["zone_height"] == 0.3
+               for n in ("inlet1", "inlet2"))
+    for n in ("inlet1", "inlet2"):
+        data["ports"][n]["zone_radius"] = radius
     cfg = parse_vessel_config(data)
     ports = vessel_mesh_context(cfg, *grid)["ports"]
     for name, depth, v in (("inlet1", 3.0, 1.27), ("inlet2", 5.0, 0.95)):
@@ -313,17 +325,31 @@ def test_fixed_size_source_zones(grid, rings, layers):
         assert c0 == pytest.approx(depth, abs=1e-9)  # starts at the pipe outlet
         assert c0 + (layers - 0.5) * dz <= depth + 0.3 < c1 + 0.5 * dz  # last centre in, next out
         dr = p["cell_radius_m"] / rings
-        assert (rings - 0.5) * dr < 0.05 <= (rings + 0.5) * dr
+        assert (rings - 0.5) * dr < radius <= (rings + 0.5) * dr or rings == 1
         assert p["volume_source_1_s"] * p["zone_volume_wedge_m3"] == pytest.approx(v * 2.5e-4 * 5 / 360, rel=EXACT)
-    default = vessel_mesh_context(load_vessel_config(None, warn=lambda _: None), *grid)["ports"]
-    assert default["inlet1"]["n_layers"] == 1 and default["inlet1"]["n_cells"] == default["inlet1"]["n_rings"]
+    point = vessel_mesh_context(parse_vessel_config(point_source_data()), *grid)["ports"]
+    assert point["inlet1"]["n_layers"] == 1 and point["inlet1"]["n_cells"] == point["inlet1"]["n_rings"]
+    if radius == 0.0089:  # the pipe's radius: the same rings as without the zone
+        assert point["inlet1"]["n_rings"] == rings and point["inlet2"]["n_rings"] == rings
+
+
+def test_source_zone_text_sets_and_removes_the_zones():
+    text = DEFAULT_CONFIG.read_text()
+    assert parse_vessel_config(tomllib.loads(source_zone_text(text, (0.0089, 0.3)))) == parse_vessel_config(default_data())
+    wide = parse_vessel_config(tomllib.loads(source_zone_text(text, (0.1, 0.25))))
+    point = parse_vessel_config(point_source_data())
+    for n in ("inlet1", "inlet2"):
+        assert (getattr(wide.ports, n).zone_radius, getattr(wide.ports, n).zone_height) == (0.1, 0.25)
+        assert (getattr(point.ports, n).zone_radius, getattr(point.ports, n).zone_height) == (None, None)
+    assert point.ports.inlet1.depth == 3.0 and point.ports.inlet2.velocity == 0.95  # the rest kept
 
 
 @pytest.mark.parametrize("grid, rings", [((18, 41), 1), ((36, 82), 2), ((54, 123), 2), ((72, 164), 3)])
 def test_axis_sources_cover_the_pipe_radius(grid, rings):
-    # The source zone takes the cells from the axis whose centres lie within the
-    # pipe radius sqrt(2.5e-4/pi) = 8.92 mm, at least the axis cell.
-    cfg = load_vessel_config(None, warn=lambda _: None)
+    # Without zone_radius and zone_height the source zone takes the cells from the
+    # axis whose centres lie within the pipe radius sqrt(2.5e-4/pi) = 8.92 mm, at
+    # least the axis cell, in one layer.
+    cfg = parse_vessel_config(point_source_data())
     ports = vessel_mesh_context(cfg, *grid)["ports"]
     r_pipe = math.sqrt(2.5e-4 / math.pi)
     for name in ("inlet1", "inlet2"):
@@ -576,11 +602,12 @@ def test_axis_source_zones(meshed):
     cfg, ctx, mesh, _ = meshed
     a = math.radians(cfg.wedge_angle) / 2
     assert set(mesh.zones) == {"inlet1", "inlet2"}
-    rings = {(18, 41): 1, (36, 82): 2}[(ctx["mesh"]["grid"]["nr"], ctx["mesh"]["grid"]["nz"])]
+    # the default's source zones: 1 x 1 cells at 18x41, 2 x 2 at 36x82
+    n_cells = {(18, 41): 1, (36, 82): 4}[(ctx["mesh"]["grid"]["nr"], ctx["mesh"]["grid"]["nz"])]
     for name, depth in (("inlet1", 3.0), ("inlet2", 5.0)):
         cells = mesh.zones[name]
         port = ctx["ports"][name]
-        assert len(cells) == port["n_cells"] == rings
+        assert len(cells) == port["n_cells"] == n_cells
         pts = np.vstack([mesh.cell_points(c) for c in cells])
         shallow, deep = cfg.height - pts[:, 1].max(), cfg.height - pts[:, 1].min()
         # The cell next to the axis whose top face is at the port depth (pipe discharges down).
@@ -592,19 +619,17 @@ def test_axis_source_zones(meshed):
 
 
 @needs_openfoam
-def test_fixed_size_source_zones_mesh(tmp_path):
-    # topoSet picks exactly the cells of the zone the context describes.
-    data = default_data()
-    for name in ("inlet1", "inlet2"):
-        data["ports"][name] |= {"zone_radius": 0.05, "zone_height": 0.3}
-    cfg = parse_vessel_config(data)
+def test_point_source_zones_mesh(tmp_path):
+    # Without the default's zone_ lines topoSet picks exactly the one-layer zone
+    # within the pipe radius that the context describes (2 cells at 36x82).
+    cfg = parse_vessel_config(point_source_data())
     _, ctx, mesh, _ = _mesh(cfg, 36, 82, tmp_path)
     a = math.radians(cfg.wedge_angle) / 2
     centres = mesh.cell_centres()
     for name in ("inlet1", "inlet2"):
         cells = mesh.zones[name]
         port = ctx["ports"][name]
-        assert len(cells) == port["n_cells"] == 18
+        assert len(cells) == port["n_cells"] == 2 and port["n_layers"] == 1
         pts = np.vstack([mesh.cell_points(c) for c in cells])
         assert [cfg.height - pts[:, 1].max(), cfg.height - pts[:, 1].min()] == pytest.approx(port["cell_depth_range_m"], abs=1e-9)
         assert pts[:, 0].max() == pytest.approx(port["cell_radius_m"] * math.cos(a), rel=EXACT)
@@ -815,17 +840,19 @@ def test_mohr_coulomb_setup_finer_than_18x41_gets_a_note(capsys):
 
 def test_coupled_setup_above_36x82_gets_a_note_unless_its_sources_are_zoned(capsys, tmp_path):
     """Above 36x82 the coupled first stage has converged (72x164, README) only
-    with fixed source zones for inlets 1 and 2."""
+    with fixed source zones for inlets 1 and 2, which the default case file has."""
     from foamgran.vessel.setup import coupled_grid_note, vessel_spec_from_args
 
-    zoned = zoned_config(tmp_path / "zones.toml")
-    for kwargs, noted in ((dict(grid="72x164"), True), (dict(grid="72x164", wall_cell_shear="without-slip"), True),
-                          (dict(grid="72x164", config=zoned), False),
-                          (dict(grid="72x164", config=zoned, wall_cell_shear="without-slip"), False),
-                          (dict(grid="36x82"), False)):
+    point = point_source_config(tmp_path / "point.toml")
+    zoned = zoned_config(tmp_path / "zones.toml", 0.1, 0.3)
+    for kwargs, noted in ((dict(grid="72x164", config=point), True),
+                          (dict(grid="72x164", config=point, wall_cell_shear="without-slip"), True),
+                          (dict(grid="72x164"), False), (dict(grid="72x164", config=zoned), False),
+                          (dict(grid="72x164", wall_cell_shear="without-slip"), False),
+                          (dict(grid="36x82", config=point), False)):
         vessel_spec_from_args("paper-case3", solver="coupled", **kwargs)
         err = capsys.readouterr().err
         assert ("note:" in err) == noted, (kwargs, err)
         if noted:
-            assert "zone_radius = 0.05" in err and "--config" in err and "72x164" in err
+            assert "zone_radius = 0.0089" in err and "--config" in err and "72x164" in err
     assert coupled_grid_note("viscous", 72, 164) is None

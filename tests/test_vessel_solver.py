@@ -103,13 +103,14 @@ def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_run
     # The liquor leaving an axis source pushes the chips off the axis; the bed
     # stress at the zone's edge drops by the drag integrated along the radius,
     # more the smaller the zone (foamgran/vessel/source_loosening.py). Spread
-    # over r < 0.05 m and 0.3 m of height (4 cells instead of 1 on 18x41), the
-    # same liquor flow must dip the axis P below inlets 1 and 2 far less.
+    # over r < 0.05 m and 0.3 m of height (4 cells instead of the default's
+    # pipe-radius zone, the axis cell, on 18x41), the same liquor flow must dip
+    # the axis P below inlets 1 and 2 far less.
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
     from foamgran.vessel.setup import setup_vessel
 
-    config = zoned_config(tmp_path / "spread.toml")
+    config = zoned_config(tmp_path / "spread.toml", 0.05, 0.3)
     point = vessel_runs(preset="paper-case2", grid="18x41")
     case = setup_vessel(tmp_path / "spread", preset="paper-case2", grid="18x41", config=config)
     run_case(case, show_progress=False)

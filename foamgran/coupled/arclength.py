@@ -275,13 +275,19 @@ def _land(eq: Equations, lu: _Factored, z_prev: np.ndarray, s_prev: float, z: np
     return None, built
 
 
+def _too_slow(norm: float, prev: float, tol: float, left: int) -> bool:
+    """At the rate norm / prev, more than `left` iterations to get below tol."""
+    rate = norm / prev
+    return rate > 0 and math.log(tol / norm) / math.log(rate) > left
+
+
 def _chord_newton(eq: Equations, lu: _Factored, zz: np.ndarray, s: float, scale: np.ndarray,
                   tol: float) -> tuple[np.ndarray | None, int]:
     """Chord-Newton at fixed s from zz with lu, new LUs by the chord rule: the state
     (None if it does not converge) and the LUs built."""
     e = _at(eq, s)
     prev, age, built = math.inf, -1, 0
-    for _ in range(MAX_CORRECTOR):
+    for k in range(MAX_CORRECTOR):
         r = e.residual(zz * scale)
         norm = _rms(r)
         if norm < tol:
@@ -289,6 +295,11 @@ def _chord_newton(eq: Equations, lu: _Factored, zz: np.ndarray, s: float, scale:
         verdict = _chord_verdict(norm, prev, age, built)
         if verdict == "stop":
             return None, built
+        if verdict == "keep" and age >= 3 and built < MAX_LUS and _too_slow(norm, prev, tol, MAX_CORRECTOR - k - 1):
+            # contracting for 3 iterations, but too slowly to reach tol in those left (36x82,
+            # the pipe-radius zones: both landings went at 0.71 per iteration and
+            # stopped at 1.3e-8 and 5.3e-8 of 1e-8): an LU at this iterate
+            verdict = "new"
         if verdict == "new":
             lu, age, built = _Factored(_jacobian(eq, zz * scale, s, scale, r), single=SINGLE), 0, built + 1
         d = lu.solve(-r)

@@ -52,10 +52,34 @@ __all__ = [
     "Zone",
     "load_vessel_config",
     "parse_vessel_config",
+    "source_zone_text",
     "side_flow_warning",
     "validate",
     "with_inlet_solid_pressure",
 ]
+
+
+AXIS_SOURCES = ("inlet1", "inlet2")
+ZONE_KEYS = ("zone_radius", "zone_height")
+
+
+def source_zone_text(text: str, zone: tuple[float, float] | None) -> str:
+    """A case file's text with inlets 1 and 2's source zones set to zone =
+    (zone_radius, zone_height) in metres, or removed (None): then each source is
+    the cells within the pipe radius in one cell layer, the default case file's
+    form before it had zones. For tests and benchmarks that compare the two."""
+    out: list[str] = []
+    table = ""
+    for line in text.splitlines(keepends=True):
+        s = line.strip()
+        if s.startswith("["):
+            table = s
+        elif table in (f"[ports.{n}]" for n in AXIS_SOURCES) and s.split("=")[0].strip() in ZONE_KEYS:
+            continue
+        out.append(line)
+        if zone is not None and s in (f"[ports.{n}]" for n in AXIS_SOURCES):
+            out.append(f"zone_radius = {zone[0]!r}\nzone_height = {zone[1]!r}\n")
+    return "".join(out)
 
 
 def _print_warning(msg: str) -> None:

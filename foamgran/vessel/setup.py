@@ -257,9 +257,9 @@ def coupled_grid_note(rheology: str, nr: int, nz: int, zoned: bool = False) -> s
         return None
     return (f"note: above {gr}x{gz} the coupled solver's first stage (d0 = 0.1 1/s) has converged only with "
             f"fixed source zones for inlets 1 and 2 (the one-layer sources loosen the chips to the loose limit); "
-            f"on {nr}x{nz} without them expect the run to end not converged; to fix it, add zone_radius = 0.05 "
-            f"and zone_height = 0.3 under [ports.inlet1] and [ports.inlet2] of a copy of the case file and pass "
-            f"it as --config (README, coupled)")
+            f"on {nr}x{nz} without them expect the run to end not converged; to fix it, add the default case "
+            f"file's zone_radius = 0.0089 and zone_height = 0.3 under [ports.inlet1] and [ports.inlet2] of the "
+            f"--config file (README, coupled)")
 
 
 def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str | None:
@@ -270,7 +270,8 @@ def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str 
         return None
     return (f"note: a Mohr-Coulomb vessel below d0 = {D0_CONTINUATION_FROM:g} 1/s has met its criterion only on "
             f"grids up to {gr}x{gz} (README, case 3); on {nr}x{nz} expect the run to stop unconverged at its cap "
-            f"of {cap} iterations, with each converged d0 stage kept (post: summary.json 'stages')")
+            f"of {cap} iterations, with each converged d0 stage kept (post: summary.json 'stages'); "
+            f"--solver coupled reaches d0 = 1e-5 up to 72x164 (README)")
 
 
 def template_context(spec: VesselSpec) -> dict[str, Any]:

@@ -65,7 +65,7 @@ def test_the_36x82_first_stage_from_18x41_is_the_columns_state_in_fewer_iteratio
     assert res.converged and ref.converged
     assert any(line.startswith("Grid sequencing: the stage on 18x41 converged") for line in lines)
     assert not any("did not converge" in line or "stalled" in line for line in lines)
-    # measured: 10 against 16 (and 14 on 18x41, which are not in res.iterations)
+    # measured: 10 against 17 (and 14 on 18x41, which are not in res.iterations)
     assert res.iterations < ref.iterations
     lay, ph = eq.lay, eq.ph
 
@@ -95,3 +95,24 @@ def test_a_sequenced_start_that_does_not_converge_gives_way_to_the_column(cfg, m
     assert any(line.startswith("From the 18x41 stage's r_s the stage did not converge") for line in lines)
     assert res.iterations == 1 + ref.iterations
     assert seen == list(range(1, res.iterations + 1))  # the monitor counts on across the restart
+
+
+def test_a_sequenced_start_in_its_exact_tail_goes_on_from_there(cfg, monkeypatch):
+    # eight iterations allowed from the 18x41 stage's r_s: not converged, but below
+    # EXACT_BELOW (measured 3.2e-3), so exact Newton goes on from that state rather
+    # than from the column (measured: 14 in all; from the column 17 more)
+    import foamgran.coupled.case_run as case_run
+
+    monkeypatch.setattr(case_run, "SEQUENCED_ITERATIONS", 8)
+    eq = _equations(cfg, 36, 82)
+    lines: list[str] = []
+    seen: list[int] = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        xs, res = solve_first_stage(eq, cfg, 45.0, 200, monitor=lambda it, norm: seen.append(it), log=lines.append)
+    assert res.converged
+    assert any(line.startswith("From the 18x41 stage's r_s: residual") and "exact Newton on from there" in line
+               for line in lines)
+    assert not any("did not converge" in line or "stalled" in line for line in lines)
+    assert 8 < res.iterations <= 16
+    assert seen == list(range(1, res.iterations + 1))

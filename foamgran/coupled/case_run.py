@@ -301,6 +301,10 @@ def solve_first_stage(eq: Equations, cfg, wall_deg: float, cap: int, monitor: Mo
     picard = Controls(TOL, True, floor, exact_below=EXACT_BELOW)
     coarse = coarser_grid(cfg, eq.g) if ph.viscous_nu is None else None
     done = 0
+
+    def shifted(by: int):
+        return None if monitor is None else (lambda it, norm: monitor(by + it, norm))
+
     if coarse is not None:
         ec = Equations(coarse, ph)
         t0 = time.monotonic()
@@ -311,6 +315,18 @@ def solve_first_stage(eq: Equations, cfg, wall_deg: float, cap: int, monitor: Mo
             start = x.copy()
             start[eq.lay.offsets[1] : eq.lay.offsets[2]] = np.maximum(prolong_r_s(ec, xc, eq), floor)
             xs, res = solve_stage(eq, start, picard, max_iter=min(SEQUENCED_ITERATIONS, cap), monitor=monitor)
+            if not res.converged and res.residual < EXACT_BELOW and res.iterations < cap:
+                # in the exact-Newton tail: go on from there, not from the column
+                # (72x164, the pipe-radius zones, with the slip: at 30 iterations
+                # 1.1e-3, five after 1.1e-2; from the column Picard stalled and
+                # exact Newton took 53 more)
+                log(f"From the {coarse.nr}x{coarse.nz} stage's r_s: residual {res.residual:.3e} after "
+                    f"{res.iterations} iterations; exact Newton on from there")
+                xs, more = solve_stage(eq, xs, Controls(TOL, False, floor),
+                                       max_iter=min(SEQUENCED_ITERATIONS, cap - res.iterations),
+                                       monitor=shifted(res.iterations))
+                more.iterations += res.iterations
+                res = more
             if res.converged:
                 return xs, res
             done = res.iterations
@@ -318,9 +334,6 @@ def solve_first_stage(eq: Equations, cfg, wall_deg: float, cap: int, monitor: Mo
                 f"after {done} iterations); from the column")
     if done and done >= cap:
         return xs, res
-
-    def shifted(by: int):
-        return None if monitor is None else (lambda it, norm: monitor(by + it, norm))
 
     # Picard in the rheology, as newton.solve_continuation's first stage; where that
     # stalls, exact Newton from the same start. Neither converges every case the

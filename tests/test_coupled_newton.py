@@ -342,14 +342,41 @@ def test_case3_first_stage_on_45x103_converges_without_the_slip_in_the_wall_cell
     # solver's gradient has it) the d0 = 0.1 stage's Picard steps stall from 45x103
     # on, the residual at the wall column under the inlet (|R| 0.54 after 28
     # iterations with the start before its outlet was corrected; notebook, "The wall
-    # cells' shear rate"); without it the stage converges (measured: 38 iterations)
-    cfg = _cfg()
+    # cells' shear rate"); without it the stage converges (measured: 38 iterations).
+    # Measured on the case file without source zones; with the default's zones these
+    # Picard steps from the column stall too (0.67 after 24), and the run's start
+    # from the 22x51 stage converges the stage in 12 (11 with the slip)
+    import tomllib
+
+    from foamgran.vessel.config import DEFAULT_CONFIG, parse_vessel_config, source_zone_text
+
+    cfg = parse_vessel_config(tomllib.loads(source_zone_text(DEFAULT_CONFIG.read_text(), None)))
     ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True, wall_slip_in_delta=False)
     eq = Equations(vessel_grid(cfg, 45, 103), ph)
     x, st = solve_stage(eq, initial_state(eq, cfg, 45), Controls(1e-8, True, ph.r_loose + 1e-3), max_iter=80)
     assert st.converged and st.residual <= 1e-8 and st.iterations <= 60
     mb = mass_balance(eq, x)
     assert abs(mb["solid_imbalance"]) < 1e-6 and abs(mb["liquid_imbalance"]) < 1e-6
+
+
+def test_case3_first_stage_on_54x123_with_the_default_source_zones_keeps_the_jet_cells_packed():
+    # The default case file's source zones for inlets 1 and 2 keep 0.3 m of height
+    # on every grid. With one cell layer (0.10 m at 54x123) inlet 1's cells sat on
+    # the stage's r_s floor, 0.357, one thousandth above the loose limit, and the
+    # stage stalled (notebook, "Grid sequencing"); with the zones it converges
+    # (measured: 11 iterations after 27x61's 13) and the source cells keep r_s
+    # 0.378-0.388, as on 18x41 (0.382-0.387)
+    from foamgran.coupled.case_run import solve_first_stage
+
+    cfg = _cfg()
+    assert cfg.ports.inlet1.zone_height == 0.3 and cfg.ports.inlet2.zone_height == 0.3
+    eq = Equations(vessel_grid(cfg, 54, 123), replace(physics_for(cfg, 45, 45, 0.1), smooth=True))
+    x, res = solve_first_stage(eq, cfg, 45.0, 200)
+    assert res.converged and res.iterations <= 30
+    a = eq.lay.block(x, "a")
+    jets = (eq.g.source > 0)[eq.g.cell]
+    assert jets.sum() == 2 * 2 * 3  # 2 x 3 cells per inlet
+    assert a[jets].min() > eq.ph.r_loose + 0.015
 
 
 def test_when_every_step_from_the_secant_fails_the_branch_goes_on_from_the_tangent(monkeypatch):

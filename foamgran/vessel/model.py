@@ -56,7 +56,7 @@ class MainInlet:
 
 @dataclass(frozen=True)
 class AxisSource:
-    """A liquid point source on the axis (central-pipe outlet)."""
+    """A liquid source on the axis (central-pipe outlet), in a zone of cells."""
 
     depth: float  # m
     area: float  # m^2, pipe area (Table 1)

@@ -31,6 +31,17 @@ def _cfg():
     return load_vessel_config(None, warn=lambda m: None)
 
 
+def _first_stage_18x41():
+    """paper-case3's converged d0 = 0.1 stage on 18x41, smooth regularisation,
+    from the column: (cfg, physics, equations, state)."""
+    cfg = _cfg()
+    ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True)
+    eq = Equations(vessel_grid(cfg, 18, 41), ph)
+    x, res = solve_stage(eq, initial_state(eq, cfg, 45), Controls(1e-8, True, ph.r_loose + 1e-3))
+    assert res.converged
+    return cfg, ph, eq, x
+
+
 def _jacobian_and_differences(wall_slip_in_delta: bool, picard: bool, d0: float, smooth: bool):
     """The coloured Jacobian and column-by-column differences at a perturbed 12x24
     state (Mohr-Coulomb with the wall law)."""
@@ -263,11 +274,7 @@ def test_the_landing_goes_on_from_the_nearer_point_where_the_interpolation_fails
 
     from foamgran.coupled.arclength import _Factored, _jacobian, _land
 
-    cfg = _cfg()
-    ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True)
-    eq = Equations(vessel_grid(cfg, 18, 41), ph)
-    x, res = solve_stage(eq, initial_state(eq, cfg, 45), Controls(1e-8, True, ph.r_loose + 1e-3))
-    assert res.converged
+    cfg, ph, eq, x = _first_stage_18x41()
     scale = ColouredJacobian(eq).typical(x)
     s_prev, s_stop = math.log(0.1), math.log(0.099)
     s_far = s_prev + (s_stop - s_prev) / 0.3  # the interpolation weight is 0.3: the nearer point is x
@@ -288,11 +295,7 @@ def test_a_slow_chord_newton_takes_a_new_lu_before_it_runs_out_of_iterations(mon
 
     from foamgran.coupled import arclength
 
-    cfg = _cfg()
-    ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True)
-    eq = Equations(vessel_grid(cfg, 18, 41), ph)
-    x, res = solve_stage(eq, initial_state(eq, cfg, 45), Controls(1e-8, True, ph.r_loose + 1e-3))
-    assert res.converged
+    cfg, ph, eq, x = _first_stage_18x41()
     scale = ColouredJacobian(eq).typical(x)
     lu = arclength._Factored(arclength._jacobian(eq, x, math.log(0.1), scale, eq.residual(x)), single=True)
     monkeypatch.setattr(arclength, "MAX_CORRECTOR", 12)
@@ -388,11 +391,7 @@ def test_when_every_step_from_the_secant_fails_the_branch_goes_on_from_the_tange
     # and land on the state an undisturbed branch lands on
     from foamgran.coupled import arclength
 
-    cfg = _cfg()
-    ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True)
-    eq = Equations(vessel_grid(cfg, 18, 41), ph)
-    x, res = solve_stage(eq, initial_state(eq, cfg, 45), Controls(1e-8, True, ph.r_loose + 1e-3))
-    assert res.converged
+    cfg, ph, eq, x = _first_stage_18x41()
     ref = follow_branch(eq, x, cfg.height, d0_stop=0.05, max_steps=100, ds_max=3.0)
     assert ref.ended == "d0 reached"
 

@@ -77,18 +77,27 @@ def test_the_36x82_first_stage_from_18x41_is_the_columns_state_in_fewer_iteratio
     assert np.abs(lay.block(xs, "p") - lay.block(xr, "p")).max() < 1e-3
 
 
-def test_a_sequenced_start_that_does_not_converge_gives_way_to_the_column(cfg, monkeypatch):
-    # one iteration allowed from the 18x41 stage's r_s: not converged, so the stage
-    # starts again from the column, and both attempts' iterations are counted
+def _sequenced_36x82(cfg, monkeypatch, iterations: int):
+    """The 36x82 first stage with SEQUENCED_ITERATIONS = iterations: (equations,
+    result, log lines, the iterations the monitor saw)."""
     import foamgran.coupled.case_run as case_run
 
-    monkeypatch.setattr(case_run, "SEQUENCED_ITERATIONS", 1)
+    monkeypatch.setattr(case_run, "SEQUENCED_ITERATIONS", iterations)
     eq = _equations(cfg, 36, 82)
     lines: list[str] = []
     seen: list[int] = []
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        xs, res = solve_first_stage(eq, cfg, 45.0, 200, monitor=lambda it, norm: seen.append(it), log=lines.append)
+        _, res = solve_first_stage(eq, cfg, 45.0, 200, monitor=lambda it, norm: seen.append(it), log=lines.append)
+    return eq, res, lines, seen
+
+
+def test_a_sequenced_start_that_does_not_converge_gives_way_to_the_column(cfg, monkeypatch):
+    # one iteration allowed from the 18x41 stage's r_s: not converged, so the stage
+    # starts again from the column, and both attempts' iterations are counted
+    eq, res, lines, seen = _sequenced_36x82(cfg, monkeypatch, 1)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
         floor = eq.ph.r_loose + 1e-3
         _, ref = solve_stage(eq, initial_state(eq, cfg, 45.0), Controls(TOL, True, floor, exact_below=EXACT_BELOW))
     assert res.converged
@@ -101,15 +110,7 @@ def test_a_sequenced_start_in_its_exact_tail_goes_on_from_there(cfg, monkeypatch
     # eight iterations allowed from the 18x41 stage's r_s: not converged, but below
     # EXACT_BELOW (measured 3.2e-3), so exact Newton goes on from that state rather
     # than from the column (measured: 14 in all; from the column 17 more)
-    import foamgran.coupled.case_run as case_run
-
-    monkeypatch.setattr(case_run, "SEQUENCED_ITERATIONS", 8)
-    eq = _equations(cfg, 36, 82)
-    lines: list[str] = []
-    seen: list[int] = []
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        xs, res = solve_first_stage(eq, cfg, 45.0, 200, monitor=lambda it, norm: seen.append(it), log=lines.append)
+    _, res, lines, seen = _sequenced_36x82(cfg, monkeypatch, 8)
     assert res.converged
     assert any(line.startswith("From the 18x41 stage's r_s: residual") and "exact Newton on from there" in line
                for line in lines)

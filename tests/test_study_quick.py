@@ -96,15 +96,16 @@ def test_mohr_coulomb_vessel_flows_without_jamming(study):
 
 
 def test_grid_study_runs_the_viscous_case(study):
-    # --quick runs the grid study on paper-case2 at 18x41, 27x62 and 36x82
-    # (all converge). The paper's criterion is for its four grids, so the
-    # claim stays "not run" here; the numbers must still show a converging
-    # sequence: the p difference without the hydrostatic head changes less
-    # from 27x62 to 36x82 than from 18x41 to 27x62, both under the paper's
-    # 30 % first step.
+    # --quick runs the grid study on paper-case2 at 18x41, 36x82 and 54x123
+    # (all converge; 27x62, before, puts the 0.3 m source zones in 0.37 m of
+    # cells: plan.QUICK_GRID_STUDY). The paper's criterion is for its four
+    # grids, so the claim stays "not run" here; the numbers must still show a
+    # converging sequence: the p difference without the hydrostatic head
+    # changes less from 36x82 to 54x123 than from 18x41 to 36x82, both under
+    # the paper's 30 % first step (measured 5.1 % and 1.3 %).
     _, _, s = study
     g = s["grid_study"]
-    assert g["preset"] == "paper-case2" and g["grids"] == ["18x41", "27x62", "36x82"]
+    assert g["preset"] == "paper-case2" and g["grids"] == ["18x41", "36x82", "54x123"]
     assert all(g["converged"])
     d = g["dp_excess"]
     first, second = abs(d[1] / d[0] - 1), abs(d[2] / d[1] - 1)
@@ -112,4 +113,4 @@ def test_grid_study_runs_the_viscous_case(study):
     assert g["gci_dp"]["order"] is not None
     row = next(c for c in s["claims"] if c["statement"].startswith("grid:"))
     assert row["status"] == "not run" and "paper-case2" in row["ours"]
-    assert row["basis"] == "paper-case2 on 18x41, 27x62, 36x82"
+    assert row["basis"] == "paper-case2 on 18x41, 36x82, 54x123"

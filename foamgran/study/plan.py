@@ -32,9 +32,13 @@ CHANNEL_PHIS = (0, 10, 20, 30, 45)
 CHANNEL_WIDTHS = (1, 2, 3)
 VESSEL_PHIS = (10, 20, 40)
 GRID_STUDY = ((18, 41), (36, 82), (54, 123), (72, 164))
-# paper-case2 on 9x21 and 12x27 neither converges nor keeps the axis
-# sources apart from the whole first ring; 27x62 converges in ~8 s
-QUICK_GRID_STUDY = ((18, 41), (27, 62), (36, 82))
+# The paper's first three grids. (paper-case2 on 9x21 and 12x27 neither
+# converges nor keeps the axis sources apart from the whole first ring.
+# 27x62 is not used: its layers are 0.18 m, so the 0.3 m source zones of
+# inlets 1 and 2 take two of them, 0.37 m, against 0.31 / 0.28 / 0.29 m on
+# 18x41 / 36x82 / 54x123, and the flow's part of the p difference moves with
+# the zone's height: 18x41 -> 27x62 -> 36x82 changed it by 1.2 % and 3.8 %.)
+QUICK_GRID_STUDY = ((18, 41), (36, 82), (54, 123))
 # --quick caps the Mohr-Coulomb vessel runs: a smoke test of the whole chain
 # in minutes; they report "not converged" unless they converge before it
 QUICK_MC_ITERATIONS = "4000"

@@ -25,11 +25,11 @@ def _times(case):
     return sorted(int(p.name) for p in case.iterdir() if p.is_dir() and p.name.isdigit() and p.name != "0")
 
 
-def _wait_for(cond, timeout: float) -> None:
+def _wait_for(cond, timeout: float, poll: float = 0.2) -> None:
     t0 = time.monotonic()
     while not cond():
         assert time.monotonic() - t0 < timeout, "timed out"
-        time.sleep(0.2)
+        time.sleep(poll)
 
 
 def test_case3_stopped_resumed_and_posted_on_18x41(build, tmp_path, capsys):
@@ -51,9 +51,10 @@ def test_case3_stopped_resumed_and_posted_on_18x41(build, tmp_path, capsys):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
+        # at once: the whole 18x41 branch now takes ~1.5 s, and a signal 1 s later
+        # (as before) found the run already finished, its handler gone (CI: -2)
         _wait_for(lambda: "branch-point state" in (case / "log.coupled").read_text(errors="replace")
-                  if (case / "log.coupled").exists() else False, 600)
-        time.sleep(1)
+                  if (case / "log.coupled").exists() else False, 600, poll=0.02)
         proc.send_signal(signal.SIGINT)
         _, err = proc.communicate(timeout=120)
     finally:

@@ -56,8 +56,10 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-") as tmp:
         for grid in a.grids.split(","):
             case = Path(tmp) / f"c{grid}"
-            config = zones_config(Path(tmp) / "zones.toml") if a.zones else None
-            if a.point_sources:
+            config = None  # the default case file
+            if a.zones:
+                config = zones_config(Path(tmp) / "zones.toml")
+            elif a.point_sources:
                 config = Path(tmp) / "point_sources.toml"
                 config.write_text(source_zone_text(DEFAULT_CONFIG.read_text(), None))
             stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case3", grid=grid, force=True, solver=a.solver,

@@ -21,12 +21,17 @@ def zoned_config(out: Path, radius: float, height: float) -> Path:
     return out
 
 
-def point_source_config(out: Path) -> Path:
+def point_source_text() -> str:
     """The default case file without source zones for inlets 1 and 2 (the cells
-    within the pipe radius in one cell layer), written to out."""
+    within the pipe radius in one cell layer)."""
     from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
 
-    out.write_text(source_zone_text(DEFAULT_CONFIG.read_text(), None))
+    return source_zone_text(DEFAULT_CONFIG.read_text(), None)
+
+
+def point_source_config(out: Path) -> Path:
+    """point_source_text(), written to out."""
+    out.write_text(point_source_text())
     return out
 
 

@@ -365,9 +365,10 @@ def test_case3_first_stage_on_45x103_converges_without_the_slip_in_the_wall_cell
     # from the 22x51 stage converges the stage in 12 (11 with the slip)
     import tomllib
 
-    from foamgran.vessel.config import DEFAULT_CONFIG, parse_vessel_config, source_zone_text
+    from conftest import point_source_text
+    from foamgran.vessel.config import parse_vessel_config
 
-    cfg = parse_vessel_config(tomllib.loads(source_zone_text(DEFAULT_CONFIG.read_text(), None)))
+    cfg = parse_vessel_config(tomllib.loads(point_source_text()))
     ph = replace(physics_for(cfg, 45, 45, 0.1), smooth=True, wall_slip_in_delta=False)
     eq = Equations(vessel_grid(cfg, 45, 103), ph)
     x, st = solve_stage(eq, initial_state(eq, cfg, 45), Controls(1e-8, True, ph.r_loose + 1e-3), max_iter=80)

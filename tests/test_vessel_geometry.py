@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from conftest import point_source_config, zoned_config
+from conftest import point_source_config, point_source_text, zoned_config
 from foamgran.errors import UserError
 from foamgran.vessel.config import (
     DEFAULT_CONFIG,
@@ -62,7 +62,7 @@ def default_data() -> dict[str, Any]:
 
 def point_source_data() -> dict[str, Any]:
     """The default case file without inlets 1 and 2's source zones."""
-    return tomllib.loads(source_zone_text(DEFAULT_CONFIG.read_text(), None))
+    return tomllib.loads(point_source_text())
 
 
 # --------------------------------------------------------------------------- config

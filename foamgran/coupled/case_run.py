@@ -299,6 +299,7 @@ def solve_first_stage(eq: Equations, cfg, wall_deg: float, cap: int, monitor: Mo
     floor = ph.r_loose + 1e-3  # r_s held above the loose limit from this start (newton.solve_continuation)
     x = initial_state(eq, cfg, wall_deg)
     picard = Controls(TOL, True, floor, exact_below=EXACT_BELOW)
+    exact = Controls(TOL, False, floor)
     coarse = coarser_grid(cfg, eq.g) if ph.viscous_nu is None else None
     done = 0
 
@@ -322,7 +323,7 @@ def solve_first_stage(eq: Equations, cfg, wall_deg: float, cap: int, monitor: Mo
                 # exact Newton took 53 more)
                 log(f"From the {coarse.nr}x{coarse.nz} stage's r_s: residual {res.residual:.3e} after "
                     f"{res.iterations} iterations; exact Newton on from there")
-                xs, more = solve_stage(eq, xs, Controls(TOL, False, floor),
+                xs, more = solve_stage(eq, xs, exact,
                                        max_iter=min(SEQUENCED_ITERATIONS, cap - res.iterations),
                                        monitor=shifted(res.iterations))
                 more.iterations += res.iterations
@@ -345,7 +346,7 @@ def solve_first_stage(eq: Equations, cfg, wall_deg: float, cap: int, monitor: Mo
     if not res.converged and done < cap:
         log(f"The Picard steps stalled at residual {res.residual:.3e} after {res.iterations} iterations; "
             f"exact Newton from the start")
-        xs, res = solve_stage(eq, x, Controls(TOL, False, floor), max_iter=min(FIRST_STAGE_ITERATIONS, cap - done),
+        xs, res = solve_stage(eq, x, exact, max_iter=min(FIRST_STAGE_ITERATIONS, cap - done),
                               monitor=shifted(done))
         done += res.iterations
     res.iterations = done

@@ -255,11 +255,12 @@ def coupled_grid_note(rheology: str, nr: int, nz: int, zoned: bool = False) -> s
     gr, gz = COUPLED_CONVERGED_GRID
     if rheology != "MohrCoulomb" or nr * nz <= gr * gz or zoned:
         return None
+    s = load_vessel_config(None, warn=lambda m: None).ports.inlet1  # the default file's zone
     return (f"note: above {gr}x{gz} the coupled solver's first stage (d0 = 0.1 1/s) has converged only with "
             f"fixed source zones for inlets 1 and 2 (the one-layer sources loosen the chips to the loose limit); "
             f"on {nr}x{nz} without them expect the run to end not converged; to fix it, add the default case "
-            f"file's zone_radius = 0.0089 and zone_height = 0.3 under [ports.inlet1] and [ports.inlet2] of the "
-            f"--config file (README, coupled)")
+            f"file's zone_radius = {s.zone_radius:g} and zone_height = {s.zone_height:g} under [ports.inlet1] "
+            f"and [ports.inlet2] of the --config file (README, coupled)")
 
 
 def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str | None:

@@ -1,6 +1,12 @@
 """Channel speed benchmark: wall time and iterations to convergence, one core.
 
     .venv/bin/python benchmarks/channel_speed.py [--repeat 3] [--grids 24x72,48x144,96x288]
+        [--json FILE] > benchmarks/channel_speed.txt
+
+Produces docs/results.md#channel-speed ("Channel speed"): per grid the
+iterations to convergence, the median [min-max] solver wall time, ms per
+iteration and the growth of the iterations per grid doubling (README.md's
+speed of the channel). Stored output: channel_speed.txt and .json.
 
 Each run is a fresh case (setup --force) of the paper's channel, phi = 30,
 D = 2 m, H = 12 m; the time is the solver's wall time measured by
@@ -11,53 +17,18 @@ repeats and the spread, and the growth of iterations per grid doubling.
 from __future__ import annotations
 
 import argparse
-import json
-import os
-import statistics
 import sys
 import tempfile
-from collections.abc import Callable
 from pathlib import Path
 
+from foamgran.bench import time_cell, timed_runs, write_json
 from foamgran.channel.setup import setup_channel
 from foamgran.channel.spec import channel_spec_from_args
-from foamgran.runner import RunResult, run_case
-
-
-def timed_runs(setup: Callable[[], Path], repeat: int, label: str) -> tuple[dict, list[RunResult]]:
-    """Set up a fresh case and run it `repeat` times (one progress line per
-    run on stderr): the median iterations, the median, min and max solver
-    wall time and the time per iteration, and the runs' results."""
-    results = []
-    for i in range(repeat):
-        r = run_case(setup(), show_progress=False)
-        results.append(r)
-        print(f"  {label} run {i + 1}: {r.status}, {r.iterations} iterations, {r.wall_time_s:.2f} s",
-              file=sys.stderr, flush=True)
-    times = [r.wall_time_s for r in results]
-    iters = [r.iterations for r in results]
-    return {
-        "iterations": int(statistics.median(iters)),
-        "wall_time_s_median": statistics.median(times),
-        "wall_time_s_min": min(times), "wall_time_s_max": max(times),
-        "ms_per_iteration": 1e3 * statistics.median(times) / max(1, statistics.median(iters)),
-    }, results
-
-
-def load_note() -> str:
-    """The machine's load when a table is printed (the machine is shared)."""
-    load = os.getloadavg()
-    return f"load average at the end {load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f} on {os.cpu_count()} cores"
-
-
-def time_cell(row: dict, digits: int = 1) -> str:
-    """'median [min-max]' of the wall time from timed_runs' statistics."""
-    return (f"{row['wall_time_s_median']:.{digits}f} "
-            f"[{row['wall_time_s_min']:.{digits}f}-{row['wall_time_s_max']:.{digits}f}]")
+from foamgran.provenance import header_line, load_now, provenance
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser()
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--grids", default="24x72,48x144,96x288")
     ap.add_argument("--phi", default="30")
@@ -65,16 +36,18 @@ def main() -> int:
                     help="numerics override, e.g. relax_eta=0.2")
     ap.add_argument("--json", type=Path, help="also write the table here")
     a = ap.parse_args()
+    prov = provenance()
+    print(header_line(prov), flush=True)
     numerics = {k: float(v) for k, v in (s.split("=", 1) for s in a.set)}
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-bench-") as tmp:
         for grid in a.grids.split(","):
             case = Path(tmp) / f"c{grid}"
             spec = channel_spec_from_args(phi=a.phi, cells=grid, **numerics)
-            stats, results = timed_runs(lambda: setup_channel(case, spec, force=True), a.repeat, grid)
+            stats, results = timed_runs(lambda case=case, spec=spec: setup_channel(case, spec, force=True), a.repeat, grid)
             rows.append({"grid": grid, "cells": spec.nx * spec.ny,
                          "converged": all(r.converged for r in results)} | stats)
-    print(f"\nChannel phi = {a.phi}, D = 2 m, H = 12 m, serial; median of {a.repeat} runs ({load_note()})")
+    print(f"\nChannel phi = {a.phi}, D = 2 m, H = 12 m, serial; median of {a.repeat} runs (at the end: {load_now()})")
     print("| grid | cells | converged | iterations | wall time (s) median [min-max] | ms/iteration | iterations ratio |")
     print("|---|---|---|---|---|---|---|")
     prev = None
@@ -85,7 +58,7 @@ def main() -> int:
               f"{r['ms_per_iteration']:.2f} | {ratio} |")
         prev = r["iterations"]
     if a.json:
-        a.json.write_text(json.dumps(rows, indent=1) + "\n")
+        write_json(a.json, prov, rows=rows)
     return 0
 
 

@@ -1,9 +1,16 @@
 """The coupled Jacobian's sparse LU: MUMPS against SciPy's SuperLU, per grid.
 
-    .venv/bin/python benchmarks/lu_backends.py [--grids 18x41,36x82,72x164] [--repeat 3]
+    OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 .venv/bin/python benchmarks/lu_backends.py
+        [--grids 18x41,36x82,72x164] [--repeat 3] > benchmarks/lu_backends.txt
+
+Produces docs/results.md#lu-backends ("LU backends"): the factorisation and
+solve times of MUMPS (double and single precision) and SuperLU per grid;
+README.md and foamgran/coupled/sparse_lu.py quote the 72x164 factorisation
+times for the coupled solver's choice of MUMPS.
 
 The matrix is the exact (not Picard) Jacobian of paper-case3 (d0 = 0.1, smooth
-regularisation, fixed source zones for inlets 1 and 2, the wall cells' shear
+regularisation, fixed source zones of 0.05 m x 0.3 m for inlets 1 and 2
+(foamgran.bench.WIDE_ZONES), the wall cells' shear
 without the slip: the set-up whose first stage converges on all three grids)
 at its converged d0 = 0.1 state, which the first-stage solve of `foamgran run`
 (case_run.solve_first_stage; untimed) finds first: the matrix the branch's
@@ -28,14 +35,15 @@ from pathlib import Path
 
 import numpy as np
 
+from foamgran.bench import wide_zones_config
 from foamgran.coupled import sparse_lu
+from foamgran.coupled.case_run import solve_first_stage
 from foamgran.coupled.equations import Equations
 from foamgran.coupled.grid import vessel_grid
 from foamgran.coupled.jacobian import ColouredJacobian
-from foamgran.coupled.case_run import solve_first_stage
 from foamgran.coupled.start import physics_for
+from foamgran.provenance import header_line, provenance
 from foamgran.vessel.config import load_vessel_config
-from vessel_case3_stages import zones_config  # the benchmark beside this one
 
 
 def jacobian(grid: str, zones: Path):
@@ -72,6 +80,7 @@ def main() -> int:
     ap.add_argument("--grids", default="18x41,36x82,72x164")
     ap.add_argument("--repeat", type=int, default=3)
     a = ap.parse_args()
+    print(header_line(provenance()), flush=True)
     warnings.simplefilter("ignore", RuntimeWarning)
     if sparse_lu.backend() != "mumps":
         raise SystemExit("lu_backends: python-mumps is not installed (scripts/bootstrap.sh installs it)")
@@ -81,7 +90,7 @@ def main() -> int:
     print("| grid | unknowns | nonzeros of A | backend | factorisation (s) | solve (s) | relative residual |")
     print("|---|---|---|---|---|---|---|")
     tmp = tempfile.TemporaryDirectory(prefix="foamgran-lu-")
-    zones = zones_config(Path(tmp.name) / "zones.toml")
+    zones = wide_zones_config(Path(tmp.name) / "zones.toml")
     for grid in a.grids.split(","):
         A = jacobian(grid, zones)
         b = np.random.default_rng(0).standard_normal(A.shape[0])

@@ -1,6 +1,15 @@
 """paper-case2 (viscous vessel) on the grid study's grids: speed, and the grid convergence.
 
-    .venv/bin/python benchmarks/vessel_case2_grids.py [--repeat 3] [--grids 18x41,36x82,54x123,72x164] [--json FILE]
+    .venv/bin/python benchmarks/vessel_case2_grids.py [--repeat 3] [--grids 18x41,36x82,54x123,72x164]
+        [--json benchmarks/vessel_case2_grids.json] > benchmarks/vessel_case2_grids.txt
+
+Produces docs/results.md#vessel-case-2-grids ("Vessel case 2 grids"): the
+iterations and median wall time per grid (README.md, table "Paper against
+foamgran": case 2's iterations and wall time on 72x164) and the change of
+the inlet-outlet pore-pressure difference per refinement, with and without
+the liquor's hydrostatic head (the table's grid-study row), with Roache's
+GCI. Its JSON
+gives validation/vessel_source_loosening.py the case-2 column on 72x164.
 
 Each run is a fresh case (`setup --force`) of the preset; the wall time is
 the solver's, measured by `foamgran run` (mesh generation excluded), serial.
@@ -15,19 +24,15 @@ numbers `foamgran study paper` reports).
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import tempfile
 from pathlib import Path
 
-import numpy as np
-
-from channel_speed import load_note, time_cell, timed_runs  # the benchmark beside this one
+from foamgran.bench import DEPTHS, mid_radius_P, time_cell, timed_runs, write_json
 from foamgran.post.dispatch import post_case
+from foamgran.provenance import header_line, load_now, provenance
 from foamgran.study.report import grid_study
 from foamgran.vessel.setup import setup_vessel
-
-DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
 
 
 def main() -> int:
@@ -36,12 +41,14 @@ def main() -> int:
     ap.add_argument("--grids", default="18x41,36x82,54x123,72x164")
     ap.add_argument("--json", type=Path, help="also write the rows and the grid study here")
     a = ap.parse_args()
+    prov = provenance()
+    print(header_line(prov), flush=True)
     rows, summaries, grid_cases = [], {}, []
     with tempfile.TemporaryDirectory(prefix="foamgran-case2-") as tmp:
         for grid in a.grids.split(","):
             nr, nz = (int(v) for v in grid.split("x"))
             case = Path(tmp) / f"c{grid}"
-            stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case2", grid=grid, force=True),
+            stats, results = timed_runs(lambda case=case, grid=grid: setup_vessel(case, preset="paper-case2", grid=grid, force=True),
                                         a.repeat, grid)
             s = post_case(case)
             summaries[grid] = s
@@ -51,10 +58,10 @@ def main() -> int:
                 "grid": grid, "cells": nr * nz, "status": sorted({r.status for r in results})} | stats | {
                 "imbalance": {ph: s["mass_balance"][ph]["imbalance"] for ph in ("solid", "liquid")},
                 "dp_Pa": ax["p_Pa"][0] - ax["p_Pa"][-1],
-                "P_mid_Pa": [float(np.interp(d, ax["depth_m"], ax["P_Pa"])) for d in DEPTHS],
+                "P_mid_Pa": mid_radius_P(ax),
             })
     grid = grid_study(summaries, grid_cases)
-    print(f"\npaper-case2 (viscous), serial; median of {a.repeat} runs ({load_note()})")
+    print(f"\npaper-case2 (viscous), serial; median of {a.repeat} runs (at the end: {load_now()})")
     print("| grid | cells | end | iterations | wall time (s) median [min-max] | ms/iteration | "
           "imbalance solid / liquid | p inlet - outlet (Pa) | "
           + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " |")
@@ -85,7 +92,7 @@ def main() -> int:
                   f"max {gp['gci_fine_max']}, median observed order {gp['order_median']}, "
                   f"points without an order (oscillatory or flat) {gp['points_without_order']}")
     if a.json:
-        a.json.write_text(json.dumps({"rows": rows, "grid_study": grid}, indent=1))
+        write_json(a.json, prov, rows=rows, grid_study=grid)
     return 0
 
 

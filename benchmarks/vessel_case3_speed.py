@@ -1,7 +1,18 @@
 """paper-case3 (Mohr-Coulomb vessel) as shipped: wall time and iterations to convergence.
 
     .venv/bin/python benchmarks/vessel_case3_speed.py [--repeat 3] [--grids 18x41,36x82] [--json FILE]
-        [--solver granularTwoPhaseFoam|coupled] [--wall-cell-shear with-slip|without-slip] [--point-sources]
+        [--solver granularTwoPhaseFoam|coupled] [--wall-cell-shear with-slip|without-slip]
+        [--zones | --point-sources]
+
+Produces docs/results.md#vessel-case-3-speed ("Vessel case 3 speed") and
+README.md, table "Paper against foamgran": case 3 on 72x164 with the
+coupled solver: its iterations and median wall time (the speed-target
+row) and the column's mean P below 0.5 m (the case-3 row).
+Stored outputs (benchmarks/):
+  vessel_case3_speed.txt/.json                 granularTwoPhaseFoam, 18x41 (its JSON gives
+                                               validation/vessel_source_loosening.py the case-3 column)
+  vessel_case3_speed_coupled.txt/.json         --solver coupled --grids 18x41,36x82,72x164
+  vessel_case3_speed_coupled_without_slip.*    the same with --wall-cell-shear without-slip
 
 Each run is a fresh case (`setup --force`) of the preset (phi = phi_w =
 45 deg, d0 = 1e-5 1/s, its d0 continuation 0.1 -> 1e-5), serial; the wall
@@ -14,24 +25,30 @@ the d0 = 0.1 stage, then the corrector iterations of the arclength to 1e-5);
 `--wall-cell-shear` is passed to setup; `--point-sources` runs the default case
 file without its source zones for inlets 1 and 2 (one cell layer within the pipe
 radius, the default before the zones); `--zones` with zones of 0.05 m x 0.3 m
-(vessel_case3_stages.zones_config), wider than the default's.
+(foamgran.bench.WIDE_ZONES), wider than the default's.
 """
 
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import tempfile
 from pathlib import Path
 
-from channel_speed import load_note, time_cell, timed_runs  # the benchmark beside this one
-from foamgran.post.dispatch import post_case
-from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel
-from vessel_case3_attempts import DEPTHS, mid_radius_columns
-from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
-from vessel_case3_stages import zones_config
+from foamgran.bench import (
+    DEPTHS,
+    WIDE_ZONES,
+    mid_radius_columns,
+    point_sources_config,
+    time_cell,
+    timed_runs,
+    wide_zones_config,
+    write_json,
+)
 from foamgran.params import WALL_CELL_SHEARS
+from foamgran.post.dispatch import post_case
+from foamgran.provenance import header_line, load_now, provenance
+from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel
 
 
 def stage_iterations(stages: list[list[float]], total: int) -> list[tuple[float, int]]:
@@ -48,23 +65,27 @@ def main() -> int:
     ap.add_argument("--solver", default=SOLVER, choices=SOLVERS)
     ap.add_argument("--wall-cell-shear", choices=WALL_CELL_SHEARS, help="setup's flag (--solver coupled)")
     sources = ap.add_mutually_exclusive_group()
-    sources.add_argument("--zones", action="store_true", help="source zones of 0.05 m x 0.3 m for inlets 1 and 2")
+    sources.add_argument("--zones", action="store_true", help="source zones of {:g} m x {:g} m for inlets 1 and 2".format(*WIDE_ZONES))
     sources.add_argument("--point-sources", action="store_true",
                     help="inlets 1 and 2 without source zones (the cells within the pipe radius, one layer)")
     a = ap.parse_args()
+    prov = provenance()
+    print(header_line(prov), flush=True)
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-") as tmp:
         for grid in a.grids.split(","):
             case = Path(tmp) / f"c{grid}"
             config = None  # the default case file
             if a.zones:
-                config = zones_config(Path(tmp) / "zones.toml")
+                config = wide_zones_config(Path(tmp) / "zones.toml")
             elif a.point_sources:
-                config = Path(tmp) / "point_sources.toml"
-                config.write_text(source_zone_text(DEFAULT_CONFIG.read_text(), None))
-            stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case3", grid=grid, force=True, solver=a.solver,
-                                                             config=config, wall_cell_shear=a.wall_cell_shear),
-                                        a.repeat, grid)
+                config = point_sources_config(Path(tmp) / "point_sources.toml")
+
+            def fresh(case: Path = case, grid: str = grid, config: Path | None = config) -> Path:
+                return setup_vessel(case, preset="paper-case3", grid=grid, force=True, solver=a.solver,
+                                    config=config, wall_cell_shear=a.wall_cell_shear)
+
+            stats, results = timed_runs(fresh, a.repeat, grid)
             row = {"grid": grid, "status": sorted({r.status for r in results})} | stats | {
                 "stages": stage_iterations(results[-1].stages, results[-1].iterations)}
             s = post_case(case)
@@ -75,9 +96,9 @@ def main() -> int:
     how = "arclength" if a.solver == "coupled" else "continuation"
     extra = "".join([f", --wall-cell-shear {a.wall_cell_shear}" if a.wall_cell_shear else "",
                      ", inlets 1 and 2 without source zones" if a.point_sources else "",
-                     ", source zones 0.05 m x 0.3 m" if a.zones else ""])
+                     ", source zones {:g} m x {:g} m".format(*WIDE_ZONES) if a.zones else ""])
     print(f"\npaper-case3 (Mohr-Coulomb, d0 = 1e-5 by {how} from 0.1), {a.solver}{extra}, serial; "
-          f"median of {a.repeat} runs ({load_note()})")
+          f"median of {a.repeat} runs (at the end: {load_now()})")
     print("| grid | end | iterations | wall time (s) median [min-max] | ms/iteration | iterations per stage d0 "
           "(last run) | imbalance solid / liquid | mean P below 0.5 m Pa | "
           + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " |")
@@ -92,7 +113,7 @@ def main() -> int:
               f"{time_cell(r)} | "
               f"{r['ms_per_iteration']:.1f} | {st} | {res} |")
     if a.json:
-        a.json.write_text(json.dumps(rows, indent=1))
+        write_json(a.json, prov, rows=rows)
     return 0
 
 

@@ -1,6 +1,12 @@
 """How the channel result depends on the threshold rate d0 and on the grid.
 
-    .venv/bin/python benchmarks/channel_sensitivity.py
+    .venv/bin/python validation/channel_sensitivity.py [--json validation/channel_sensitivity.json]
+        > validation/channel_sensitivity.txt
+
+Produces docs/results.md#channel-sensitivity ("Channel sensitivity"): P at
+3 m and 9 m on the centreline against Janssen, the plug's core spread and
+the wall cell's slip, by threshold rate d0 (24x72) and by grid (d0 = 1e-5)
+(README.md, the channel's dependence on d0 and on the grid).
 
 phi = phi_w = 30 deg, D = 2 m, H = 12 m. Prints P on the centreline at 3 m
 and 9 m depth (Janssen for K = 1, mu_w = sin phi_w: 17.3 kPa and 22.0 kPa),
@@ -10,17 +16,19 @@ slip of the wall cell relative to the centre.
 
 from __future__ import annotations
 
-import json
+import argparse
 import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from foamgran.bench import write_json
 from foamgran.channel.setup import setup_channel
 from foamgran.channel.spec import channel_spec_from_args
 from foamgran.post.dispatch import post_case
 from foamgran.post.janssen import janssen_pressure
+from foamgran.provenance import header_line, provenance
 from foamgran.runner import run_case
 
 
@@ -52,6 +60,11 @@ def table(title: str, rows: list[dict], key: str) -> None:
 
 
 def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--json", type=Path, help="also write the rows here")
+    a = ap.parse_args()
+    prov = provenance()
+    print(header_line(prov), flush=True)
     out: dict[str, list[dict]] = {}
     with tempfile.TemporaryDirectory(prefix="foamgran-sens-") as t:
         tmp = Path(t)
@@ -59,8 +72,8 @@ def main() -> int:
         out["grid"] = [one(tmp, cells=g) for g in ("12x36", "24x72", "48x144")]
     table("Threshold rate d0 (24x72)", out["d0"], "d0")
     table("Grid (d0 = 1e-5)", out["grid"], "cells")
-    if len(sys.argv) > 1:
-        Path(sys.argv[1]).write_text(json.dumps(out, indent=1) + "\n")
+    if a.json:
+        write_json(a.json, prov, **out)
     return 0
 
 

@@ -1,6 +1,12 @@
 """paper-case2: does the converged column depend on where the iteration starts?
 
-    .venv/bin/python benchmarks/vessel_case2_start.py [--json FILE]
+    .venv/bin/python validation/vessel_case2_start.py [--json validation/vessel_case2_start.json]
+        > validation/vessel_case2_start.txt
+
+Produces docs/results.md#case-2-start ("Case 2 start"): per start, P on
+mid-radius and in the first cell row, and the largest difference from the
+shipped preset's run on the same grid, with the inflow's load level (as
+shipped) and without it (templates/vessel/README.md, `inlet_load`).
 
 Every solid boundary speed of the vessel is imposed (the inflow, the no-slip
 walls, the discharge that takes out what comes in), so steady solid
@@ -24,44 +30,45 @@ runs are deterministic).
 from __future__ import annotations
 
 import argparse
-import json
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from foamgran.bench import DEPTHS, edit_case_file, mid_radius_P, write_json
 from foamgran.post.dispatch import post_case
+from foamgran.provenance import header_line, provenance
 from foamgran.runner import run_case
 from foamgran.vessel.setup import setup_vessel
-from vessel_case3_attempts import _edit  # the benchmark beside this one
-
-DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
 
 
-def _uniform_start(case: Path, r_s: float) -> None:
-    _edit(case / "0" / "alpha.solid", r"^internalField\s+uniform\s+\S+;", f"internalField   uniform {r_s};")
+def uniform_start(case: Path, r_s: float) -> None:
+    """Start the case from a uniform r_s."""
+    edit_case_file(case / "0" / "alpha.solid", r"^internalField\s+uniform\s+\S+;", f"internalField   uniform {r_s};")
 
 
-def _no_level(case: Path) -> Path:
+def no_level(case: Path) -> Path:
     """The preset before the level: SIMPLE.inletLoad no."""
-    _edit(case / "system" / "fvSolution", r"^(\s*inletLoad\s+)yes;", r"\g<1>no;")
+    edit_case_file(case / "system" / "fvSolution", r"^(\s*inletLoad\s+)yes;", r"\g<1>no;")
     return case
 
 
-def _row(name: str, case: Path) -> dict:
+def row(name: str, case: Path) -> dict:
     res = run_case(case, show_progress=False)
     s = post_case(case)
     ax = s["axial"]
     grid = f"{s['parameters']['nr']}x{s['parameters']['nz']}"
     return {"start": name, "grid": grid, "status": res.status, "iterations": res.iterations,
             "P_first_Pa": ax["P_Pa"][0], "P_Pa": ax["P_Pa"],
-            "P_mid_Pa": [float(np.interp(d, ax["depth_m"], ax["P_Pa"])) for d in DEPTHS]}
+            "P_mid_Pa": mid_radius_P(ax)}
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--json", type=Path)
     a = ap.parse_args()
+    prov = provenance()
+    print(header_line(prov), flush=True)
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case2-start-") as t:
         root = Path(t)
@@ -70,20 +77,20 @@ def main() -> int:
                  map_from: Path | None = None) -> Path:
             c = setup_vessel(root / name.replace(" ", "_"), preset="paper-case2", grid=grid, map_from=map_from)
             if r_s is not None:
-                _uniform_start(c, r_s)
-            return c if level else _no_level(c)
+                uniform_start(c, r_s)
+            return c if level else no_level(c)
 
         for level, tag in ((True, "level"), (False, "no level")):
             c18 = case(f"{tag}18", "18x41", level)
-            rows.append(_row(f"{tag}, r_s 0.42", c18))
-            rows.append(_row(f"{tag}, r_s 0.5", case(f"{tag}18_05", "18x41", level, 0.5)))
+            rows.append(row(f"{tag}, r_s 0.42", c18))
+            rows.append(row(f"{tag}, r_s 0.5", case(f"{tag}18_05", "18x41", level, 0.5)))
             c36 = case(f"{tag}36", "36x82", level)
-            rows.append(_row(f"{tag}, r_s 0.42", c36))
-            rows.append(_row(f"{tag}, 18x41 answer mapped", case(f"{tag}m36", "36x82", level, map_from=c18)))
+            rows.append(row(f"{tag}, r_s 0.42", c36))
+            rows.append(row(f"{tag}, 18x41 answer mapped", case(f"{tag}m36", "36x82", level, map_from=c18)))
             if level:
-                rows.append(_row(f"{tag}, 36x82 answer mapped onto itself",
-                                 case(f"{tag}s36", "36x82", level, map_from=c36)))
-            rows.append(_row(f"{tag}, r_s 0.42", case(f"{tag}72", "72x164", level)))
+                rows.append(row(f"{tag}, 36x82 answer mapped onto itself",
+                                case(f"{tag}s36", "36x82", level, map_from=c36)))
+            rows.append(row(f"{tag}, r_s 0.42", case(f"{tag}72", "72x164", level)))
     ref = {r["grid"]: np.array(r["P_Pa"]) for r in rows[::-1] if r["start"] == "level, r_s 0.42"}
     print("paper-case2, P on mid-radius by start (inlet EOS stress 966 Pa)")
     print("| grid | start | end | iterations | first row P (Pa) | "
@@ -95,7 +102,7 @@ def main() -> int:
         print(f"| {r['grid']} | {r['start']} | {r['status']} | {r['iterations']} | {r['P_first_Pa']:.0f} | "
               + " | ".join(f"{v:.0f}" for v in r["P_mid_Pa"]) + f" | {r['max_diff_of_max_P']:.2g} |")
     if a.json:
-        a.json.write_text(json.dumps(rows, indent=1))
+        write_json(a.json, prov, rows=rows)
     return 0
 
 

@@ -1,10 +1,15 @@
 """How paper-case3 (Mohr-Coulomb vessel) depends on the threshold rate d0.
 
-    .venv/bin/python benchmarks/vessel_case3_d0.py [--grid 18x41] [--cap 200000] [--d0 10,1,...]
+    .venv/bin/python validation/vessel_case3_d0.py [--grid 18x41] [--cap 200000] [--d0 10,1,...]
         [--no-continuation] [--json FILE]
 
-DESIGN 3.1 asks to expose d0 and report how the results depend on it. For
-each d0 this runs the paper-case3 preset as `foamgran setup` writes it
+Produces docs/results.md#case-3-d0 ("Case 3 d0"): per threshold rate d0,
+how the run ended, the plastically deforming share of the bed, the smallest
+P and P on mid-radius. The stored output (validation/vessel_case3_d0.txt
+and .json) is --cap 40000.
+
+How do the results depend on the threshold rate d0 (the Mohr-Coulomb
+regularisation, which the paper does not give)? For each d0 this runs the paper-case3 preset as `foamgran setup` writes it
 (phi = phi_w = 45 deg), to convergence or to the iteration cap, and prints:
 how the run ended and after how many iterations; the volume share of the
 bed that deforms plastically (Delta = sqrt(2)|dev(d_s)| above d0, from
@@ -21,7 +26,6 @@ not a speed measurement.
 
 from __future__ import annotations
 
-import json
 import re
 import sys
 import tempfile
@@ -30,10 +34,17 @@ from pathlib import Path
 import numpy as np
 
 from foamgran import toolchain
+from foamgran.bench import (
+    DEPTHS,
+    case3_arguments,
+    mid_radius_columns,
+    run_and_read,
+    write_json,
+)
 from foamgran.casefiles import run_utility
 from foamgran.post.foamdata import read_latest
+from foamgran.provenance import header_line, provenance
 from foamgran.vessel.setup import setup_vessel
-from vessel_case3_attempts import DEPTHS, case3_arguments, mid_radius_columns, run_and_read
 
 D0_VALUES = (10.0, 1.0, 0.1, 1e-2, 1e-3, 1e-5)
 
@@ -55,7 +66,8 @@ def without_continuation(case: Path) -> None:
     """Start the run at the case's d0 (SIMPLE.thresholdContinuation.from 0)."""
     f = case / "system" / "fvSolution"
     text, n = re.subn(r"(thresholdContinuation\s*\{[^}]*?from\s+)\S+;", r"\g<1>0;", f.read_text())
-    assert n == 1, "fvSolution without thresholdContinuation"
+    if n != 1:
+        raise SystemExit(f"could not edit {f}: no thresholdContinuation.from")
     f.write_text(text)
 
 
@@ -77,6 +89,8 @@ def main() -> int:
     ap.add_argument("--no-continuation", action="store_true", help="start every run at its own d0")
     ap.set_defaults(cap=200000)
     a = ap.parse_args()
+    prov = provenance()
+    print(header_line(prov), flush=True)
     d0_values = [float(v) for v in a.d0.split(",")]
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-d0-") as t:
@@ -97,7 +111,7 @@ def main() -> int:
         print(f"| {r['d0_per_s']:g} | {r['status']} | {r['iterations']} | {r['wall_time_s']:.0f} | {share} | "
               f"{r['continuity_error']:.2g} | {pmin} | {mean} | " + " | ".join(cells) + " |")
     if a.json:
-        a.json.write_text(json.dumps(rows, indent=1))
+        write_json(a.json, prov, rows=rows)
     return 0
 
 

@@ -1,14 +1,23 @@
 """paper-case3 (Mohr-Coulomb vessel) against its slice balance, by wall friction angle.
 
-    .venv/bin/python benchmarks/vessel_case3_phi_wall.py [--grid 18x41] [--cap 20000] [--d0 1e-5,0.1] [--json FILE]
+    .venv/bin/python validation/vessel_case3_phi_wall.py [--grid 18x41] [--cap 20000] [--d0 1e-5,0.1] [--json FILE]
         [--solver granularTwoPhaseFoam|coupled]
 
-DESIGN 5 asks what wall friction the paper's ~5.3e3 Pa needs. The slice
-balance (benchmarks/vessel_slice_balance.py) answers for the cross-section
+Produces docs/results.md#case-3-wall-friction ("Case 3 wall friction"): per
+wall friction angle phi_w, the 2-D model's mean P on mid-radius below 0.5 m
+against the slice balance's, and their ratio (README.md, table "Paper
+against foamgran", case-3 row: the wall friction the paper's level needs).
+Stored outputs (validation/): vessel_case3_phi_wall.txt/.json
+(granularTwoPhaseFoam, --cap 60000) and vessel_case3_phi_wall_coupled.txt/.json
+(--solver coupled --cap 5000 --d0 1e-5).
+
+What wall friction does the paper's ~5.3e3 Pa need? The slice balance
+(validation/vessel_slice_balance.py) answers for the cross-section
 average; this runs the 2-D model for the same wall friction angles
 (phi = 45 deg) at two threshold rates: the preset's d0 = 1e-5 1/s (which
-does not converge: the row is its last iterate) and d0 = 0.1 1/s, the
-smallest of benchmarks/vessel_case3_d0.py that converges. Each row gives
+did not converge with granularTwoPhaseFoam when this was measured: the row
+is its last iterate) and d0 = 0.1 1/s, the smallest of
+validation/vessel_case3_d0.py that converged. Each row gives
 the mean P on mid-radius below 0.5 m depth and the slice balance's mean
 over the same depths (from the inlet's 5000 Pa), and the 2-D P in the
 first cell below the inlet. `--solver coupled`: the cases set up with
@@ -18,7 +27,6 @@ Newton iterations, and it logs no local continuity error: "-").
 
 from __future__ import annotations
 
-import json
 import math
 import sys
 import tempfile
@@ -26,10 +34,11 @@ from pathlib import Path
 
 import numpy as np
 
+from foamgran.bench import case3_arguments, run_and_read, write_json
+from foamgran.provenance import header_line, provenance
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel
 from foamgran.vessel.slice_balance import slice_profile
-from vessel_case3_attempts import case3_arguments, run_and_read
 
 PHI_WALL = (1.5, 5.0, 20.0, 45.0)
 D0 = (1e-5, 0.1)
@@ -58,6 +67,8 @@ def main() -> int:
     ap.add_argument("--d0", default=",".join(f"{d:g}" for d in D0), help="comma-separated d0 values [1/s]")
     ap.add_argument("--solver", default=SOLVER, choices=SOLVERS)
     a = ap.parse_args()
+    prov = provenance()
+    print(header_line(prov), flush=True)
     rows = []
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-phiw-") as t:
         for d0 in (float(v) for v in a.d0.split(",")):
@@ -78,7 +89,7 @@ def main() -> int:
         print(f"| {r['phi_wall_deg']:g} | {r['d0_per_s']:g} | {r['status']} | {r['iterations']} | "
               f"{'-' if math.isnan(r['continuity_error']) else format(r['continuity_error'], '.2g')} | {vals} |")
     if a.json:
-        a.json.write_text(json.dumps(rows, indent=1))
+        write_json(a.json, prov, rows=rows)
     return 0
 
 

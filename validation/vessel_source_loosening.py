@@ -1,6 +1,13 @@
 """How much bed stress the liquor of inlets 1 and 2 takes from the chips, by grid.
 
-    .venv/bin/python benchmarks/vessel_source_loosening.py
+    .venv/bin/python validation/vessel_source_loosening.py > validation/vessel_source_loosening.txt
+
+Produces docs/results.md#source-loosening ("Source loosening"): per grid and
+source zone, the drop dPi of the bed stress at the zone's edge and its
+ratio to the column's Pi, for case 2's and case 3's packing (README.md,
+table "Paper against foamgran", case-2 row: how deep P drops below inlets 1
+and 2 depends on how concentrated the source is). Writes
+vessel_source_loosening.json beside this file.
 
 For each grid a case file without source zones puts liquid inlets 1 and 2 into
 a zone of axis cells (radius a, one cell layer of height H;
@@ -11,7 +18,7 @@ bed stress Pi = r_s P at the zone's edge is lower than the column's by dPi
 source, Table 1's drag, the chips at rest). Where dPi approaches the column's
 own Pi the axis cells go loose. The column's Pi at the inlets' depths is read
 from the benchmarks' converged runs on mid-radius (case 2: 72x164,
-vessel_case2_grids.json; case 3: 18x41, vessel_case3_speed.json), with r_s from
+benchmarks/vessel_case2_grids.json; case 3: 18x41, benchmarks/vessel_case3_speed.json), with r_s from
 the EOS inverse. The last rows are zones of a fixed size (the case file's
 `zone_radius` and `zone_height`), as meshed on each grid, and one wider zone as
 in a hand run on 36x82.
@@ -19,21 +26,24 @@ in a hand run on 36x82.
 
 from __future__ import annotations
 
+import argparse
 import json
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
+from foamgran.bench import DEPTHS, write_json
+from foamgran.provenance import header_line, provenance
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.mesh import vessel_mesh_context
 from foamgran.vessel.source_loosening import source_stress_drop
 
 HERE = Path(__file__).resolve().parent
+BENCHMARKS = HERE.parent / "benchmarks"
 GRIDS = ((18, 41), (36, 82), (54, 123), (72, 164))
 FIXED = (0.05, 0.3)  # zone_radius, zone_height (m) of the fixed-size zones
 WIDE = (0.1, 0.3)  # radius, height (m) of the wider hand-run zone
-DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)  # of P_mid_Pa in both benchmark tables
 
 
 def column_state(cfg, P_mid: list[float], depth: float) -> tuple[float, float]:
@@ -43,10 +53,19 @@ def column_state(cfg, P_mid: list[float], depth: float) -> tuple[float, float]:
     return r_s * P, r_s
 
 
+def benchmark_row(name: str, grid: str) -> dict:
+    """The row of `grid` in benchmarks/<name>.json."""
+    rows = json.loads((BENCHMARKS / f"{name}.json").read_text())["rows"]
+    return next(r for r in rows if r["grid"] == grid)
+
+
 def main() -> int:
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args()
+    prov = provenance()
+    print(header_line(prov))
     cfg = load_vessel_config(None, warn=lambda m: None)
-    c2 = [r for r in json.loads((HERE / "vessel_case2_grids.json").read_text())["rows"] if r["grid"] == "72x164"][0]
-    c3 = [r for r in json.loads((HERE / "vessel_case3_speed.json").read_text()) if r["grid"] == "18x41"][0]
+    c2 = benchmark_row("vessel_case2_grids", "72x164")
+    c3 = benchmark_row("vessel_case3_speed", "18x41")
     inlets = {n: getattr(cfg.ports, n) for n in ("inlet1", "inlet2")}
     col = {n: (*column_state(cfg, c2["P_mid_Pa"], s.depth), *column_state(cfg, c3["P_mid_Pa"], s.depth))
            for n, s in inlets.items()}
@@ -82,7 +101,7 @@ def main() -> int:
         print(f"| {name} | {n} | {a * 1e3:.1f} | {H:.3f} | {d2:.1f} | {d2 / pi2:.3f} | {d3:.1f} | {d3 / pi3:.2f} |")
         out.append({"zone": name, "inlet": n, "radius_m": a, "height_m": H, "drop_case2_Pa": d2,
                     "ratio_case2": d2 / pi2, "drop_case3_Pa": d3, "ratio_case3": d3 / pi3})
-    (HERE / "vessel_source_loosening.json").write_text(json.dumps({"column": col, "rows": out}, indent=1) + "\n")
+    write_json(HERE / "vessel_source_loosening.json", prov, column=col, rows=out)
     return 0
 
 

@@ -285,7 +285,7 @@ def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
 
 def test_case3_without_plastic_cells_converges_above_the_slice_balance(vessel_runs):
     # paper-case3 with the threshold rate raised to d0 = 0.1 1/s: no cell
-    # deforms faster than d0 (benchmarks/vessel_case3_d0.txt), so the
+    # deforms faster than d0 (validation/vessel_case3_d0.txt), so the
     # Mohr-Coulomb bed acts as a P-dependent viscous one, and the iteration
     # converges from the start (the setup runs no continuation for
     # d0 >= 0.1; with d0 = 1e-5 it needs one, next test). Its wall shear
@@ -310,7 +310,7 @@ def test_case3_without_plastic_cells_converges_above_the_slice_balance(vessel_ru
 
 def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     # paper-case3 as shipped (d0 = 1e-5 1/s, a mostly plastic bed): from the
-    # start it does not converge (benchmarks/vessel_case3_d0.txt); the solver
+    # start it does not converge (validation/vessel_case3_d0.txt); the solver
     # converges it at d0 = 0.1 first and then lowers d0 100-fold at each
     # convergence. Every stage must show in the log, the last one at the
     # case's d0, and the end must meet the full criteria.
@@ -456,7 +456,7 @@ def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):
     assert s["converged"] is True
     for phase in ("solid", "liquid"):
         assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
-    # undamped (as shipped) it is 36 % (benchmarks/vessel_case3_damping.txt)
+    # undamped (as shipped) it is 36 % (notebook-2026-12:benchmarks/vessel_case3_damping.txt)
     damped, undamped = column_sawtooth(s["axial"]), column_sawtooth(plain["axial"])
     assert damped < 0.1 < undamped, (damped, undamped)
 
@@ -467,7 +467,7 @@ def test_case3_viscous_bed_stress_correction_shortens_the_first_stage(vessel_run
     # Uzawa part -0.1 eta div(r_s U_s) in the stages before the last. The
     # d0 = 0.1 stage must then converge in fewer iterations than as shipped
     # (18x41: 2994 against 4005; 36x82: 5460 against more than 6000,
-    # benchmarks/vessel_case3_viscous.txt, and 44300 in a hand run, README).
+    # notebook-2026-12:benchmarks/vessel_case3_viscous.txt, and 44300 in a hand run, README).
     from pathlib import Path
 
     from foamgran.runner import run_case
@@ -599,7 +599,7 @@ def test_case2_inlet_load_level_makes_the_answer_independent_of_the_start(vessel
     preset's inlet-load level (inletLoadShift.H) picks the one whose inflow
     cells carry the inflow's EOS stress. Without it a start at r_s 0.5
     instead of 0.42 converged 26 % of max P higher on 18x41
-    (benchmarks/vessel_case2_start.txt)."""
+    (validation/vessel_case2_start.txt)."""
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
 
@@ -619,7 +619,7 @@ def test_map_from_carries_the_state_onto_the_same_and_a_finer_grid(vessel_runs, 
     in fewer iterations (mapFields carries the cell fields; the face fluxes
     are formed again: 181 against 340); the 18x41 answer mapped onto 36x82
     ends at the uniform start's answer, the level being the inflow's (357
-    iterations: no faster for case 2; benchmarks/vessel_case2_start.txt)."""
+    iterations: no faster for case 2; validation/vessel_case2_start.txt)."""
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
     from foamgran.vessel.setup import setup_vessel

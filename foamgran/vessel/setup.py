@@ -50,7 +50,7 @@ MAX_ITERATIONS = 20000  # default iteration cap
 # (solver SIMPLE.thresholdContinuation): converged at D0_CONTINUATION_FROM,
 # then d0 divided by D0_CONTINUATION_FACTOR at each convergence down to the
 # case's d0. From the start, d0 <= 0.01 1/s does not converge
-# (benchmarks/vessel_case3_d0.txt); 0.1 converges from the start. With the
+# (validation/vessel_case3_d0.txt); 0.1 converges from the start. With the
 # stages relaxed as the last, factor 100 (0.1, 1e-3, 1e-5) took 62573
 # iterations on 18x41, factor 10 105338.
 D0_CONTINUATION_FROM = 0.1  # 1/s
@@ -59,7 +59,7 @@ D0_CONTINUATION_FACTOR = 100
 # answer is only the start of the next stage): on 18x41 case 3 this cuts the
 # run from 60046 to 25019 iterations (62573 with the old 5000-iteration
 # start-up). The last, mostly plastic stage keeps 0.7 and 0.3: without
-# relaxation it circles (benchmarks/vessel_case3_relax.txt).
+# relaxation it circles (notebook-2026-12:benchmarks/vessel_case3_relax.txt).
 D0_CONTINUATION_RELAX_U = 1.0
 D0_CONTINUATION_RELAX_ALPHA = 1.0
 MC_MAX_ITERATIONS = 200000  # cap for paper-case3: all the continuation stages
@@ -81,7 +81,7 @@ class Preset:
 
 
 # Mohr-Coulomb: solid continuity as a bed-stress correction (the r_s transport
-# packs the bed into a jam, benchmarks/vessel_case3_attempts.txt), with small
+# packs the bed into a jam, notebook-2026-12:benchmarks/vessel_case3_attempts.txt), with small
 # r_s steps for the first iterations.
 MOHR_COULOMB_NUMERICS = (
     ("bed_stress_correction", "yes"),
@@ -118,7 +118,7 @@ VISCOUS_NUMERICS = (
     # transport, inletLoadShift.H) after 100 iterations (from the first one
     # 36x82 diverged): without it the answer depends on the start, r_s 0.5
     # instead of 0.42 puts P 26 % of max P higher on 18x41
-    # (benchmarks/vessel_case2_start.txt)
+    # (validation/vessel_case2_start.txt)
     ("inlet_load", "yes"),
     ("startup_iterations", 100),
     ("relax_alpha", 0.1),

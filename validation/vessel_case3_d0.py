@@ -9,8 +9,9 @@ P and P on mid-radius. The stored output (validation/vessel_case3_d0.txt
 and .json) is --cap 40000.
 
 How do the results depend on the threshold rate d0 (the Mohr-Coulomb
-regularisation, which the paper does not give)? For each d0 this runs the paper-case3 preset as `foamgran setup` writes it
-(phi = phi_w = 45 deg), to convergence or to the iteration cap, and prints:
+regularisation, which the paper does not give)? For each d0 this runs the
+paper-case3 preset as `foamgran setup` writes it (phi = phi_w = 45 deg),
+to convergence or to the iteration cap, and prints:
 how the run ended and after how many iterations; the volume share of the
 bed that deforms plastically (Delta = sqrt(2)|dev(d_s)| above d0, from
 OpenFOAM's grad(U.solid) of the last iteration); the solid continuity error

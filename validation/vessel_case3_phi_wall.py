@@ -8,7 +8,7 @@ wall friction angle phi_w, the 2-D model's mean P on mid-radius below 0.5 m
 against the slice balance's, and their ratio (README.md, table "Paper
 against foamgran", case-3 row: the wall friction the paper's level needs).
 Stored outputs (validation/): vessel_case3_phi_wall.txt/.json
-(granularTwoPhaseFoam, --cap 60000) and vessel_case3_phi_wall_coupled.txt/.json
+(granularTwoPhaseFoam, --d0 0.1 --cap 60000) and vessel_case3_phi_wall_coupled.txt/.json
 (--solver coupled --cap 5000 --d0 1e-5).
 
 What wall friction does the paper's ~5.3e3 Pa need? The slice balance

@@ -2,7 +2,7 @@
 // correction, createFields.H): the transport's fixed points are a family
 // that differs in how much solid the vessel holds, and the run lands on the
 // one its start leads to (paper-case2: r_s 0.5 at the start puts P 2.8 kPa
-// higher at the top, 3.8 kPa at the bottom; benchmarks/vessel_case2_start).
+// higher at the top, 3.8 kPa at the bottom; validation/vessel_case2_start).
 // Here the bed stress of every cell is shifted by the mean deficit of the
 // cells at the faces where r_s is imposed (as inletLoadLevel.H does for the
 // bed-stress correction), relaxed like r_s (relaxationFactors.fields

@@ -1,4 +1,4 @@
-"""Command line: a thin layer over the library (DESIGN section 4)."""
+"""Command line: a thin layer over the library (docs/design.md section 4)."""
 
 from __future__ import annotations
 

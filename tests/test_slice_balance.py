@@ -1,4 +1,4 @@
-"""The slice balance of the vessel model (DESIGN section 5)."""
+"""The slice balance of the vessel model (docs/design.md section 5)."""
 
 from __future__ import annotations
 

@@ -87,13 +87,13 @@ def test_default_config_loads_with_table1_values():
     assert (cfg.drag.darcy, cfg.drag.forchheimer) == (4.6e3, 3.9e6)
     assert cfg.eos.C == pytest.approx(1.0199e5, rel=1e-4)
     assert cfg.eos.pressure(0.42) == pytest.approx(966, rel=2e-3)
-    # Screen bands: heights from Table 1's areas (DESIGN 3.4: ~0.163 m and ~0.090 m).
+    # Screen bands: heights from Table 1's areas (docs/design.md 3.4: ~0.163 m and ~0.090 m).
     d0, d1, r = cfg.screen_band(p.screen1)
     assert (d1, r) == (5.0, 0.185) and d1 - d0 == pytest.approx(0.19 / (2 * math.pi * 0.185), rel=1e-12)
     assert d1 - d0 == pytest.approx(0.1635, abs=1e-4)
     d0, d1, r = cfg.screen_band(p.screen2)
     assert (d1, r) == (9.0, 0.195) and d1 - d0 == pytest.approx(0.0898, abs=1e-4)
-    # Side flows of DESIGN 3.4: a warning with the numbers, not an error.
+    # Side flows of docs/design.md 3.4: a warning with the numbers, not an error.
     f = cfg.side_flows()
     assert f.inflow == pytest.approx(7.915e-4, rel=1e-12) and f.outflow == pytest.approx(7.894e-4, rel=1e-12)
     assert len(warnings) == 1 and "\n" not in warnings[0]

@@ -1,7 +1,7 @@
 """Real granularTwoPhaseFoam runs of the paper's vessel on the coarse 18x41 grid.
 
 The paper's statements are checked where they follow from the model; where
-the model itself says otherwise (DESIGN section 5), the test checks the 2-D
+the model itself says otherwise (docs/design.md section 5), the test checks the 2-D
 result against the model's own slice balance, and the report's claims table
 carries the paper comparison with its status.
 """

@@ -1,6 +1,6 @@
 """Discrete steady two-fluid equations of the vessel on the MAC grid, as one residual.
 
-The same model as granularTwoPhaseFoam (DESIGN 3.1, 3.3), written so that a Newton
+The same model as granularTwoPhaseFoam (docs/design.md sections 3.1, 3.3), written so that a Newton
 method can solve all of it at once:
   solid momentum   0 = -r_s grad p_rgh - grad(r_s P) + r_s (rho_s - rho_f) g
                        + div(2 r_s eta dev(d_s)) + k' (u_f - u_s)

@@ -1,4 +1,4 @@
-"""The part of summary.json every case kind shares (DESIGN section 4)."""
+"""The part of summary.json every case kind shares (docs/design.md section 4)."""
 
 from __future__ import annotations
 

@@ -4,7 +4,7 @@
 every problem is a one-line `UserError` that starts with the TOML field, e.g.
 ``zones[2].radius: -0.1 m must be > 0; give the zone radius in metres``.
 The format is described in foamgran/vessel/README.md; the default file is
-foamgran/data/vessel_default.toml (DESIGN.md section 3.4). The types live in
+foamgran/data/vessel_default.toml (docs/design.md section 3.4). The types live in
 model.py, the reading in reading.py, the checks in checks.py.
 """
 
@@ -87,7 +87,7 @@ def _print_warning(msg: str) -> None:
 
 
 def load_vessel_config(path: Path | None, warn: Callable[[str], None] = _print_warning) -> VesselConfig:
-    """Read and validate a vessel case file (None = the default vessel, DESIGN 3.4).
+    """Read and validate a vessel case file (None = the default vessel, docs/design.md 3.4).
 
     Raises UserError naming the TOML field; a liquid side-flow imbalance is passed
     to `warn` (default: printed to stderr) and is not an error.

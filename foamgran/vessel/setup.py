@@ -4,7 +4,7 @@ Everything (config, preset, angles, grid against the ports) is validated before 
 file is written; the case is built in a hidden sibling folder and renamed into
 place (foamgran.casefiles.create_case).
 
-Presets (DESIGN 3.4):
+Presets (docs/design.md 3.4):
   paper-case2  viscous chips (nu_s = 1e-3 m^2/s); inlet solid pressure from the EOS,
                whatever the file says;
   paper-case3  Mohr-Coulomb chips, phi = 45 deg unless --phi; inlet solid pressure

@@ -130,34 +130,10 @@ def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_run
         assert abs(dip(spread, depth)) < 0.5 * dip(point, depth), depth
 
 
-def test_state_averaging_keeps_the_fixed_point(vessel_runs, tmp_path):
-    # SIMPLE.stateAveraging: once a stage has run `after` iterations, every
-    # `window` iterations the next iteration starts from the window's mean
-    # (case 3's limit cycles, README). It must not move the answer: case 2
-    # converges with the mean taken every 50 iterations from iteration 200,
-    # through the same test, to the plain run's state (measured: 6e-8 of max
-    # P apart; the test of convergence is a 1e-5 change per iteration).
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-
-    plain = vessel_runs(preset="paper-case2", grid="18x41")
-    case = _edited_case(tmp_path / "averaged", r"(stateAveraging\s*\{\s*window\s+)0;(\s*after\s+)0;",
-                        r"\g<1>50;\g<2>200;", preset="paper-case2")
-    run_case(case, show_progress=False)
-    s = post_case(case)
-    assert s["converged"] is True
-    log = (case / "log.granularTwoPhaseFoam").read_text()
-    resets = log.count("State averaged over 50 iterations")
-    assert resets >= 1 and s["iterations"] >= 200 + 50 * resets
-    for key in ("P_Pa", "r_s"):
-        got, ref = np.array(s["axial"][key]), np.array(plain["axial"][key])
-        assert np.max(np.abs(got - ref)) < 1e-5 * np.max(np.abs(ref)), key
-
-
 def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
     # paper-case2 mixes the last 6 iterates from iteration 100 on
-    # (SIMPLE.anderson). The same case without it must reach the same state,
-    # and the mixing must save iterations (measured on 18x41: 354 against
+    # (SIMPLE.accelerator anderson). The same case without it must reach the
+    # same state, and the mixing must save iterations (measured on 18x41: 354 against
     # 986; before the inlet-load level 360 against 982; the preset's test of
     # convergence is a 1e-6 change of P per iteration: then measured 1.1e-6
     # of max P apart).
@@ -167,7 +143,7 @@ def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
     mixed = vessel_runs(preset="paper-case2", grid="18x41")
     log = (Path(mixed["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
     assert "Anderson mixing: depth 5, once a stage has run 100 iterations" in log
-    case = _edited_case(tmp_path / "plain", r"(anderson\s*\{\s*depth\s+)5;", r"\g<1>0;", preset="paper-case2")
+    case = _edited_case(tmp_path / "plain", r"^(\s*accelerator\s+)anderson;", r"\g<1>none;", preset="paper-case2")
     run_case(case, show_progress=False)
     plain = post_case(case)
     assert plain["converged"] is True and mixed["converged"] is True
@@ -175,95 +151,6 @@ def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
     for key in ("P_Pa", "r_s"):
         got, ref = np.array(mixed["axial"][key]), np.array(plain["axial"][key])
         assert np.max(np.abs(got - ref)) < 1e-5 * np.max(np.abs(ref)), key
-
-
-def _newton_krylov_cases(tmp_path):
-    """paper-case2 on 18x41 without Anderson mixing, twice: as set up (the
-    plain run) and with Newton-Krylov steps, 30 GMRES vectors every 50
-    iterations from iteration 100."""
-    import re
-
-    no_mixing = (r"(anderson\s*\{\s*depth\s+)5;", r"\g<1>0;")
-    plain_case = _edited_case(tmp_path / "plain", *no_mixing, preset="paper-case2")
-    nk_case = _edited_case(tmp_path / "nk", *no_mixing, preset="paper-case2")
-    fv = nk_case / "system" / "fvSolution"
-    text = fv.read_text()
-    for key, value in (("krylov", 30), ("after", 100), ("every", 50)):
-        text, n = re.subn(rf"(newtonKrylov\s*\{{[^}}]*?{key}\s+)\S+;", rf"\g<1>{value};", text)
-        assert n == 1, key
-    fv.write_text(text)
-    return plain_case, nk_case
-
-
-def _newton_krylov_steps(case) -> tuple[list[float], list[int]]:
-    """|G(x) - x| at each step of the run's log, and the outer iterations
-    the steps had spent by then."""
-    import re
-
-    log = (case / "log.granularTwoPhaseFoam").read_text()
-    norms = [float(v) for v in re.findall(r"^Newton-Krylov: \|F\| (\S+)", log, re.M)]
-    spent = [int(v) for v in re.findall(r"(\d+) outer iterations in the steps so far", log)]
-    return norms, spent
-
-
-def test_newton_krylov_steps_reach_the_plain_fixed_point_sooner(tmp_path):
-    # SIMPLE.newtonKrylov (off in the presets): every 50 iterations from
-    # iteration 100, the Newton step of G(x) - x from 30 GMRES vectors of
-    # finite differences of the outer iteration G. On paper-case2 without
-    # Anderson mixing it must reach the plain run's state (the step keeps
-    # its fixed points) with less work: the run's iterations plus the outer
-    # iterations the steps spent (measured on 18x41: 362 + 155 = 517
-    # against 986, |G(x) - x| from 6955 to 0.24 tolerance units over its 5
-    # steps, P 6.3e-8 of max P from the plain run; before the preset's
-    # inlet-load level 315 + 124 = 439 against 982, |G(x) - x| from 7039 to
-    # 1.75 over 4 steps). Then the criterion, a small change per iteration,
-    # held sooner after the steps than the state was as close: measured
-    # against a run converged 1000x tighter, P of the stepped run was
-    # 5.1e-5 of max P off, the plain run's 5.7e-8 (the steps leave the error
-    # in the slow modes, whose change per iteration is smallest). Hence 1e-4
-    # here, not the 1e-5 of the Anderson check.
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-
-    plain_case, nk_case = _newton_krylov_cases(tmp_path)
-    for case in (plain_case, nk_case):
-        run_case(case, show_progress=False)
-    plain, nk = post_case(plain_case), post_case(nk_case)
-    assert plain["converged"] is True and nk["converged"] is True
-    norms, spent = _newton_krylov_steps(nk_case)
-    assert len(norms) >= 3 and norms[-1] < 1e-2 * norms[0]
-    assert len(spent) == len(norms)
-    assert nk["iterations"] + spent[-1] < 0.7 * plain["iterations"]
-    for key in ("P_Pa", "r_s"):
-        got, ref = np.array(nk["axial"][key]), np.array(plain["axial"][key])
-        assert np.max(np.abs(got - ref)) < 1e-4 * np.max(np.abs(ref)), key
-
-
-def test_newton_krylov_steps_in_parallel(tmp_path):
-    # The same steps with the case decomposed (--np 2): the step's inner
-    # products and norms are global reductions, so it must still converge
-    # with less work than the plain serial run, to the serial state within
-    # the parallel contract (0.1 %). Measured on 18x41 with the preset's
-    # inlet-load level: 462 + 217 = 679 outer iterations against 986 (7
-    # steps, |G(x) - x| from 6971 to 0.38), P 1.3e-7 and r_s 7.8e-8 of
-    # their max from the serial plain run (the plain run with --np 2:
-    # 4.5e-8). Before the level: 412 + 186 = 598 against 982, P 6.7e-4 and
-    # r_s 4.8e-4, the plain --np 2 run 1.7e-4: the decomposed inner solves
-    # made a slightly different map, and the steps stopped farther from
-    # its fixed point, as in serial (above).
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-
-    plain_case, nk_case = _newton_krylov_cases(tmp_path)
-    run_case(plain_case, show_progress=False)
-    assert run_case(nk_case, np=2, show_progress=False).converged
-    plain, nk = post_case(plain_case), post_case(nk_case)
-    norms, spent = _newton_krylov_steps(nk_case)
-    assert len(norms) >= 3 and norms[-1] < 1e-2 * norms[0]
-    assert nk["iterations"] + spent[-1] < 0.7 * plain["iterations"]
-    for key in ("P_Pa", "r_s"):
-        got, ref = np.array(nk["axial"][key]), np.array(plain["axial"][key])
-        assert np.max(np.abs(got - ref)) < 1e-3 * np.max(np.abs(ref)), key
 
 
 def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
@@ -437,53 +324,6 @@ def test_case3_two_iteration_cycle_of_the_last_stage_is_damped(vessel_runs, tmp_
     run_case(again, show_progress=False)
     resumed = (again / "log.granularTwoPhaseFoam").read_text()
     assert f"Cycle damping: resumed with momentum relaxation {damped[-1]:g}" in resumed
-
-
-def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):
-    # In the Mohr-Coulomb plug the momentum interpolation that would hold r_s P
-    # smooth is weighted by 1/A_s, which the plug viscosity makes tiny: the
-    # column's P alternates from row to row (36 % of the mean on 18x41).
-    # SIMPLE.bedStressDamping 1 puts a compact-stencil damping of r_s P in the
-    # solid flux; the column must come out smooth and the run converge.
-    from foamgran.post.dispatch import post_case
-    from foamgran.post.vessel import column_sawtooth
-    from foamgran.runner import run_case
-
-    plain = vessel_runs(preset="paper-case3", grid="18x41")
-    case = _edited_case(tmp_path / "damped", r"^(\s*bedStressDamping\s+)0;", r"\g<1>1;")
-    run_case(case, show_progress=False)
-    s = post_case(case)
-    assert s["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
-    # undamped (as shipped) it is 36 % (benchmarks/vessel_case3_damping.txt)
-    damped, undamped = column_sawtooth(s["axial"]), column_sawtooth(plain["axial"])
-    assert damped < 0.1 < undamped, (damped, undamped)
-
-
-def test_case3_viscous_bed_stress_correction_shortens_the_first_stage(vessel_runs, tmp_path):
-    # The drag mobility of the bed-stress correction ignores the plug's own
-    # viscous resistance; SIMPLE's thresholdContinuation.viscous 0.1 adds the
-    # Uzawa part -0.1 eta div(r_s U_s) in the stages before the last. The
-    # d0 = 0.1 stage must then converge in fewer iterations than as shipped
-    # (18x41: 2994 against 4005; 36x82: 5460 against more than 6000,
-    # benchmarks/vessel_case3_viscous.txt, and 44300 in a hand run, README).
-    from pathlib import Path
-
-    from foamgran.runner import run_case
-
-    def first_stage(case_dir) -> int | None:
-        """Iterations of the first d0 stage; None while it is still running."""
-        stages = json.loads((Path(case_dir) / "run.json").read_text())["stages"]
-        return int(stages[1][1]) if len(stages) > 1 else None
-
-    shipped = first_stage(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"])
-    assert shipped is not None
-    cap = int(0.85 * shipped)  # the first stage must end within it
-    case = _edited_case(tmp_path / "viscous", r"^(\s*viscous\s+)-1;", r"\g<1>0.1;", max_iterations=str(cap))
-    run_case(case, show_progress=False)
-    with_viscous = first_stage(case)
-    assert with_viscous is not None and with_viscous <= cap, (with_viscous, shipped)
 
 
 @pytest.mark.parametrize("np_", [1, 2])

@@ -95,10 +95,11 @@ MOHR_COULOMB_NUMERICS = (
     # solid in the vessel, and so the level of P, depends on the initial r_s
     ("inlet_load", "yes"),
     # a last stage caught in a two-iteration cycle gets a smaller momentum
-    # relaxation (SIMPLE.cycleDamping): phi = 20 deg on 18x41 circled there
+    # relaxation (SIMPLE.damping cycleDamping): phi = 20 deg on 18x41 circled there
     # for 90000 iterations at 0.7 and converges at 40530 with 0.7 -> 0.343;
     # phi = 10 and 45 deg never trigger it (17254 and 25018 iterations
     # either way; docs/vessel_case3_notebook.md, "A two-iteration cycle")
+    ("damping", "cycleDamping"),
     ("cycle_damping_window", 200),
 )
 
@@ -107,7 +108,7 @@ MOHR_COULOMB_NUMERICS = (
 # continuity error ~3 after 3000 iterations); 0.1 converges there and costs
 # nothing on the coarser grids (18x41: 727 against 719 iterations).
 # Anderson mixing of the last 6 iterates from iteration 100 on (solver
-# SIMPLE.anderson), with the change tolerances 10x below the template's: a
+# SIMPLE.accelerator anderson), with the change tolerances 10x below the template's: a
 # third of the iterations (72x164: 765 against 2143) to a state nearer the
 # fixed point than the plain run's. At the template's tolerances the mixed
 # run stops after 722 iterations but 0.04 % of max P from a run converged
@@ -122,6 +123,7 @@ VISCOUS_NUMERICS = (
     ("inlet_load", "yes"),
     ("startup_iterations", 100),
     ("relax_alpha", 0.1),
+    ("accelerator", "anderson"),
     ("anderson_depth", 5),
     ("anderson_after", 100),
     ("tol_P", "1e-6"), ("tol_p", "1e-6"), ("tol_alpha", "1e-7"), ("tol_U", "1e-6"),

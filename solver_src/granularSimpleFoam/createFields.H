@@ -62,9 +62,10 @@ volScalarField eta
 eta = rheology->eta();
 eta.correctBoundaryConditions();
 
-// Divergence guard: a velocity this many times the largest boundary speed
-// means the iteration has blown up
-const scalar divergenceFactor
-(
-    simple.dict().getOrDefault<scalar>("divergenceFactor", 1e3)
-);
+// Largest imposed boundary speed: the scale of the velocity changes and of
+// the divergence bound
+scalar Uref = SMALL;
+forAll(U.boundaryField(), patchi)
+{
+    Uref = max(Uref, gMax(mag(U.boundaryField()[patchi])()));
+}

@@ -10,9 +10,10 @@ Description
     solid rheology and the frictional wall law on eta's wall patches.
     SIMPLE pressure-velocity coupling; P is the solved granular pressure.
 
-    Convergence is judged on scale-aware per-iteration changes (OpenFOAM's
-    normalised residuals are meaningless when the exact answer is P_rgh = 0,
-    as for a frictionless column): the run ends, writing the result, when
+    The stopping rule (granularConvergenceControl) judges the changes over
+    an iteration, since OpenFOAM's normalised residuals say little when the
+    exact answer is P_rgh = 0 (a frictionless column): the run ends, writing
+    the result, when
         max|P - P_prev| / max|P| < SIMPLE.convergence.P  and
         max|U - U_prev| / U_ref   < SIMPLE.convergence.U
     hold for nConverged consecutive iterations. A NaN or a velocity above
@@ -23,7 +24,10 @@ Description
 #include "fvCFD.H"
 #include "simpleControl.H"
 #include "granularRheology.H"
+#include "granularConvergenceControl.H"
 #include "iterationMarkers.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
 {
@@ -42,18 +46,12 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     #include "initContinuityErrs.H"
 
-    // Largest imposed boundary speed sets the divergence bound
-    scalar Uref = SMALL;
-    forAll(U.boundaryField(), patchi)
-    {
-        Uref = max(Uref, gMax(mag(U.boundaryField()[patchi])()));
-    }
-
-    const dictionary convDict(simple.dict().subOrEmptyDict("convergence"));
-    const scalar tolP(convDict.getOrDefault<scalar>("P", 1e-6));
-    const scalar tolU(convDict.getOrDefault<scalar>("U", 1e-6));
-    const label nConverged(convDict.getOrDefault<label>("nConverged", 10));
-    label nInside = 0;
+    granularConvergenceControl convergence
+    (
+        mesh, simple.dict(), Uref, {{"P", 1e-6}, {"U", 1e-6}}
+    );
+    convergence.watch(P);
+    convergence.watch(U);
 
     Info<< "\nStarting iteration loop\n" << endl;
 
@@ -61,8 +59,7 @@ int main(int argc, char *argv[])
     {
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        const volScalarField Pprev("Pprev", P);
-        const volVectorField Uprev("Uprev", U);
+        convergence.storePrevIter();
 
         #include "UEqn.H"
         #include "PEqn.H"
@@ -72,28 +69,16 @@ int main(int argc, char *argv[])
         eta.correctBoundaryConditions();
         eta.relax();
 
-        const scalar Umax = gMax(mag(U)());
-        if (!std::isfinite(Umax) || Umax > divergenceFactor*Uref)
+        if (convergence.diverged())
         {
-            Info<< nl << "DIVERGED: max|U| = " << Umax
-                << " m/s exceeds " << divergenceFactor << " x the boundary"
-                << " speed " << Uref << " m/s at iteration "
-                << runTime.timeName() << "; last written time kept" << endl;
             return 3;
         }
 
-        const scalar dP =
-            gMax(mag(P - Pprev)().primitiveField())
-           /max(gMax(mag(P)().primitiveField()), VSMALL);
-        const scalar dU =
-            gMax(mag(U - Uprev)().primitiveField())/Uref;
+        convergence.check("dP", convergence.relativeChange(P), "P");
+        convergence.check("dU", convergence.velocityChange(U), "U");
+        convergence.update();
 
-        Info<< "Convergence: dP = " << dP << " dU = " << dU
-            << " (tolerances " << tolP << " " << tolU << ")" << endl;
-
-        nInside = (dP < tolP && dU < tolU) ? nInside + 1 : 0;
-
-        if (nInside >= nConverged)
+        if (convergence.converged())
         {
             granularIteration::converged(runTime);
             break;
@@ -104,7 +89,7 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
-    if (nInside < nConverged)
+    if (!convergence.converged())
     {
         granularIteration::notConverged(runTime);
     }
@@ -113,3 +98,6 @@ int main(int argc, char *argv[])
 
     return 0;
 }
+
+
+// ************************************************************************* //

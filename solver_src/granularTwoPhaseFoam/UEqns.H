@@ -7,10 +7,20 @@
 //   liquid: div(r_f rho_f U_f U_f) - div(r_f mu grad U_f) + k' U_f
 //           + rho_f s (U_f - U_in)            (central-pipe sources)
 // The intermediate continuation stages may have their own momentum
-// relaxation factor (createFields.H, relaxStages), the last one fvSolution's
-// (a two-iteration cycle damps it: cycleDamping.H)
-const scalar stageRelaxFactorU =
-    cycleDampedRelaxU(stageRelaxed ? stageRelaxU : 0);
+// relaxation factor (createFields.H), the last one fvSolution's (which
+// SIMPLE.damping may lower); 0: fvSolution's
+const scalar relaxU = damping->relaxU(intermediateStage ? stageRelaxU : 0);
+auto relaxMomentum = [relaxU](fvVectorMatrix& eqn)
+{
+    if (relaxU > 0)
+    {
+        eqn.relax(relaxU);
+    }
+    else
+    {
+        eqn.relax();
+    }
+};
 
 const volScalarField alphaEta("alphaEta.solid", alphaS*eta);
 const volScalarField alphaMu("alphaMu.liquid", alphaF*muF);
@@ -35,7 +45,7 @@ else if (solidTranspose)
     tUsEqn.ref() -= fvc::div(alphaEta*dev2(T(fvc::grad(Us))));
 }
 fvVectorMatrix& UsEqn = tUsEqn.ref();
-relaxMomentum(UsEqn, stageRelaxFactorU);
+relaxMomentum(UsEqn);
 
 tmp<fvVectorMatrix> tUfEqn
 (
@@ -47,7 +57,7 @@ tmp<fvVectorMatrix> tUfEqn
   - rhoF*sF*UIn
 );
 fvVectorMatrix& UfEqn = tUfEqn.ref();
-relaxMomentum(UfEqn, stageRelaxFactorU);
+relaxMomentum(UfEqn);
 
 // Forces left out of the matrices, as face fluxes (force per volume . Sf):
 // the same face values that drive the fluxes in pEqn.H, so the predictor
@@ -65,13 +75,13 @@ if (simple.momentumPredictor())
         UsEqn
      == fvc::reconstruct(fixedFluxZero(forceSf - alphaSf*gradpFlux0))
       + K*Uf,
-        innerSolverDict(Us.name())
+        mesh.solverDict(Us.name())
     );
     solve
     (
         UfEqn
      == fvc::reconstruct(fixedFluxZero(-alphaFf*gradpFlux0))
       + K*Us,
-        innerSolverDict(Uf.name())
+        mesh.solverDict(Uf.name())
     );
 }

@@ -35,7 +35,7 @@
     // relax the field instead (relaxationFactors.fields.alpha.solid)
     alphaS.storePrevIter();
     alphaEqn.relax();
-    alphaEqn.solve(innerSolverDict(alphaS.name()));
+    alphaEqn.solve(mesh.solverDict(alphaS.name()));
     alphaS.relax();
     if (inletLoad && !startingUp)
     {

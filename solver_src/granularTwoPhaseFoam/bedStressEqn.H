@@ -41,30 +41,8 @@
         }
     };
 
-    // Odd-even damping (SIMPLE.bedStressDamping, createFields.H): part of
-    // the solid flux, relative to the liquid like the correction below, so
-    // continuity holds with it and the mixture flux is unchanged. Like the
-    // momentum interpolation it is a face-flux term: the cell velocities
-    // are left as the momentum equations gave them.
-    if (bedStressDamping > 0)
-    {
-        // compact minus wide gradient: -h^2/4 d3Pi/dn3 on a uniform grid,
-        // the full gradient for the alternating mode
-        surfaceScalarField phiDamp
-        (
-            bedStressDamping*mobility*mesh.magSf()
-           *(
-                fvc::snGrad(Pi)
-              - (fvc::interpolate(fvc::grad(Pi)) & mesh.Sf())/mesh.magSf()
-            )
-        );
-        zeroUncoupled(phiDamp);
-        phiS -= phiDamp;
-        phiF += alphaSf/alphaFf*phiDamp;
-    }
-
-    // Upwind solid fraction of the continuity flux (as in alphaEqn.H), of the
-    // flux with the damping part, as the continuity check takes it
+    // Upwind solid fraction of the continuity flux (as in alphaEqn.H), as
+    // the continuity check takes it
     const surfaceScalarField alphaUp
     (
         "alphaUp", upwind<scalar>(mesh, phiS).interpolate(alphaS)
@@ -108,7 +86,7 @@
         // set in inletLoadLevel.H
         PiEqn.setReference(Pstream::master() ? 0 : -1, 0);
     }
-    PiEqn.solve(innerSolverDict(PiCorr.name()));
+    PiEqn.solve(mesh.solverDict(PiCorr.name()));
 
     // Corrected fluxes on the internal faces (boundary fluxes are imposed):
     // the solid moves relative to the liquid, the mixture flux is kept
@@ -121,40 +99,6 @@
     Us.correctBoundaryConditions();
     Uf.correctBoundaryConditions();
 
-    // Viscous part (SIMPLE.bedStressViscous, createFields.H): moves no flux
-    // now, the next momentum solution answers it
-    const scalar cVisc =
-        intermediateStage && stageBedStressViscous >= 0
-     && (stageViscousCount < 0 || stageIndex < stageViscousCount)
-      ? stageBedStressViscous : bedStressViscous;
-    if (cVisc > 0)
-    {
-        scalarField PiVisc(cVisc*eta.primitiveField()*divS.primitiveField());
-        // not in the cells at the faces where r_s is imposed (inlet and
-        // outlet, createFields.H): their Pi is the anchor of the level
-        // (inletLoadLevel.H), a local change there would shift the column
-        forAll(mesh.boundary(), patchi)
-        {
-            if (alphaFixedPatch[patchi])
-            {
-                UIndirectList<scalar>
-                (
-                    PiVisc, mesh.boundary()[patchi].faceCells()
-                ) = 0;
-            }
-        }
-        PiCorr.primitiveFieldRef() -= PiVisc;
-        // (per processor; none on a processor without cells)
-        if (reportWhere && mesh.nCells() > 0)
-        {
-            const label i = findMax(mag(PiVisc)());
-            Info<< "Where: viscous Pi' " << -PiVisc[i] << " Pa at "
-                << mesh.C()[i] << " (eta " << eta[i] << ", div "
-                << divS[i] << ", drag Pi' " << PiCorr[i] + PiVisc[i]
-                << ", Pi " << Pi[i] << ")" << endl;
-        }
-    }
-
     // New bed stress, relaxed (relaxationFactors.fields.alpha.solid), and
     // r_s from it by Newton on r_s P(r_s) = Pi
     alphaS.storePrevIter();
@@ -163,7 +107,7 @@
     const scalar omega
     (
         startingUp ? startupRelax
-      : stageRelaxed && stageRelaxAlpha > 0 ? stageRelaxAlpha
+      : intermediateStage && stageRelaxAlpha > 0 ? stageRelaxAlpha
       : mesh.relaxField("alpha.solid")
       ? mesh.fieldRelaxationFactor("alpha.solid") : 1
     );

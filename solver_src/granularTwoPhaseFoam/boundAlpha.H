@@ -1,4 +1,4 @@
-// A new solid fraction (finishAlpha.H, stateAveraging.H) bounded to
+// A new solid fraction (finishAlpha.H, accelerate.H) bounded to
 // [0, alphaMax], and what follows from it: its boundary values, r_f, P and
 // Pi = r_s P
 alphaS.primitiveFieldRef() =

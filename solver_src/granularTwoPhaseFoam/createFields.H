@@ -251,33 +251,6 @@ const bool bedStressCorrection
     simple.dict().getOrDefault<bool>("bedStressCorrection", false)
 );
 
-// Odd-even damping of the bed stress (SIMPLE.bedStressDamping, default 0 =
-// off). The cell momentum sees r_s P only through the reconstructed face
-// gradients, whose cell average is blind to a mode alternating from cell to
-// cell; in a Mohr-Coulomb plug the momentum interpolation that would damp it
-// is weighted by 1/A_s, which the plug viscosity makes tiny. The mode then
-// rides on the converged column and random-walks. With c > 0 the solid flux
-// carries c (drag mobility) (snGrad(Pi) - interpolated grad(Pi)) |Sf|: zero
-// for a linear Pi, of third order in the cell size for a smooth one, and
-// the full compact-stencil mobility for the alternating mode. Not a cure:
-// where r_s P is steep (the inlet load) it dominates the solid flux and
-// smears the drop (README, case 3).
-const scalar bedStressDamping(readCoefficient(simple.dict(), "bedStressDamping"));
-
-// Viscous part of the bed-stress correction (SIMPLE.bedStressViscous c,
-// default 0 = off): Pi' gains -c eta div(r_s U_s), cell by cell, before
-// the relaxation of the update (so c acts as omega c). The drag mobility
-// of the correction (bedStressEqn.H) is the solid's response to a
-// bed-stress gradient only where the drag holds it; in a Mohr-Coulomb plug
-// the viscosity does. For a compression mode of wavenumber k the response
-// of div(r_s U_s) is r_s k^2/(K' + (4/3) r_s eta k^2), K' = k'/r_f^2,
-// whose inverse is K'/(r_s k^2) (the Laplacian of the drag mobility) PLUS
-// (4/3) eta, as in the Uzawa iteration of Stokes flow (c = 4/3: the full
-// step for a uniform bed with transposeStress yes, 1 without; case 3 only
-// stays stable near 0.1, README). Only the drag part moves fluxes; this
-// part acts through the next momentum solution.
-const scalar bedStressViscous(readCoefficient(simple.dict(), "bedStressViscous"));
-
 // Level of the bed stress (SIMPLE.inletLoad, default no). With
 // the solid velocity fixed on every boundary and the discharge set to the
 // inflow, steady solid continuity fixes the solid flux but not how much
@@ -325,15 +298,7 @@ const dictionary continuationDict
 );
 scalar d0Stage(continuationDict.getOrDefault<scalar>("from", 0));
 const scalar d0Factor(continuationDict.getOrDefault<scalar>("factor", 10));
-// The intermediate stages only provide the start of the next one: their
-// change tolerances (P, p, alpha, U; not the imbalance) may be this many
-// times the final ones (default 1: on 18x41, 10 and 100 left the last
-// stage stalling near its tolerances)
-const scalar stageTolFactor
-(
-    continuationDict.getOrDefault<scalar>("stageTolerance", 1)
-);
-// Relaxation factors of the intermediate stages (relaxU: both momentum
+// Relaxation factors of the stages before the last (relaxU: both momentum
 // equations, relaxAlpha: the bed-stress update; 0 = those of fvSolution).
 // The final stage keeps fvSolution's. On 18x41 case 3, d0 = 0.1 converges
 // in 4005 iterations with 1 and 1 against 33610 with 0.7 and 0.3, but the
@@ -343,47 +308,6 @@ const scalar stageRelaxAlpha
 (
     continuationDict.getOrDefault<scalar>("relaxAlpha", 0)
 );
-// How many of the first stages take relaxU and relaxAlpha (relaxStages N;
-// default -1: all before the last); the later ones fvSolution's
-const label stageRelaxCount
-(
-    continuationDict.getOrDefault<label>("relaxStages", -1)
-);
-// Index of the current continuation stage (0 = the first)
-label stageIndex = 0;
-// Viscous part of the bed-stress correction in the intermediate stages
-// (viscous C; negative, the default: SIMPLE.bedStressViscous)
-const scalar stageBedStressViscous
-(
-    continuationDict.getOrDefault<scalar>("viscous", -1)
-);
-// How many of the first stages take it (viscousStages N; default -1: all
-// before the last); the later ones SIMPLE.bedStressViscous
-const label stageViscousCount
-(
-    continuationDict.getOrDefault<label>("viscousStages", -1)
-);
-if (stageViscousCount < -1)
-{
-    FatalIOErrorInFunction(continuationDict)
-        << "thresholdContinuation.viscousStages must be >= 0, or -1 (every"
-        << " stage before the last), not " << stageViscousCount
-        << exit(FatalIOError);
-}
-if (stageBedStressViscous < 0 && stageBedStressViscous != -1)
-{
-    FatalIOErrorInFunction(continuationDict)
-        << "thresholdContinuation.viscous must be >= 0, or -1 (as"
-        << " SIMPLE.bedStressViscous), not " << stageBedStressViscous
-        << exit(FatalIOError);
-}
-if (stageRelaxCount < -1)
-{
-    FatalIOErrorInFunction(continuationDict)
-        << "thresholdContinuation.relaxStages must be >= 0, or -1 (every"
-        << " stage before the last), not " << stageRelaxCount
-        << exit(FatalIOError);
-}
 if (d0Stage > 0 && (rheology->threshold() <= 0 || d0Factor <= 1))
 {
     FatalIOErrorInFunction(continuationDict)
@@ -405,6 +329,8 @@ IOdictionary continuationState
         d0Stage > 0 ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
     )
 );
+// Index of the current continuation stage (0 = the first)
+label stageIndex = 0;
 const bool continuationResumed(d0Stage > 0 && continuationState.found("d0"));
 if (continuationResumed)
 {
@@ -413,13 +339,6 @@ if (continuationResumed)
     Info<< "Continuation resumed at iteration " << runTime.timeName()
         << ": stage " << stageIndex << nl << endl;
 }
-
-// Divergence guard: a velocity this many times the largest boundary speed
-// means the iteration has blown up
-const scalar divergenceFactor
-(
-    simple.dict().getOrDefault<scalar>("divergenceFactor", 1e3)
-);
 
 // Controlled solid discharge: on these patches (which must fix p_rgh and
 // U.solid) the solid leaves with a uniform normal velocity set each

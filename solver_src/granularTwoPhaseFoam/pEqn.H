@@ -97,7 +97,7 @@ while (simple.correctNonOrthogonal())
         pEqn.setReference(pRefCell, pRefValue);
     }
 
-    pEqn.solve(innerSolverDict(p_rgh.name()));
+    pEqn.solve(mesh.solverDict(p_rgh.name()));
 
     if (simple.finalNonOrthogonalIter())
     {

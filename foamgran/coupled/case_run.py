@@ -35,7 +35,7 @@ from .equations import Equations
 from .foam_fields import FoamMesh, GridMatch, grid_match, read_mesh, read_state, write_time
 from .grid import vessel_grid
 from .newton import Controls, Monitor, StageResult, solve_stage
-from .report import balance_of, port_flows
+from .report import balance_of, continuity_errors, port_flows
 from .sequencing import coarser_grid, prolong_r_s
 from .start import initial_state, physics_for
 
@@ -160,6 +160,8 @@ class _Writer:
             if port != "sources":
                 self.log(f"Port {port}: solid {f['solid_kg_s']:.10g} liquid {f['liquid_kg_s']:.10g}")
         self.log(f"Port sources: solid 0 liquid {flows['sources']['liquid_kg_s']:.10g}")
+        cont = continuity_errors(eq, x)  # the line post/vessel.py reads, as granularTwoPhaseFoam logs it
+        self.log(f"Continuity error (sum |div| V / inflow): solid = {cont['solid']:.6g} liquid = {cont['liquid']:.6g}")
 
 
 def _convergence(log: _Log, it: int, norm: float, d0: float) -> str:

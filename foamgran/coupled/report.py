@@ -1,5 +1,5 @@
 """Numbers from a coupled solution: P along mid-radius, the flow through every
-port and the per-phase mass balance."""
+port, the per-phase mass balance and the cell-by-cell continuity error."""
 
 from __future__ import annotations
 
@@ -72,4 +72,22 @@ def balance_of(ports: dict[str, dict[str, float]], rho_s: float, rho_f: float) -
         outflow = sum(v for v in vals if v > 0)
         out[f"{phase}_in_m3_s"] = inflow / rho
         out[f"{phase}_imbalance"] = (inflow - outflow) / inflow
+    return out
+
+
+def continuity_errors(eq: Equations, x: np.ndarray) -> dict[str, float]:
+    """Each phase's cell-by-cell continuity error: the sum over the cells of
+    |net volume flux out| (the liquid's less its source) over the phase's volume
+    inflow, granularTwoPhaseFoam's measure (massBalance.H). The fluxes are the
+    residual's (equations.volume_fluxes), without its uniform solid source lam:
+    the error of the state's own fluxes, not of the equations it solves."""
+    g, ph = eq.g, eq.ph
+    qs_r, qf_r, qs_y, qf_y, _ = volume_fluxes(g, ph, fields(x, eq.lay, ph))
+    net_s = (qs_r[:, 1:] - qs_r[:, :-1]) + (qs_y[:-1] - qs_y[1:])
+    net_f = (qf_r[:, 1:] - qf_r[:, :-1]) + (qf_y[:-1] - qf_y[1:]) - g.source * g.volume
+    mb = mass_balance(eq, x)  # inflows of the whole vessel; the fluxes are per radian
+    out: dict[str, float] = {}
+    for phase, net in (("solid", net_s), ("liquid", net_f)):
+        inflow = mb[f"{phase}_in_m3_s"] / (2 * math.pi)
+        out[phase] = float(np.abs(net[g.cell]).sum() / inflow)
     return out

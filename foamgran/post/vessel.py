@@ -24,6 +24,9 @@ from .plotting import finish_depth  # noqa: E402
 
 _PORT = re.compile(r"^Port (\S+): solid (\S+) liquid (\S+)")
 _SOURCES = re.compile(r"^Port sources: solid (\S+) liquid (\S+)")
+# the cell-by-cell continuity error of each phase at the end of a run
+# (granularTwoPhaseFoam's massBalance.H; the coupled solver logs the same line)
+_CONTINUITY = re.compile(r"^Continuity error \(sum \|div\| V / inflow\): solid = (\S+) liquid = (\S+)")
 
 
 def local_radius(zones: list[dict], depth: np.ndarray) -> np.ndarray:
@@ -100,14 +103,31 @@ def log_port_flows(log: Path) -> dict:
     return ports
 
 
-def mass_balance(ports: dict) -> dict:
+def log_continuity(log: Path) -> dict[str, float] | None:
+    """The solver's last 'Continuity error' line: per phase, the sum over cells
+    of |net volume flux out| over the phase's volume inflow (None if the run
+    logged none, e.g. one that was stopped)."""
+    found = None
+    if log.is_file():
+        for ln in log.read_text(errors="replace").splitlines():
+            if m := _CONTINUITY.match(ln):
+                found = {"solid": float(m.group(1)), "liquid": float(m.group(2))}
+    return found
+
+
+def mass_balance(ports: dict, continuity: dict[str, float] | None = None) -> dict:
+    """Per phase: the boundary balance of the port flows (in, out, imbalance)
+    and the cell-by-cell continuity error (None where the log has none). Under
+    the controlled discharge the solid's boundary balance holds by construction;
+    the continuity error is the check that can fail."""
     out = {}
     for phase in ("solid", "liquid"):
         vals = [p[f"{phase}_kg_s"] for p in ports.values()]
         inflow = -sum(v for v in vals if v < 0)
         outflow = sum(v for v in vals if v > 0)
         out[phase] = {"in_kg_s": inflow, "out_kg_s": outflow,
-                      "imbalance": (inflow - outflow) / inflow if inflow > 0 else None}
+                      "imbalance": (inflow - outflow) / inflow if inflow > 0 else None,
+                      "continuity": continuity[phase] if continuity else None}
     return out
 
 
@@ -175,7 +195,7 @@ def vessel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
         "axial": axial_profile(data, cfg["height"], cfg["zones"]),
         "wall": wall,
         "axis": column_profile(data, cfg["height"], outermost=False),
-        "mass_balance": mass_balance(ports) if ports else None,
+        "mass_balance": mass_balance(ports, log_continuity(case / run["log"])) if ports else None,
         "ports": ports,
         "operator": operator_view(data, meta, ports, wall),
         "stages": kept_stages(case, run, cfg["height"], cfg["zones"]),

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+import json
 import shutil
 from pathlib import Path
 
@@ -10,6 +12,21 @@ import pytest
 from foamgran.cli import main
 
 HAVE_OPENFOAM = shutil.which("blockMesh") is not None
+
+# granularTwoPhaseFoam's own test of convergence (SIMPLE.convergence.imbalance,
+# tol_imbalance in templates/vessel/system/fvSolution) bounds each phase's
+# cell-by-cell continuity error by it. That error bounds the boundary imbalance
+# as well (|in - out| = |sum of div| <= sum of |div|), which for the solid holds
+# by construction under the controlled discharge (massBalance.H)
+CONTINUITY_TOL = 1e-3
+
+
+def assert_continuity(s: dict, tol: float = CONTINUITY_TOL) -> None:
+    """summary.json reports each phase's cell-by-cell continuity error
+    (mass_balance.<phase>.continuity), and it is below tol."""
+    for phase in ("solid", "liquid"):
+        err = s["mass_balance"][phase]["continuity"]
+        assert err is not None and 0 <= err < tol, (phase, err)
 
 
 def zoned_config(out: Path, radius: float, height: float) -> Path:
@@ -51,25 +68,61 @@ def build():
     return toolchain.ensure_built()
 
 
+def _spec_key(kind: str, flags: dict) -> tuple[str, str]:
+    """(kind, the filled-in spec as JSON): the flags' spec after the defaults
+    are filled in, so that two flag sets naming the same case share one run.
+    A vessel spec holds its solver and the vessel read from its case file (the
+    file's path is left out: two copies of one file are one case)."""
+    if kind == "channel":
+        from foamgran.channel.spec import channel_spec_from_args
+
+        d = channel_spec_from_args(**flags).to_dict()
+    else:
+        from foamgran.vessel.setup import vessel_spec_from_args
+
+        d = vessel_spec_from_args(**flags).to_dict()
+        d.pop("config_file")
+    return kind, json.dumps(d, sort_keys=True, default=str)
+
+
 @pytest.fixture(scope="session")
-def channel_runs(build, tmp_path_factory):
-    """Run (once per session) channel cases keyed by their CLI flags."""
+def case_runs(build, tmp_path_factory):
+    """case_runs(kind, **flags): the posted summary (and "case_dir") of a
+    channel or vessel case set up with these setup flags and run as set up,
+    once per session whichever test file asks first. For the tests that only
+    read a run's results: a test that stops, resumes or edits a case runs its own."""
     from foamgran.channel.setup import setup_channel
     from foamgran.channel.spec import channel_spec_from_args
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
+    from foamgran.vessel.setup import setup_vessel
 
-    root = tmp_path_factory.mktemp("channel")
-    cache: dict[tuple, dict] = {}
+    root = tmp_path_factory.mktemp("runs")
+    cache: dict[tuple[str, str], dict] = {}
 
-    def get(**flags) -> dict:
-        key = tuple(sorted(flags.items()))
+    def get(kind: str, **flags) -> dict:
+        key = _spec_key(kind, flags)
         if key not in cache:
-            name = "_".join(f"{k}{v}" for k, v in key) or "default"
-            case = root / name.replace(".", "p")
-            setup_channel(case, channel_spec_from_args(**flags))
+            name = "_".join(f"{k}{Path(v).name if isinstance(v, Path) else v}" for k, v in sorted(flags.items()))
+            case = root / f"{kind}{len(cache)}_{name}".replace(".", "p")
+            if kind == "channel":
+                setup_channel(case, channel_spec_from_args(**flags))
+            else:
+                setup_vessel(case, **flags)
             run_case(case, show_progress=False)
             cache[key] = post_case(case) | {"case_dir": str(case)}
-        return cache[key]
+        return copy.deepcopy(cache[key])
 
     return get
+
+
+@pytest.fixture(scope="session")
+def channel_runs(case_runs):
+    """channel_runs(**flags): case_runs("channel", ...)."""
+    return lambda **flags: case_runs("channel", **flags)
+
+
+@pytest.fixture(scope="session")
+def vessel_runs(case_runs):
+    """vessel_runs(**flags): case_runs("vessel", ...), flags as setup_vessel's."""
+    return lambda **flags: case_runs("vessel", **flags)

@@ -84,17 +84,72 @@ def test_smooth_regularisation_gives_the_same_column(channel_runs):
     assert p_at(smooth, 9.0) == pytest.approx(sat * (1 - np.exp(-2 * 0.5 * 9.0 / 2.0)), rel=0.1)
 
 
+def _patch_flux(case: Path, time: float, patch: str) -> float:
+    """The solver's volume flux phi through a patch at a written time (m^3/s,
+    per metre of depth of the 2-D case; positive out)."""
+    from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
+
+    phi = ParsedParameterFile(str(case / f"{time:g}" / "phi"))["boundaryField"][patch]["value"]
+    if phi.isUniform():  # one value for every face of the patch
+        faces = ParsedParameterFile(str(case / "constant" / "polyMesh" / "boundary"), boundaryDict=True)
+        n = next(int(d["nFaces"]) for name, d in zip(faces[::2], faces[1::2]) if name == patch)
+        return n * float(phi.val)
+    return float(np.sum(np.asarray(phi.val, dtype=float)))
+
+
 def test_plug_flow_and_outflow(channel_runs):
+    # The template fixes the bottom's outflow (templates/channel/0/U); the rest is
+    # the solver's: the open top (zeroGradient U, P = 0) takes in what continuity
+    # asks, every cross-section carries it, and the core moves as one block, a
+    # little faster than the bulk because the wall cells lag behind.
     s = channel_runs(phi="20", cells="16x48")
     assert s["converged"] is True
+    case, par = Path(s["case_dir"]), s["parameters"]
+    v_out = par["outflow_velocity"]
+    bottom = _patch_flux(case, s["time"], "bottom")
+    top = _patch_flux(case, s["time"], "top")
+    # in at the top what leaves at the bottom, to the iteration's tolerance
+    # (1e-6, tol_P and tol_U; measured 3e-10)
+    assert top < 0 < bottom
+    assert -top == pytest.approx(bottom, rel=1e-6)
     x = np.array(s["cross_section"]["x_m"])
     v = np.array(s["cross_section"]["v_m_s"])
-    core = np.abs(x - 1.0) <= 0.5
+    # the section at mid-height carries the outflow: its cell-centre velocities
+    # (uniform cells) average to the bulk velocity, within what the momentum
+    # interpolation lets cell-centre velocities differ from the face fluxes
+    # (measured 4e-8 here, 2e-5 in the exit's row)
+    assert np.mean(v) == pytest.approx(v_out, rel=1e-3)
+    core = np.abs(x - 0.5 * par["width"]) <= 0.25 * par["width"]
     # the core moves as one block: spread below 1% across the middle half
     assert v[core].min() / v[core].max() > 0.99
-    assert s["derived"]["outflow_bulk_velocity_m_s"] == pytest.approx(1e-3, rel=1e-3)
-    # the section carries the imposed flux as well (steady, incompressible)
-    assert np.mean(v) == pytest.approx(1e-3, rel=0.01)
+    assert v[core].min() > v_out > v.min()
+
+
+def test_cross_section_is_mirror_symmetric(channel_runs):
+    # The channel's mesh, walls and boundary values are symmetric about the
+    # centreline x = D/2, so the converged state must be: P and the downward
+    # velocity even in x - D/2, the cross-flow odd. Only the order of the
+    # linear solvers' sweeps is not symmetric, and at convergence (relative
+    # change per iteration below tol_P = tol_U = 1e-6) an asymmetry above that
+    # order would be a one-sided term (a wall law on one wall, a one-sided
+    # gradient). Measured below float32 resolution (P, v) and 6e-11 (u).
+    from foamgran.post.foamdata import read_latest
+
+    s = channel_runs(phi="20", cells="16x48")
+    data = read_latest(Path(s["case_dir"]))
+    H = s["parameters"]["height"]
+    c, P, U = data.centres, data.fields["P"], data.fields["U"]
+    x, y = np.round(c[:, 0], 9), np.round(c[:, 1], 9)
+    heights = np.unique(y)
+    for depth in (1.0, 3.0, 6.0, 9.0, 11.0):
+        row = np.where(y == heights[np.argmin(np.abs(heights - (H - depth)))])[0]
+        row = row[np.argsort(x[row])]
+        assert len(row) == s["parameters"]["nx"]
+        assert x[row] + x[row][::-1] == pytest.approx(s["parameters"]["width"])  # mirror images
+        Pr, v, u = P[row], -U[row, 1], U[row, 0]
+        assert np.max(np.abs(Pr - Pr[::-1])) < 1e-6 * np.max(np.abs(Pr)), depth
+        assert np.max(np.abs(v - v[::-1])) < 1e-6 * np.max(np.abs(v)), depth
+        assert np.max(np.abs(u + u[::-1])) < 1e-6 * np.max(np.abs(v)), depth
 
 
 def test_summary_contract(channel_runs, tmp_path):

@@ -66,16 +66,29 @@ def test_openfoam_missing(tmp_path):
     assert not case.exists()
 
 
+def no_build_env(tmp_path) -> dict[str, str]:
+    """An empty build area, no OpenFOAM source and no way to fetch it: the
+    `apt-get source` the build would run fails at once, as on a machine
+    without a deb-src entry (the real one downloads 45 MB each time)."""
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    apt = bin_dir / "apt-get"
+    apt.write_text("#!/bin/sh\necho \"E: You must put some 'deb-src' URIs in your sources.list\" >&2\nexit 100\n")
+    apt.chmod(0o755)
+    return dict(os.environ, FOAMGRAN_DATA=str(tmp_path / "data"), FOAMGRAN_OPENFOAM_SRC=str(tmp_path / "nosrc"),
+                PATH=f"{bin_dir}{os.pathsep}{os.environ.get('PATH', '')}")
+
+
 @pytest.mark.skipif(not HAVE_OPENFOAM, reason="needs OpenFOAM to get past the runtime check")
 def test_built_solver_missing(tmp_path):
-    # An empty build area and no headers/wmake: nothing can be built
-    env = dict(os.environ, FOAMGRAN_DATA=str(tmp_path / "data"), FOAMGRAN_OPENFOAM_SRC=str(tmp_path / "nosrc"))
+    # An empty build area and no headers/wmake to be had: nothing can be built
     case = tmp_path / "c"
-    r = foamgran("setup", "channel", case, env=env)
-    assert_one_line_error(r, "headers/wmake")
+    r = foamgran("setup", "channel", case, env=no_build_env(tmp_path))
+    assert_one_line_error(r, "apt-get")
     assert not case.exists()
 
 
+@pytest.mark.solver  # the build fixture
 @pytest.mark.skipif(not HAVE_OPENFOAM, reason="needs a real case")
 def test_run_without_build_and_post_without_run(tmp_path, build):
     case = tmp_path / "c"
@@ -83,9 +96,8 @@ def test_run_without_build_and_post_without_run(tmp_path, build):
     assert r.returncode == 0, r.stderr
     r = foamgran("post", case)
     assert_one_line_error(r, "has not been run")
-    env = dict(os.environ, FOAMGRAN_DATA=str(tmp_path / "data"), FOAMGRAN_OPENFOAM_SRC=str(tmp_path / "nosrc"))
-    r = foamgran("run", case, env=env)
-    assert_one_line_error(r, "headers/wmake")
+    r = foamgran("run", case, env=no_build_env(tmp_path))
+    assert_one_line_error(r, "apt-get")
     assert not (case / "run.json").exists()
 
 

@@ -8,15 +8,23 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
 
-from conftest import cli
+from conftest import assert_continuity, cli
 from foamgran.coupled.foam_fields import read_state
 from foamgran.post.foamdata import read_latest
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.slice_balance import slice_profile
+
+pytestmark = pytest.mark.solver
+
+# the coupled solver's converged residual (case_run.TOL 1e-8, rms) allows a
+# cell-by-cell continuity error of at most 3e-6 of the solid inflow on 18x41
+# (tests/test_coupled_newton.py, _assert_continuity)
+COUPLED_CONTINUITY_TOL = 1e-5
 
 PAPER_CASE3_P = 5.3e3  # Pa, the paper's nearly constant mid-radius level (Fig. 8)
 
@@ -32,7 +40,7 @@ def _wait_for(cond, timeout: float, poll: float = 0.2) -> None:
         time.sleep(poll)
 
 
-def test_case3_stopped_resumed_and_posted_on_18x41(build, tmp_path, capsys):
+def test_case3_stopped_resumed_and_posted_on_18x41(build, vessel_runs, tmp_path, capsys):
     case = tmp_path / "c3"
     assert cli("setup", "vessel", case, "--grid", "18x41", "--solver", "coupled", capsys=capsys)[0] == 0
     meta = json.loads((case / "foamgran.json").read_text())
@@ -83,21 +91,23 @@ def test_case3_stopped_resumed_and_posted_on_18x41(build, tmp_path, capsys):
     assert cli("post", case)[0] == 0
     s = json.loads((case / "post" / "summary.json").read_text())
     assert s["converged"]
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s, COUPLED_CONTINUITY_TOL)
     # the written P is the EOS of the written r_s (to float32, which pyvista reads:
     # near the loose limit dP/P = 1.7 dr_s / (r_s - 0.356) ~ 1e-5)
     data = read_latest(case)
     cfg = load_vessel_config(None, warn=lambda m: None)
     eos = np.vectorize(cfg.eos.pressure)
     assert np.allclose(data.fields["P"], eos(data.fields["alpha.solid"]), rtol=1e-4, atol=1e-6)
-    # the uninterrupted run's column (tests/test_coupled_newton.py: 253 / 275 /
-    # 267 Pa at 3 / 6 / 9 m in the nearest cell): the state at d0 = 1e-5 does not
-    # depend on where the branch was stopped
+    # the state at d0 = 1e-5 does not depend on where the branch was stopped: the
+    # column is the uninterrupted run's of the same case (both converged to the
+    # solver's TOL 1e-8; branch ends converged so agree within 1e-4 of max P,
+    # tests/test_coupled_newton.py)
     a = s["axial"]
     depth, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
-    for d, p in ((6.05, 276.3), (8.96, 267.4)):
-        assert P[np.argmin(np.abs(depth - d))] == pytest.approx(p, rel=5e-3)
+    whole = vessel_runs(grid="18x41", solver="coupled")
+    assert whole["converged"] and whole["axial"]["depth_m"] == pytest.approx(a["depth_m"])
+    P_whole = np.array(whole["axial"]["P_Pa"])
+    assert np.max(np.abs(P - P_whole)) < 1e-4 * P_whole.max()
     col = (depth > 1) & (depth < 11)
     sb = slice_profile(cfg, 45.0, 5000.0)  # fully mobilised wall friction: the least P can be
     assert np.interp(depth[col], sb.depth_m, sb.P_Pa).mean() < P[col].mean() < 0.2 * PAPER_CASE3_P
@@ -108,16 +118,12 @@ def test_case3_stopped_resumed_and_posted_on_18x41(build, tmp_path, capsys):
     assert "fig08_pressure_mid_radius.png" in s["figures"] and s["vtk"]["cells"] == 680
 
 
-def test_case2_with_the_coupled_solver_on_18x41(build, tmp_path):
-    case = tmp_path / "c2"
-    assert cli("setup", "vessel", case, "--grid", "18x41", "--preset", "paper-case2", "--solver", "coupled")[0] == 0
-    assert cli("run", case, "--quiet")[0] == 0
+def test_case2_with_the_coupled_solver_on_18x41(vessel_runs):
+    s = vessel_runs(grid="18x41", preset="paper-case2", solver="coupled")
+    case = Path(s["case_dir"])
     run = json.loads((case / "run.json").read_text())
     assert run["converged"] and run["iterations"] <= 30 and run["stages"] == [[1e-5, 0]]
-    assert cli("post", case)[0] == 0
-    s = json.loads((case / "post" / "summary.json").read_text())
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s, COUPLED_CONTINUITY_TOL)
     # paper: P rises roughly linearly to ~1.8e4 Pa at the bottom; of order 1e4 here
     a = s["axial"]
     depth, P = np.array(a["depth_m"]), np.array(a["P_Pa"])

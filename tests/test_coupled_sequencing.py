@@ -54,6 +54,7 @@ def test_prolonged_r_s_reproduces_fields_linear_in_depth_and_radius(cfg):
     assert np.abs(prolong_r_s(ec, xc, ef)[inside] - (0.4 + 0.5 * rf[inside])).max() < 1e-12
 
 
+@pytest.mark.solver  # the coupled solver's first stage
 def test_the_36x82_first_stage_from_18x41_is_the_columns_state_in_fewer_iterations(cfg):
     eq = _equations(cfg, 36, 82)
     lines: list[str] = []
@@ -92,6 +93,7 @@ def _sequenced_36x82(cfg, monkeypatch, iterations: int):
     return eq, res, lines, seen
 
 
+@pytest.mark.solver  # the coupled solver's first stage
 def test_a_sequenced_start_that_does_not_converge_gives_way_to_the_column(cfg, monkeypatch):
     # one iteration allowed from the 18x41 stage's r_s: not converged, so the stage
     # starts again from the column, and both attempts' iterations are counted
@@ -106,6 +108,7 @@ def test_a_sequenced_start_that_does_not_converge_gives_way_to_the_column(cfg, m
     assert seen == list(range(1, res.iterations + 1))  # the monitor counts on across the restart
 
 
+@pytest.mark.solver  # the coupled solver's first stage
 def test_a_sequenced_start_in_its_exact_tail_goes_on_from_there(cfg, monkeypatch):
     # eight iterations allowed from the 18x41 stage's r_s: not converged, but below
     # EXACT_BELOW (measured 3.2e-3), so exact Newton goes on from that state rather

@@ -53,18 +53,17 @@ def test_divergence_stops_and_keeps_last_good_time(build, tmp_path, capsys):
     assert (case / "0" / "U").is_file()
 
 
-def test_parallel_matches_serial(build, tmp_path, capsys):
+def test_parallel_matches_serial(channel_runs, tmp_path, capsys):
     import numpy as np
 
     from foamgran.post.foamdata import read_latest
 
-    res = {}
-    for np_ in (1, 2):
-        case = tmp_path / f"np{np_}"
-        assert cli("setup", "channel", case, "--cells", "16x48", capsys=capsys)[0] == 0
-        rc, out, err = cli("run", case, "--np", str(np_), "--quiet", capsys=capsys)
-        assert rc == 0, (out, err)
-        res[np_] = read_latest(case)
+    res = {1: read_latest(Path(channel_runs(cells="16x48")["case_dir"]))}
+    case = tmp_path / "np2"
+    assert cli("setup", "channel", case, "--cells", "16x48", capsys=capsys)[0] == 0
+    rc, out, err = cli("run", case, "--np", "2", "--quiet", capsys=capsys)
+    assert rc == 0, (out, err)
+    res[2] = read_latest(case)
     assert (tmp_path / "np2" / "processor1").is_dir()
     for f in ("P",):
         a, b = res[1].fields[f], res[2].fields[f]

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import cli
+from conftest import assert_continuity, cli
 
 pytestmark = pytest.mark.solver
 
@@ -54,16 +54,16 @@ def test_resume_reuses_finished_cases(study, capsys):
 
 
 def test_every_case_opens_in_paraview(study):
+    # every case of the study has results (a capped run too: its last written
+    # time) that ParaView's reader opens, in the case and in its VTK export
     import pyvista as pv
 
     out, _, s = study
+    opened = []
     for c in s["cases"]:
         folder = Path(c["folder"])
-        if not (folder / "post" / "summary.json").is_file() or c["iterations"] in (None, 0):
-            continue
         summary = json.loads((folder / "post" / "summary.json").read_text())
-        if summary.get("time") is None:
-            continue
+        assert summary.get("time") is not None, c["name"]
         r = pv.OpenFOAMReader(str(folder / "case.foam"))
         r.set_active_time_value(r.time_values[-1])
         names = set(r.read()["internalMesh"].cell_data.keys())
@@ -72,6 +72,8 @@ def test_every_case_opens_in_paraview(study):
         vtm = sorted((folder / "VTK").glob("*.vtm"))
         assert vtm, c["name"]
         assert want <= set(pv.read(vtm[-1])["internal"].cell_data.keys())
+        opened.append(c["name"])
+    assert s["cases"] and len(opened) == len(s["cases"])
 
 
 def test_mohr_coulomb_vessel_flows_without_jamming(study):
@@ -91,8 +93,7 @@ def test_mohr_coulomb_vessel_flows_without_jamming(study):
     # beyond the chips' inflow packing (0.525, the EOS inverse of 5 kPa)
     assert max(ax["r_s"]) < 0.55
     assert min(ax["v_s_m_s"]) > 0
-    for phase in ("solid", "liquid"):
-        assert abs(summ["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(summ)
 
 
 def test_grid_study_runs_the_viscous_case(study):

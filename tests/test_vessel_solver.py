@@ -14,32 +14,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import zoned_config
+from conftest import assert_continuity, zoned_config
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.slice_balance import slice_profile
 
 pytestmark = pytest.mark.solver
-
-
-@pytest.fixture(scope="module")
-def vessel_runs(build, tmp_path_factory):
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
-
-    root = tmp_path_factory.mktemp("vessel")
-    cache: dict[tuple, dict] = {}
-
-    def get(**flags) -> dict:
-        key = tuple(sorted(flags.items()))
-        if key not in cache:
-            case = root / ("_".join(f"{k}{v}" for k, v in key).replace(".", "p") or "default")
-            setup_vessel(case, **flags)
-            run_case(case, show_progress=False)
-            cache[key] = post_case(case) | {"case_dir": str(case)}
-        return cache[key]
-
-    return get
 
 
 def _p(s: dict, depth: float) -> float:
@@ -65,8 +44,7 @@ def _edited_case(
 def test_case2_converges_with_mass_balance(vessel_runs):
     s = vessel_runs(preset="paper-case2", grid="18x41")
     assert s["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     # the solid leaves through the main outlet only, the liquid through outlet and screens
     assert s["ports"]["outlet"]["solid_kg_s"] == pytest.approx(s["mass_balance"]["solid"]["in_kg_s"], rel=1e-3)
 
@@ -116,8 +94,7 @@ def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_run
     run_case(case, show_progress=False)
     spread = post_case(case)
     assert spread["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(spread["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(spread)
     # Table 1: (1.27 + 0.95) m/s x 2.5e-4 m^2 of liquor, 1000 kg/m^3
     assert spread["ports"]["sources"]["liquid_kg_s"] == pytest.approx(-0.555, rel=1e-6)
 
@@ -296,8 +273,7 @@ def test_case3_without_plastic_cells_converges_above_the_slice_balance(vessel_ru
     # (started at the inflow packing it needs ~34000 iterations)
     s = vessel_runs(preset="paper-case3", grid="18x41", d0="0.1", max_iterations="60000")
     assert s["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     a = s["axial"]
     depth, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
     below = depth > 0.5
@@ -319,8 +295,7 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
 
     s = vessel_runs(preset="paper-case3", grid="18x41")
     assert s["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
     stages = [float(v) for v in re.findall(r"^Threshold continuation: d0 = (\S+)", log, re.M)]
     assert stages == pytest.approx([0.1, 1e-3, 1e-5])
@@ -383,8 +358,7 @@ def test_case3_with_harmonic_eta_interpolation_converges_in_half_the_iterations(
     assert re.search(r"^\s*etaMin\s+0.001;", (case / "constant/twoPhaseProperties").read_text(), re.M)
     assert s["converged"] is True
     assert s["parameters"]["eta_interpolation"] == "harmonic"
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     assert [k["d0_1_s"] for k in s["stages"]] == pytest.approx([0.1, 1e-3])
     assert s["iterations"] < 0.6 * plain["iterations"]
     a = s["axial"]
@@ -412,8 +386,7 @@ def test_case3_two_iteration_cycle_of_the_last_stage_is_damped(vessel_runs, tmp_
 
     s = vessel_runs(preset="paper-case3", grid="18x41", phi="20", max_iterations="60000")
     assert s["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
     damped = [float(v) for v in re.findall(r"^Cycle damping: mean cosine .* -> (\S+)$", log, re.M)]
     assert damped and damped[0] == pytest.approx(0.49)
@@ -454,8 +427,7 @@ def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):
     run_case(case, show_progress=False)
     s = post_case(case)
     assert s["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     # undamped (as shipped) it is 36 % (benchmarks/vessel_case3_damping.txt)
     damped, undamped = column_sawtooth(s["axial"]), column_sawtooth(plain["axial"])
     assert damped < 0.1 < undamped, (damped, undamped)
@@ -625,14 +597,14 @@ def test_map_from_carries_the_state_onto_the_same_and_a_finer_grid(vessel_runs, 
     from foamgran.vessel.setup import setup_vessel
 
     coarse = Path(vessel_runs(preset="paper-case2", grid="18x41")["case_dir"])
-    fine = setup_vessel(tmp_path / "fine", preset="paper-case2", grid="36x82")
-    scratch = run_case(fine, show_progress=False)
-    assert scratch.converged
-    P0 = np.array(post_case(fine)["axial"]["P_Pa"])
+    scratch = vessel_runs(preset="paper-case2", grid="36x82")
+    fine = Path(scratch["case_dir"])
+    assert scratch["converged"]
+    P0 = np.array(scratch["axial"]["P_Pa"])
 
     again = setup_vessel(tmp_path / "again", preset="paper-case2", grid="36x82", map_from=fine)
     res = run_case(again, show_progress=False)
-    assert res.converged and res.iterations < 0.7 * scratch.iterations
+    assert res.converged and res.iterations < 0.7 * scratch["iterations"]
     P1 = np.array(post_case(again)["axial"]["P_Pa"])
     assert np.max(np.abs(P1 - P0)) < 1e-6 * P0.max()
 
@@ -642,8 +614,7 @@ def test_map_from_carries_the_state_onto_the_same_and_a_finer_grid(vessel_runs, 
     res = run_case(mapped, show_progress=False)
     s = post_case(mapped)
     assert res.converged
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     P2 = np.array(s["axial"]["P_Pa"])
     # 6.2e-8; the preset's criterion leaves 1.3e-4 of max P to a run
     # converged 100x tighter (72x164, vessel_case2_grids.txt), the bound here

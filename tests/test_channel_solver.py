@@ -85,8 +85,8 @@ def test_smooth_regularisation_gives_the_same_column(channel_runs):
 
 
 def _patch_flux(case: Path, time: float, patch: str) -> float:
-    """The solver's volume flux phi through a patch at a written time (m^3/s,
-    per metre of depth of the 2-D case; positive out)."""
+    """The solver's volume flux phi through a patch at a written time (m^3/s
+    through the 2-D case's one cell of thickness; positive out)."""
     from PyFoam.RunDictionary.ParsedParameterFile import ParsedParameterFile
 
     phi = ParsedParameterFile(str(case / f"{time:g}" / "phi"))["boundaryField"][patch]["value"]

@@ -48,6 +48,7 @@ def test_setup_channel_bad_input(tmp_path, flags, needle):
     assert list(tmp_path.iterdir()) == []  # no temp folder left either
 
 
+@pytest.mark.skipif(not HAVE_OPENFOAM, reason="needs OpenFOAM: setup checks for it before the case folder")
 def test_existing_case_left_untouched(tmp_path):
     case = tmp_path / "c"
     case.mkdir()

@@ -84,15 +84,9 @@ def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_run
     # over r < 0.05 m and 0.3 m of height (4 cells instead of the default's
     # pipe-radius zone, the axis cell, on 18x41), the same liquor flow must dip
     # the axis P below inlets 1 and 2 far less.
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
-
     config = zoned_config(tmp_path / "spread.toml", 0.05, 0.3)
     point = vessel_runs(preset="paper-case2", grid="18x41")
-    case = setup_vessel(tmp_path / "spread", preset="paper-case2", grid="18x41", config=config)
-    run_case(case, show_progress=False)
-    spread = post_case(case)
+    spread = vessel_runs(preset="paper-case2", grid="18x41", config=config)
     assert spread["converged"] is True
     assert_continuity(spread)
     # Table 1: (1.27 + 0.95) m/s x 2.5e-4 m^2 of liquor, 1000 kg/m^3

@@ -25,7 +25,7 @@ import numpy as np
 from channel_speed import load_note, time_cell, timed_runs  # the benchmark beside this one
 from foamgran.post.dispatch import post_case
 from foamgran.study.report import grid_study
-from foamgran.vessel.setup import setup_vessel
+from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
 
@@ -41,7 +41,7 @@ def main() -> int:
         for grid in a.grids.split(","):
             nr, nz = (int(v) for v in grid.split("x"))
             case = Path(tmp) / f"c{grid}"
-            stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case2", grid=grid, force=True),
+            stats, results = timed_runs(lambda: setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid=grid), force=True),
                                         a.repeat, grid)
             s = post_case(case)
             summaries[grid] = s

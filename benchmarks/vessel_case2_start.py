@@ -32,19 +32,19 @@ import numpy as np
 
 from foamgran.post.dispatch import post_case
 from foamgran.runner import run_case
-from foamgran.vessel.setup import setup_vessel
-from vessel_case3_attempts import _edit  # the benchmark beside this one
+from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
+from vessel_case3_attempts import edit_file  # the benchmark beside this one
 
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
 
 
 def _uniform_start(case: Path, r_s: float) -> None:
-    _edit(case / "0" / "alpha.solid", r"^internalField\s+uniform\s+\S+;", f"internalField   uniform {r_s};")
+    edit_file(case / "0" / "alpha.solid", r"^internalField\s+uniform\s+\S+;", f"internalField   uniform {r_s};")
 
 
 def _no_level(case: Path) -> Path:
     """The preset before the level: SIMPLE.inletLoad no."""
-    _edit(case / "system" / "fvSolution", r"^(\s*inletLoad\s+)yes;", r"\g<1>no;")
+    edit_file(case / "system" / "fvSolution", r"^(\s*inletLoad\s+)yes;", r"\g<1>no;")
     return case
 
 
@@ -68,7 +68,7 @@ def main() -> int:
 
         def case(name: str, grid: str, level: bool = True, r_s: float | None = None,
                  map_from: Path | None = None) -> Path:
-            c = setup_vessel(root / name.replace(" ", "_"), preset="paper-case2", grid=grid, map_from=map_from)
+            c = setup_vessel(root / name.replace(" ", "_"), vessel_spec_from_args(preset="paper-case2", grid=grid, map_from=map_from))
             if r_s is not None:
                 _uniform_start(c, r_s)
             return c if level else _no_level(c)

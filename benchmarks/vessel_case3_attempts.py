@@ -44,7 +44,7 @@ from foamgran.runner import run_case
 from foamgran.study.study import mean_P_below
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.slice_balance import liquid_flow_down, slice_profile
-from foamgran.vessel.setup import setup_vessel
+from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
 ALPHA_MAX = 0.8
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
@@ -68,7 +68,7 @@ VARIANTS: list[tuple[str, dict, dict]] = [
 ]
 
 
-def _edit(path: Path, pattern: str, repl: str) -> None:
+def edit_file(path: Path, pattern: str, repl: str) -> None:
     text = path.read_text()
     new, n = re.subn(pattern, repl, text, count=1, flags=re.M)
     if n != 1:
@@ -77,7 +77,7 @@ def _edit(path: Path, pattern: str, repl: str) -> None:
 
 
 def apply_switches(case: Path, switches: dict, cap: int) -> None:
-    _edit(case / "system/controlDict", r"^endTime\s+\S+;", f"endTime         {cap};")
+    edit_file(case / "system/controlDict", r"^endTime\s+\S+;", f"endTime         {cap};")
     where = {
         "transposeStress": ("constant/twoPhaseProperties", r"^(\s*transposeStress\s+)\S+;"),
         "maxDeltaAlpha": ("system/fvSolution", r"^(\s*maxDeltaAlpha\s+)\S+;"),
@@ -87,7 +87,7 @@ def apply_switches(case: Path, switches: dict, cap: int) -> None:
     for key, value in switches.items():
         if key in where:
             rel, pattern = where[key]
-            _edit(case / rel, pattern, rf"\g<1>{value};")
+            edit_file(case / rel, pattern, rf"\g<1>{value};")
 
 
 def _cell_heights(case: Path) -> np.ndarray:
@@ -155,7 +155,7 @@ def run_and_read(case: Path) -> tuple[dict, dict | None]:
 
 def one(tmp: Path, name: str, flags: dict, switches: dict, grid: str, cap: int) -> dict:
     case = tmp / re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
-    setup_vessel(case, preset="paper-case3", grid=grid, force=True, **flags)
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=grid, **flags), force=True)
     apply_switches(case, switches, cap)
     start = start_from_slice_balance(case, float(switches["slice"])) if "slice" in switches else None
     run, ax = run_and_read(case)

@@ -22,9 +22,9 @@ import numpy as np
 
 from foamgran.post.vessel import column_sawtooth
 from foamgran.vessel.config import load_vessel_config
-from foamgran.vessel.setup import setup_vessel
+from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 from foamgran.vessel.slice_balance import slice_profile
-from vessel_case3_attempts import _edit, case3_arguments, run_and_read
+from vessel_case3_attempts import edit_file, case3_arguments, run_and_read
 from vessel_case3_speed import stage_iterations
 
 COEFFS = (0.0, 1.0)
@@ -33,8 +33,8 @@ TOP_ROWS = 6  # cell rows below the inlet row whose P is printed
 
 def one(tmp: Path, c: float, grid: str, cap: int) -> dict:
     case = tmp / f"c{c:g}"
-    setup_vessel(case, preset="paper-case3", grid=grid, max_iterations=str(cap), force=True)
-    _edit(case / "system" / "fvSolution", r"^(\s*bedStressDamping\s+)\S+;", rf"\g<1>{c:g};")
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=grid, max_iterations=str(cap)), force=True)
+    edit_file(case / "system" / "fvSolution", r"^(\s*bedStressDamping\s+)\S+;", rf"\g<1>{c:g};")
     run, ax = run_and_read(case)
     row = {"c": c} | run
     if ax is not None:

@@ -22,8 +22,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-from foamgran.vessel.setup import setup_vessel
-from vessel_case3_attempts import DEPTHS, _edit, case3_arguments, mid_radius_columns, run_and_read
+from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
+from vessel_case3_attempts import DEPTHS, edit_file, case3_arguments, mid_radius_columns, run_and_read
 
 # (U, alpha, start-up iterations) of part 1
 STAGE1 = ((0.7, 0.3, 5000), (0.9, 0.6, 5000), (0.95, 1.0, 5000), (1.0, 1.0, 5000), (1.0, 1.0, 1000))
@@ -34,13 +34,13 @@ STAGES = ((0.7, 0.3), (1.0, 1.0))
 def relax(case: Path, u: float, alpha: float, startup: int | None = None, stage: bool = False) -> None:
     f = case / "system" / "fvSolution"
     if stage:  # the intermediate stages only (thresholdContinuation)
-        _edit(f, r"^(\s*relaxU\s+)\S+;", rf"\g<1>{u};")
-        _edit(f, r"^(\s*relaxAlpha\s+)\S+;", rf"\g<1>{alpha};")
+        edit_file(f, r"^(\s*relaxU\s+)\S+;", rf"\g<1>{u};")
+        edit_file(f, r"^(\s*relaxAlpha\s+)\S+;", rf"\g<1>{alpha};")
     else:
-        _edit(f, r'^(\s*"U\.\(solid\|liquid\)"\s+)\S+;', rf"\g<1>{u};")
-        _edit(f, r"^(\s*alpha\.solid\s+)[0-9.eE+-]+;", rf"\g<1>{alpha};")
+        edit_file(f, r'^(\s*"U\.\(solid\|liquid\)"\s+)\S+;', rf"\g<1>{u};")
+        edit_file(f, r"^(\s*alpha\.solid\s+)[0-9.eE+-]+;", rf"\g<1>{alpha};")
     if startup is not None:
-        _edit(f, r"^(\s*startup\s*\{\s*iterations\s+)\d+;", rf"\g<1>{startup};")
+        edit_file(f, r"^(\s*startup\s*\{\s*iterations\s+)\d+;", rf"\g<1>{startup};")
 
 
 def row(label: str, case: Path) -> dict:
@@ -72,12 +72,12 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-relax-") as t:
         for u, alpha, startup in STAGE1:
             case = Path(t) / f"s_{u}_{alpha}_{startup}"
-            setup_vessel(case, preset="paper-case3", grid=a.grid, d0="0.1", max_iterations=str(a.cap), force=True)
+            setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=a.grid, d0="0.1", max_iterations=str(a.cap)), force=True)
             relax(case, u, alpha, startup)
             first.append(row(f"U {u:g}, alpha {alpha:g}, start-up {startup}", case))
         for u, alpha in STAGES:
             case = Path(t) / f"c_{u}_{alpha}"
-            setup_vessel(case, preset="paper-case3", grid=a.grid, max_iterations=str(a.cap), force=True)
+            setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=a.grid, max_iterations=str(a.cap)), force=True)
             relax(case, u, alpha, stage=True)
             whole.append(row(f"stages before the last: U {u:g}, alpha {alpha:g}", case))
     table(f"paper-case3, first stage only (d0 = 0.1 1/s), grid {a.grid}, one run each", first)

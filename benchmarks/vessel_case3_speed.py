@@ -27,7 +27,7 @@ from pathlib import Path
 
 from channel_speed import load_note, time_cell, timed_runs  # the benchmark beside this one
 from foamgran.post.dispatch import post_case
-from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel
+from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel, vessel_spec_from_args
 from vessel_case3_attempts import DEPTHS, mid_radius_columns
 from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
 from vessel_case3_stages import zones_config
@@ -62,8 +62,7 @@ def main() -> int:
             elif a.point_sources:
                 config = Path(tmp) / "point_sources.toml"
                 config.write_text(source_zone_text(DEFAULT_CONFIG.read_text(), None))
-            stats, results = timed_runs(lambda: setup_vessel(case, preset="paper-case3", grid=grid, force=True, solver=a.solver,
-                                                             config=config, wall_cell_shear=a.wall_cell_shear),
+            stats, results = timed_runs(lambda: setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=grid, solver=a.solver, config=config, wall_cell_shear=a.wall_cell_shear), force=True),
                                         a.repeat, grid)
             row = {"grid": grid, "status": sorted({r.status for r in results})} | stats | {
                 "stages": stage_iterations(results[-1].stages, results[-1].iterations)}

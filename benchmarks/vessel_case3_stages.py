@@ -43,8 +43,8 @@ import numpy as np
 from foamgran.post.logs import VESSEL_CONVERGENCE, convergence_history
 from foamgran.post.vessel import kept_stages
 from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
-from foamgran.vessel.setup import setup_vessel
-from vessel_case3_attempts import DEPTHS, _edit, case3_arguments, mid_radius_columns
+from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
+from vessel_case3_attempts import DEPTHS, edit_file, case3_arguments, mid_radius_columns
 
 ZONES = (0.05, 0.3)  # zone_radius, zone_height (m) of this benchmark's source zones
 
@@ -60,24 +60,23 @@ def set_up(case: Path, grid: str, factor: float, cap: int, viscous: float = 0.1,
            regularisation: str = "max", last_stage_relaxed: bool = False,
            averaging: tuple[int, int] = (0, 0), newton_krylov: tuple[int, int, int] = (0, 100, 0),
            volume_stress: bool = False, viscous_stages: int = -1) -> None:
-    setup_vessel(case, preset="paper-case3", grid=grid, config=zones_config(case.with_suffix(".toml")),
-                 max_iterations=str(cap), force=True, regularisation=regularisation)
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=grid, config=zones_config(case.with_suffix(".toml")), max_iterations=str(cap), regularisation=regularisation), force=True)
     fv = case / "system" / "fvSolution"
     for key, value in (("relaxU", 0.9), ("relaxAlpha", 0.6), ("viscous", viscous), ("viscousStages", viscous_stages),
                        ("factor", factor)):
-        _edit(fv, rf"^(\s*{key}\s+)\S+;", rf"\g<1>{value:g};")
+        edit_file(fv, rf"^(\s*{key}\s+)\S+;", rf"\g<1>{value:g};")
     if last_stage_relaxed:
-        _edit(fv, r'^(\s*alpha\.solid\s+)\S+;', r"\g<1>0.6;")
-        _edit(fv, r'^(\s*"U\.\(solid\|liquid\)"\s+)\S+;', r"\g<1>0.9;")
+        edit_file(fv, r'^(\s*alpha\.solid\s+)\S+;', r"\g<1>0.6;")
+        edit_file(fv, r'^(\s*"U\.\(solid\|liquid\)"\s+)\S+;', r"\g<1>0.9;")
     window, after = averaging
-    _edit(fv, r"^(\s*window\s+)\S+;", rf"\g<1>{window};")
-    _edit(fv, r"^(\s*after\s+)\S+;", rf"\g<1>{after};")
+    edit_file(fv, r"^(\s*window\s+)\S+;", rf"\g<1>{window};")
+    edit_file(fv, r"^(\s*after\s+)\S+;", rf"\g<1>{after};")
     krylov, every, nk_after = newton_krylov
-    _edit(fv, r"^(\s*krylov\s+)\S+;", rf"\g<1>{krylov};")
-    _edit(fv, r"^(\s*every\s+)\S+;", rf"\g<1>{every};")
-    _edit(fv, r"(newtonKrylov\s*\{[^}]*?after\s+)\S+;", rf"\g<1>{nk_after};")
+    edit_file(fv, r"^(\s*krylov\s+)\S+;", rf"\g<1>{krylov};")
+    edit_file(fv, r"^(\s*every\s+)\S+;", rf"\g<1>{every};")
+    edit_file(fv, r"(newtonKrylov\s*\{[^}]*?after\s+)\S+;", rf"\g<1>{nk_after};")
     if volume_stress:
-        _edit(case / "constant" / "twoPhaseProperties", r"^(\s*volumeStress\s+)no;", r"\g<1>yes;")
+        edit_file(case / "constant" / "twoPhaseProperties", r"^(\s*volumeStress\s+)no;", r"\g<1>yes;")
 
 
 def last_medians(case: Path, window: int = 5000) -> tuple[float, float] | None:

@@ -19,8 +19,8 @@ import sys
 import tempfile
 from pathlib import Path
 
-from foamgran.vessel.setup import setup_vessel
-from vessel_case3_attempts import DEPTHS, _edit, case3_arguments, mid_radius_columns, run_and_read
+from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
+from vessel_case3_attempts import DEPTHS, edit_file, case3_arguments, mid_radius_columns, run_and_read
 from vessel_case3_speed import stage_iterations
 
 C = 0.1
@@ -39,10 +39,10 @@ def stage_cells(stages: list[list[float]], total: int, status: str) -> list[str]
 def one(tmp: Path, name: str, grid: str, cap: int) -> dict:
     simple, stages = VARIANTS[name]
     case = tmp / name
-    setup_vessel(case, preset="paper-case3", grid=grid, max_iterations=str(cap), force=True)
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=grid, max_iterations=str(cap)), force=True)
     fv = case / "system" / "fvSolution"
-    _edit(fv, r"^(\s*bedStressViscous\s+)\S+;", rf"\g<1>{simple:g};")
-    _edit(fv, r"^(\s*viscous\s+)\S+;", rf"\g<1>{stages:g};")
+    edit_file(fv, r"^(\s*bedStressViscous\s+)\S+;", rf"\g<1>{simple:g};")
+    edit_file(fv, r"^(\s*viscous\s+)\S+;", rf"\g<1>{stages:g};")
     run, ax = run_and_read(case)
     row = {"variant": name, "bedStressViscous": simple, "stage_viscous": stages} | run
     row |= mid_radius_columns(ax)

@@ -9,10 +9,15 @@ import os
 import sys
 import traceback
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from .errors import RunError, UserError
 from .params import parse_count
 from .signals import stop_on_signals
+
+if TYPE_CHECKING:  # (the setup modules are imported only by the commands that need them)
+    from .channel.spec import ChannelSpec
+    from .vessel.setup import VesselSpec
 
 REG_HELP = ("Mohr-Coulomb threshold: max (default, the paper's Delta = max(rate, d0)) "
             "or smooth (Delta = sqrt(rate^2 + d0^2), no kink at d0)")
@@ -94,33 +99,31 @@ def _parser() -> argparse.ArgumentParser:
     return ap
 
 
-def _validate_setup(a: argparse.Namespace) -> None:
-    """What `setup` checks before it writes anything (UserError names the flag)."""
+def _setup_spec(a: argparse.Namespace) -> ChannelSpec | VesselSpec:
+    """The validated spec of a `setup` command line; writes nothing (UserError names the flag)."""
     if a.kind == "channel":
         from .channel.spec import channel_spec_from_args
 
-        channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0, a.regularisation)
-    else:
-        from .vessel.setup import vessel_spec_from_args
+        return channel_spec_from_args(width=a.width, height=a.height, phi=a.phi, phi_wall=a.phi_wall, cells=a.cells,
+                                      outflow_velocity=a.outflow_velocity, d0=a.d0, regularisation=a.regularisation)
+    from .vessel.setup import vessel_spec_from_args
 
-        vessel_spec_from_args(a.preset, a.phi, a.phi_wall, a.grid, a.config, a.d0, a.max_iterations,
-                              a.regularisation, a.map_from, a.eta_interpolation, a.solver, a.wall_cell_shear)
+    return vessel_spec_from_args(a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid, config=a.config, d0=a.d0,
+                                 max_iterations=a.max_iterations, regularisation=a.regularisation, map_from=a.map_from,
+                                 eta_interpolation=a.eta_interpolation, solver=a.solver,
+                                 wall_cell_shear=a.wall_cell_shear)
 
 
 def _cmd_setup(a: argparse.Namespace) -> int:
+    spec = _setup_spec(a)
     if a.kind == "channel":
         from .channel.setup import setup_channel
-        from .channel.spec import channel_spec_from_args
 
-        spec = channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0, a.regularisation)
         case = setup_channel(a.case, spec, force=a.force)
     else:
         from .vessel.setup import setup_vessel
 
-        case = setup_vessel(a.case, preset=a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid,
-                            config=a.config, force=a.force, d0=a.d0, max_iterations=a.max_iterations,
-                            regularisation=a.regularisation, map_from=a.map_from, eta_interpolation=a.eta_interpolation,
-                            solver=a.solver, wall_cell_shear=a.wall_cell_shear)
+        case = setup_vessel(a.case, spec, force=a.force)
     print(f"foamgran: case written to {case}; next: foamgran run {case}")
     return 0
 
@@ -168,7 +171,7 @@ def _cmd_sweep(a: argparse.Namespace) -> int:
         try:
             ns = _parser().parse_args(argv)
             with contextlib.redirect_stderr(io.StringIO()):  # setup warns again when it runs
-                _validate_setup(ns)
+                _setup_spec(ns)
         except UserError as e:
             raise UserError(f"--vary/--set: `foamgran {' '.join(argv)}` fails: {e}") from None
 

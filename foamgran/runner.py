@@ -8,23 +8,29 @@ written time directory; run.json records the outcome.
 
 from __future__ import annotations
 
+import importlib
 import json
 import os
 import re
 import shutil
 import signal
 import subprocess
-import sys
 import time
-from dataclasses import asdict, dataclass, field
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import toolchain
 from .casefiles import read_meta, run_utility
 from .errors import UserError
+from .run_record import RUN_META, Progress, RunResult, keep_previous, latest_time, write_run, written_times
 from .signals import signals_deferred, signals_held, unblock_stop_signals
 
-RUN_META = "run.json"
+# Solvers that run in this process, not as an OpenFOAM binary: name ->
+# "module:function", imported only when a case needs it (so the runner imports
+# none of them); the function takes (case, foamgran.json meta, show_progress),
+# writes run.json (run_record.write_run) and returns its RunResult
+IN_PROCESS_SOLVERS = {"coupled": "foamgran.coupled.case_run:run_coupled"}
 _TIME = re.compile(r"^Time = (\S+)")
 _CONV = re.compile(r"^Convergence: (.*)")
 _CONVERGED = re.compile(r"^CONVERGED in (\d+) iterations")
@@ -35,78 +41,13 @@ _STAGE = re.compile(r"^Threshold continuation: d0 = (\S+)")
 _DRIFT = re.compile(r"^Drift over (\d+) iterations: P (\S+)")
 
 
-@dataclass
-class RunResult:
-    status: str  # converged | not_converged | diverged | failed | interrupted
-    converged: bool
-    iterations: int
-    wall_time_s: float
-    solver: str
-    np: int
-    log: str
-    message: str
-    # d0 continuation (Mohr-Coulomb): [d0 1/s, iteration it started after];
-    # this and drift hold the case's history when a run goes on from another
-    stages: list[list[float]] = field(default_factory=list)
-    # [iteration, window, max|P - P(window iterations before)|/max|P|]
-    # (granularTwoPhaseFoam): a converged run can still drift slowly
-    drift: list[list[float]] = field(default_factory=list)
-    # iteration this run went on from (0: from the start; run.json of a
-    # second run on the same case)
-    restart_from: int = 0
-
-    def to_dict(self) -> dict:
-        return asdict(self)
-
-
-class Progress:
-    """One status line, redrawn in place on a terminal, every few seconds otherwise."""
-
-    def __init__(self, label: str, cap: int, start: int = 0, stream=sys.stderr) -> None:
-        self.label, self.cap, self.start, self.stream = label, cap, start, stream
-        self.tty = stream.isatty()
-        self.t0 = time.monotonic()
-        self.last = 0.0
-
-    def update(self, it: int, conv: str, force: bool = False) -> None:
-        now = time.monotonic()
-        if not force and now - self.last < (0.5 if self.tty else 10.0):
-            return
-        self.last = now
-        el = now - self.t0
-        per = 1e3 * el / (it - self.start) if it > self.start else 0.0
-        line = f"[{self.label}] iteration {it}/{self.cap}  {conv}  {per:.1f} ms/iter  {el:.1f} s"
-        if self.tty:
-            self.stream.write("\r" + line[:150].ljust(150))
-        else:
-            self.stream.write(line + "\n")
-        self.stream.flush()
-
-    def done(self) -> None:
-        if self.tty:
-            self.stream.write("\n")
-            self.stream.flush()
-
-
 def _max_iterations(case: Path) -> int:
     m = re.search(r"^endTime\s+(\d+)", (case / "system" / "controlDict").read_text(), re.M)
     return int(m.group(1)) if m else 0
 
 
-def _written_times(folder: Path) -> list[str]:
-    """The time folders a run wrote in `folder` (not the initial 0)."""
-    if not folder.is_dir():
-        return []
-    return [p.name for p in folder.iterdir() if p.is_dir() and re.fullmatch(r"\d+(\.\d+)?", p.name) and p.name != "0"]
-
-
-def _latest_time(case: Path) -> str:
-    times = _written_times(case)
-    return max(times, key=float) if times else "0 (no iteration was written)"
-
-
 @dataclass
-class _Seen:
+class Seen:
     """What the solver's log has shown so far; the stop path reads it too."""
     it: int  # last iteration (the restart iteration before the first)
     conv: str = ""
@@ -118,7 +59,7 @@ class _Seen:
     offset: int = 0  # where in the log to go on reading
 
 
-def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None, seen: _Seen) -> None:
+def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None, seen: Seen) -> None:
     """Follow the log from seen.offset until the solver has ended, updating `seen`."""
     with open(logf, errors="replace") as fh:
         fh.seek(seen.offset)
@@ -185,6 +126,12 @@ def _stop(proc: subprocess.Popen | None) -> None:
     proc.wait()
 
 
+def in_process_solver(name: str) -> Callable[[Path, dict, bool], RunResult]:
+    """The run function of an in-process solver (IN_PROCESS_SOLVERS)."""
+    module, function = IN_PROCESS_SOLVERS[name].split(":")
+    return getattr(importlib.import_module(module), function)
+
+
 def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     """Run the case's solver (serial or MPI) and record run.json."""
     case = case.resolve()
@@ -193,13 +140,11 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     meta = read_meta(case)
     if np < 1:
         raise UserError(f"--np: {np} must be >= 1; give the number of MPI ranks")
-    if meta["solver"] == "coupled":
+    if meta["solver"] in IN_PROCESS_SOLVERS:
         if np > 1:
-            raise UserError("--np: the coupled solver runs in one process; drop --np, or set the case up "
+            raise UserError(f"--np: the {meta['solver']} solver runs in one process; drop --np, or set the case up "
                             "with --solver granularTwoPhaseFoam to run it with MPI")
-        from .coupled.case_run import run_coupled
-
-        return run_coupled(case, meta, show_progress)
+        return in_process_solver(meta["solver"])(case, meta, show_progress)
     toolchain.require_runtime()
     build = toolchain.require_build()
     env = toolchain.run_env(build)
@@ -215,11 +160,11 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     logf = case / f"log.{solver}"
     # startFrom latestTime: a second run goes on from the last written time
     # (and the continuation stage it had reached)
-    start = max((int(float(t)) for t in _written_times(case)), default=0)
+    start = max((int(float(t)) for t in written_times(case)), default=0)
     progress = Progress(f"{case.name} {solver}", _max_iterations(case), start) if show_progress else None
     t0 = time.monotonic()
     proc: subprocess.Popen | None = None
-    seen = _Seen(start)
+    seen = Seen(start)
     step = "decomposePar" if np > 1 else solver  # what a stop interrupts
     try:
         if np > 1:
@@ -229,7 +174,7 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
             # write the case's at once
             run_utility(["decomposePar", "-force", "-copyUniform"], case, env, "log.decomposePar")
             step = solver
-        _keep_previous(logf)
+        keep_previous(logf)
         with open(logf, "w") as out, signals_deferred():
             # its own session: only this runner stops it, and always does (a
             # stop while it starts is delivered once proc is known)
@@ -263,22 +208,18 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         status, msg = "interrupted", f"stopped by a signal at iteration {it}; last iterate written"
     elif marker == "diverged" or rc == 3:
         status, msg = "diverged", (f"diverged ({detail}); log {logf.name} and last good time "
-                                   f"{_latest_time(case)} kept{unreconstructed}")
+                                   f"{latest_time(case)} kept{unreconstructed}")
     else:
         status, msg = "failed", f"solver failed (exit {rc}: {detail or 'see log'}); log {logf.name} kept{unreconstructed}"
     if status == "converged" and seen.drift:
         msg += f"; P moved {seen.drift[-1][2]:.1e} of max P over the last {seen.drift[-1][1]} iterations"
-    stages, drift = _with_history(case, start, seen)
+    stages, drift = with_history(case, start, seen)
     res = RunResult(status, status == "converged", it, wall, solver, np, logf.name, msg, stages, drift, start)
-    _write_run(case, res)
+    write_run(case, res)
     return res
 
 
-def _write_run(case: Path, res: RunResult) -> None:
-    (case / RUN_META).write_text(json.dumps(res.to_dict(), indent=2) + "\n")
-
-
-def _with_history(case: Path, start: int, seen: _Seen) -> tuple[list[list[float]], list[list[float]]]:
+def with_history(case: Path, start: int, seen: Seen) -> tuple[list[list[float]], list[list[float]]]:
     """Stages and drift reports of the case so far: a run that goes on from
     iteration `start` adds its own to the earlier run.json's before `start`.
     (The resumed stage is the earlier run's last one, not a new stage.)"""
@@ -296,7 +237,7 @@ def _with_history(case: Path, start: int, seen: _Seen) -> tuple[list[list[float]
     return stages + own, drift + seen.drift
 
 
-def _record_interrupted(case: Path, env: dict[str, str], np: int, step: str, seen: _Seen, solver: str,
+def _record_interrupted(case: Path, env: dict[str, str], np: int, step: str, seen: Seen, solver: str,
                         log: str, wall: float, start: int, proc: subprocess.Popen | None) -> None:
     """run.json of a stopped run; a parallel run's last written time is then
     brought into the case (run.json first: a batch system may not wait)."""
@@ -304,32 +245,23 @@ def _record_interrupted(case: Path, env: dict[str, str], np: int, step: str, see
         if step == "decomposePar":
             return "interrupted in decomposePar, before the solver started"
         ended = f" after the solver ended {seen.marker.replace('_', ' ')}" if step == "reconstructPar" else ""
-        return f"interrupted at iteration {seen.it}{ended}; log {log} and last written time {_latest_time(case)} kept{note}"
+        return f"interrupted at iteration {seen.it}{ended}; log {log} and last written time {latest_time(case)} kept{note}"
 
     if proc is not None and step == solver:
         _watch(proc, case / log, None, seen)  # the rest of the log
-    stages, drift = _with_history(case, start, seen)
+    stages, drift = with_history(case, start, seen)
     res = RunResult("interrupted", False, seen.it, wall, solver, np, log, message(), stages, drift, start)
-    _write_run(case, res)
+    write_run(case, res)
     if np > 1 and step == solver:  # (not again after a stop in reconstructPar)
         res.message = message(_reconstruct(case, env))
-        _write_run(case, res)
-
-
-def _keep_previous(logf: Path) -> None:
-    """Move an earlier run's log aside (log.<solver>.1, .2, ...)."""
-    if logf.is_file():
-        n = 1
-        while logf.with_name(f"{logf.name}.{n}").exists():
-            n += 1
-        logf.rename(logf.with_name(f"{logf.name}.{n}"))
+        write_run(case, res)
 
 
 def _reconstruct(case: Path, env: dict[str, str]) -> str:
     """Bring a parallel run's written times that the case lacks (the last
     one, and the continuation stages the solver keeps) into the case; ""
     when done (or nothing was written), else a note for the run's message."""
-    if not _written_times(case / "processor0"):
+    if not written_times(case / "processor0"):
         return ""
     try:
         run_utility(["reconstructPar", "-newTimes"], case, env, "log.reconstructPar")
@@ -342,8 +274,8 @@ def _reconstruct_newer(case: Path, env: dict[str, str]) -> None:
     """Before decomposing again: a newer time in processor*/ (a reconstruct
     that failed or was stopped) is brought into the case first, so that
     decomposePar -force does not delete the newest results."""
-    newest = max(map(float, _written_times(case / "processor0")), default=0.0)
-    if newest <= max(map(float, _written_times(case)), default=0.0):
+    newest = max(map(float, written_times(case / "processor0")), default=0.0)
+    if newest <= max(map(float, written_times(case)), default=0.0):
         return
     note = _reconstruct(case, env)
     if note:
@@ -359,10 +291,3 @@ def _write_decompose_dict(case: Path, np: int) -> None:
         f"numberOfSubdomains {np};\nmethod simple;\n"
         f"coeffs {{ n (1 {np} 1); delta 0.001; }}\n"
     )
-
-
-def read_run(case: Path) -> dict:
-    f = case / RUN_META
-    if not f.is_file():
-        raise UserError(f"CASE: {case} has not been run ({RUN_META} missing); run `foamgran run {case}` first")
-    return json.loads(f.read_text())

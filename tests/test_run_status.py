@@ -86,7 +86,7 @@ def _solvers_in(folder: Path) -> list[int]:
 
 
 def _written_times(folder: Path) -> list[int]:
-    from foamgran.runner import _written_times as written
+    from foamgran.run_record import written_times as written
 
     return [int(float(t)) for t in written(folder)]
 
@@ -207,17 +207,17 @@ def test_a_run_that_goes_on_keeps_the_earlier_stages_and_drift(tmp_path):
     # run's stages and drift reports before the restart iteration, then its
     # own; the resumed stage is not counted twice. No readable earlier
     # run.json: the run's own only.
-    from foamgran.runner import _Seen, _with_history
+    from foamgran.runner import Seen, with_history
 
     earlier = {"stages": [[0.1, 0], [0.001, 3733], [1e-05, 9000]],
                "drift": [[1000, 1000, 0.5], [4000, 1000, 0.02], [9500, 1000, 0.01]]}
     (tmp_path / "run.json").write_text(json.dumps(earlier))
-    seen = _Seen(4000, stages=[[0.001, 4000], [1e-05, 7000]], drift=[[5000, 1000, 0.03]])
-    stages, drift = _with_history(tmp_path, 4000, seen)
+    seen = Seen(4000, stages=[[0.001, 4000], [1e-05, 7000]], drift=[[5000, 1000, 0.03]])
+    stages, drift = with_history(tmp_path, 4000, seen)
     assert stages == [[0.1, 0], [0.001, 3733], [1e-05, 7000]]
     assert drift == [[1000, 1000, 0.5], [4000, 1000, 0.02], [5000, 1000, 0.03]]
-    assert _with_history(tmp_path, 0, seen) == (seen.stages, seen.drift)
+    assert with_history(tmp_path, 0, seen) == (seen.stages, seen.drift)
     (tmp_path / "run.json").write_text("{not json")
-    assert _with_history(tmp_path, 4000, seen) == (seen.stages, seen.drift)
+    assert with_history(tmp_path, 4000, seen) == (seen.stages, seen.drift)
     (tmp_path / "run.json").unlink()
-    assert _with_history(tmp_path, 4000, seen) == (seen.stages, seen.drift)
+    assert with_history(tmp_path, 4000, seen) == (seen.stages, seen.drift)

@@ -25,7 +25,7 @@ pytestmark = pytest.mark.solver
 def vessel_runs(build, tmp_path_factory):
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     root = tmp_path_factory.mktemp("vessel")
     cache: dict[tuple, dict] = {}
@@ -34,7 +34,7 @@ def vessel_runs(build, tmp_path_factory):
         key = tuple(sorted(flags.items()))
         if key not in cache:
             case = root / ("_".join(f"{k}{v}" for k, v in key).replace(".", "p") or "default")
-            setup_vessel(case, **flags)
+            setup_vessel(case, vessel_spec_from_args(**flags))
             run_case(case, show_progress=False)
             cache[key] = post_case(case) | {"case_dir": str(case)}
         return cache[key]
@@ -52,9 +52,9 @@ def _edited_case(
     """A set-up 18x41 case of `preset` whose `dictionary` has one entry edited."""
     import re
 
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
-    setup_vessel(case, preset=preset, grid="18x41", **flags)
+    setup_vessel(case, vessel_spec_from_args(preset=preset, grid="18x41", **flags))
     path = case / dictionary
     text, n = re.subn(pattern, repl, path.read_text(), flags=re.M)
     assert n == 1, pattern
@@ -108,11 +108,11 @@ def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_run
     # the axis P below inlets 1 and 2 far less.
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     config = zoned_config(tmp_path / "spread.toml", 0.05, 0.3)
     point = vessel_runs(preset="paper-case2", grid="18x41")
-    case = setup_vessel(tmp_path / "spread", preset="paper-case2", grid="18x41", config=config)
+    case = setup_vessel(tmp_path / "spread", vessel_spec_from_args(preset="paper-case2", grid="18x41", config=config))
     run_case(case, show_progress=False)
     spread = post_case(case)
     assert spread["converged"] is True
@@ -269,11 +269,11 @@ def test_newton_krylov_steps_in_parallel(tmp_path):
 def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
     from foamgran.post.foamdata import read_latest
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     serial = vessel_runs(preset="paper-case2", grid="18x41")
     case = tmp_path / "np2"
-    setup_vessel(case, preset="paper-case2", grid="18x41")
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid="18x41"))
     r = run_case(case, np=2, show_progress=False)
     assert r.converged
     from pathlib import Path
@@ -497,11 +497,11 @@ def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_run
     from pathlib import Path
 
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     shipped = json.loads((Path(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"]) / "run.json").read_text())
     cap = int(shipped["stages"][1][1]) + 300  # 300 iterations into d0 = 1e-3
-    case = setup_vessel(tmp_path / "again", preset="paper-case3", grid="18x41", max_iterations=str(cap))
+    case = setup_vessel(tmp_path / "again", vessel_spec_from_args(preset="paper-case3", grid="18x41", max_iterations=str(cap)))
     first = run_case(case, np=np_, show_progress=False)
     assert first.status == "not_converged" and [d for d, _ in first.stages] == [0.1, 0.001]
     assert (case / str(cap) / "uniform" / "continuation").is_file()
@@ -555,12 +555,12 @@ def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):
 
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     profiles = []
     for start in ("0.42", "0.525"):
         case = tmp_path / f"start{start}"
-        setup_vessel(case, preset="paper-case3", grid="18x41", d0="10", phi_wall="1.5", max_iterations="40000")
+        setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid="18x41", d0="10", phi_wall="1.5", max_iterations="40000"))
         f = case / "0" / "alpha.solid"
         f.write_text(re.sub(r"^internalField\s+uniform\s+\S+;", f"internalField   uniform {start};",
                             f.read_text(), count=1, flags=re.M))
@@ -622,21 +622,21 @@ def test_map_from_carries_the_state_onto_the_same_and_a_finer_grid(vessel_runs, 
     iterations: no faster for case 2; benchmarks/vessel_case2_start.txt)."""
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     coarse = Path(vessel_runs(preset="paper-case2", grid="18x41")["case_dir"])
-    fine = setup_vessel(tmp_path / "fine", preset="paper-case2", grid="36x82")
+    fine = setup_vessel(tmp_path / "fine", vessel_spec_from_args(preset="paper-case2", grid="36x82"))
     scratch = run_case(fine, show_progress=False)
     assert scratch.converged
     P0 = np.array(post_case(fine)["axial"]["P_Pa"])
 
-    again = setup_vessel(tmp_path / "again", preset="paper-case2", grid="36x82", map_from=fine)
+    again = setup_vessel(tmp_path / "again", vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=fine))
     res = run_case(again, show_progress=False)
     assert res.converged and res.iterations < 0.7 * scratch.iterations
     P1 = np.array(post_case(again)["axial"]["P_Pa"])
     assert np.max(np.abs(P1 - P0)) < 1e-6 * P0.max()
 
-    mapped = setup_vessel(tmp_path / "mapped", preset="paper-case2", grid="36x82", map_from=coarse)
+    mapped = setup_vessel(tmp_path / "mapped", vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=coarse))
     meta = json.loads((mapped / "foamgran.json").read_text())["parameters"]["map_from"]
     assert meta["case"] == str(coarse.resolve()) and meta["d0"] is None
     res = run_case(mapped, show_progress=False)

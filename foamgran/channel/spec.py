@@ -41,6 +41,7 @@ class ChannelSpec:
 
 
 def channel_spec_from_args(
+    *,
     width: str | float | None = None,
     height: str | float | None = None,
     phi: str | float | None = None,

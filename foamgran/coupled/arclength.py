@@ -36,7 +36,7 @@ import scipy.sparse as sp
 from . import sparse_lu
 from .equations import Equations
 from .jacobian import ColouredJacobian
-from .newton import Log, _rms
+from .newton import Log, rms
 from .report import mid_radius_P
 
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)  # mid-radius P samples (m below the top)
@@ -289,7 +289,7 @@ def _chord_newton(eq: Equations, lu: _Factored, zz: np.ndarray, s: float, scale:
     prev, age, built = math.inf, -1, 0
     for k in range(MAX_CORRECTOR):
         r = e.residual(zz * scale)
-        norm = _rms(r)
+        norm = rms(r)
         if norm < tol:
             return zz, built
         verdict = _chord_verdict(norm, prev, age, built)
@@ -377,7 +377,7 @@ def follow_branch(
             for its in range(1, (MAX_CORRECTOR if chord else 10) + 1):
                 r = _at(eq, ss).residual(zz * scale)
                 c = v[:-1] @ (zz - z) + v[-1] * (ss - s) - ds
-                norm = _rms(r)
+                norm = rms(r)
                 if norm < point_tol and abs(c) < 1e-10:
                     # a corrector that lands far from its predictor has left the
                     # branch: a shorter step. (36x82, default case file, from a

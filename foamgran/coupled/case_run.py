@@ -10,7 +10,7 @@ far: the first stage's stays, each branch point replaces the one before. So a
 run that is stopped keeps its last converged state, and the next `foamgran run`
 goes on from it. The log (log.coupled) has the lines `foamgran post` reads from
 granularTwoPhaseFoam's: per-iteration convergence, the stages, the port flows,
-and the end marker; run.json is the OpenFOAM runs' (runner.RunResult).
+and the end marker; run.json is the OpenFOAM runs' (run_record.RunResult).
 """
 
 from __future__ import annotations
@@ -28,8 +28,9 @@ from typing import Callable, TextIO
 import numpy as np
 
 from ..errors import UserError
-from ..runner import RUN_META, Progress, RunResult, _keep_previous, _write_run, _written_times
+from ..run_record import RUN_META, Progress, RunResult, keep_previous, write_run, written_times
 from ..vessel.config import load_vessel_config, with_inlet_solid_pressure
+from ..vessel.setup import CONFIG_COPY, COUPLED_FIRST_D0, PRESETS
 from .arclength import BranchPoint, follow_branch
 from .equations import Equations
 from .foam_fields import FoamMesh, GridMatch, grid_match, read_mesh, read_state, write_time
@@ -41,7 +42,7 @@ from .start import initial_state, physics_for
 
 SOLVER = "coupled"
 LOG = f"log.{SOLVER}"
-FIRST_D0 = 0.1  # 1/s: the Mohr-Coulomb stage solved from the start
+FIRST_D0 = COUPLED_FIRST_D0  # 1/s: the Mohr-Coulomb stage solved from the start
 TOL = 1e-8  # rms of the scaled residual at which a state is converged
 FIRST_STAGE_ITERATIONS = 200  # Newton iterations the first stage may take
 # the first stage's Picard steps hand over to exact Newton below this residual
@@ -87,8 +88,6 @@ class _Log:
 def case_physics(case: Path, params: dict):
     """The vessel and the model constants of a set-up case (its own vessel.toml
     and foamgran.json parameters), at d0 = FIRST_D0 for Mohr-Coulomb."""
-    from ..vessel.setup import CONFIG_COPY, PRESETS
-
     cfg = load_vessel_config(case / CONFIG_COPY, warn=lambda m: None)
     if PRESETS[params["preset"]].eos_inlet:
         cfg = with_inlet_solid_pressure(cfg, None)
@@ -109,7 +108,7 @@ def _h_ref(case: Path) -> float:
 
 def _latest_state(case: Path) -> tuple[int, dict] | None:
     """(iteration, saved state) of the newest written time that holds one."""
-    for t in sorted(_written_times(case), key=float, reverse=True):
+    for t in sorted(written_times(case), key=float, reverse=True):
         st = read_state(case / t)
         if st is not None:
             return int(float(t)), st
@@ -170,7 +169,7 @@ def _convergence(log: _Log, it: int, norm: float, d0: float) -> str:
 
 
 def run_coupled(case: Path, meta: dict, show_progress: bool = True):
-    """Solve the case with the coupled solver; returns and records a runner.RunResult."""
+    """Solve the case with the coupled solver; returns and records a run_record.RunResult."""
     params = meta["parameters"]
     cfg, ph = case_physics(case, params)
     target = float(params["d0"])
@@ -192,7 +191,7 @@ def run_coupled(case: Path, meta: dict, show_progress: bool = True):
     except ValueError as e:
         raise UserError(f"CASE: {e}; set the case up again with `foamgran setup vessel ... --solver coupled`") from None
     logf = case / LOG
-    _keep_previous(logf)
+    keep_previous(logf)
     t0 = time.monotonic()
     resumed = _latest_state(case)
     start = resumed[0] if resumed else 0
@@ -226,7 +225,7 @@ def run_coupled(case: Path, meta: dict, show_progress: bool = True):
             res = RunResult("interrupted", False, seen["it"], time.monotonic() - t0, SOLVER, 1, LOG,
                             f"interrupted at iteration {seen['it']}; log {LOG} and last converged state "
                             f"{_latest_name(case)} kept", stages, [], start)
-            _write_run(case, res)
+            write_run(case, res)
             raise
         if progress:
             progress.update(seen["it"], seen.get("conv", ""), force=True)
@@ -242,7 +241,7 @@ def run_coupled(case: Path, meta: dict, show_progress: bool = True):
             msg = (f"not converged after {it} iterations{since} ({seen['detail']}); last converged state "
                    f"{_latest_name(case)} kept")
     res = RunResult(status, status == "converged", it, wall, SOLVER, 1, LOG, msg, stages, [], start)
-    _write_run(case, res)
+    write_run(case, res)
     return res
 
 

@@ -23,7 +23,7 @@ from typing import TypeVar
 
 import numpy as np
 
-from ..vessel.mesh import _radial_faces, _source_layers, _source_rings, vessel_layout
+from ..vessel.mesh import radial_faces, source_layers, vessel_layout, zone_rings
 from ..vessel.model import LENGTH_TOL, VesselConfig
 
 T = TypeVar("T")
@@ -96,7 +96,7 @@ def per_grid(store: dict, g: Grid, key: tuple, build: Callable[[], T]) -> T:
 def vessel_grid(cfg: VesselConfig, nr: int, nz: int) -> Grid:
     """The MAC grid of the vessel at NR x NZ (the OpenFOAM mesh's cells)."""
     lay = vessel_layout(cfg, nr, nz)
-    rf = np.array(_radial_faces(lay))
+    rf = np.array(radial_faces(lay))
     rc = 0.5 * (rf[1:] + rf[:-1])
     depth_f = np.array(lay.cell_depth_edges())
     yf = cfg.height - depth_f
@@ -154,8 +154,8 @@ def vessel_grid(cfg: VesselConfig, nr: int, nz: int) -> Grid:
     source = np.zeros((nzc, nrc))
     source_v = np.zeros((nzc, nrc))
     for s in (p.inlet1, p.inlet2):
-        layers = list(_source_layers(lay, s))
-        rings = _source_rings(lay, s)
+        layers = list(source_layers(lay, s))
+        rings = zone_rings(lay, s)
         vol = sum((yf[kk] - yf[kk + 1]) * ay[:rings].sum() for kk in layers)
         for kk in layers:
             source[kk, :rings] = s.velocity * s.area / (2 * math.pi) / vol

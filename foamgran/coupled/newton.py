@@ -60,7 +60,7 @@ class Controls:
     exact_below: float = 0.0
 
 
-def _rms(r: np.ndarray) -> float:
+def rms(r: np.ndarray) -> float:
     return float(np.linalg.norm(r) / math.sqrt(r.size))
 
 
@@ -98,7 +98,7 @@ def solve_stage(eq: Equations, x: np.ndarray, ctl: Controls, max_iter: int = 200
     T = _time_matrix(eq)
     t0 = time.perf_counter()
     r = eq.residual(x)
-    norm = _rms(r)
+    norm = rms(r)
     hist = [norm]
     it = 0
     dt = dt0
@@ -113,7 +113,7 @@ def solve_stage(eq: Equations, x: np.ndarray, ctl: Controls, max_iter: int = 200
         for _ in range(10):
             xt = _project(x + t * dx, eq.lay, a_min)
             rt = eq.residual(xt)
-            nt = _rms(rt)
+            nt = rms(rt)
             if np.isfinite(nt) and nt < norm:
                 accepted = True
                 break
@@ -152,7 +152,7 @@ def march(
     jac = ColouredJacobian(eq)
     T = _time_matrix(eq)
     t0 = time.perf_counter()
-    norm = _rms(eq.residual(x))
+    norm = rms(eq.residual(x))
     hist = [norm]
     dt, steps, its = dt0, 0, 0
     while norm > tol and steps < max_steps and dt > 1e-8:
@@ -165,7 +165,7 @@ def march(
 
         ry = step_residual(y)
         first = float(np.linalg.norm(ry))
-        solved = _rms(ry) <= tol
+        solved = rms(ry) <= tol
         for _ in range(newton_iter):
             its += 1
             dy = sparse_lu.solve(jac(y, None, picard=picard) + T / dt, -ry)
@@ -182,7 +182,7 @@ def march(
             else:
                 break
             y, ry = yt, rtt
-            if np.linalg.norm(ry) <= newton_tol * first or _rms(ry) <= tol:
+            if np.linalg.norm(ry) <= newton_tol * first or rms(ry) <= tol:
                 solved = True
                 break
         if not solved:
@@ -191,7 +191,7 @@ def march(
                 log(f"  d0 {eq.ph.d0:.3g} step {steps:3d} not solved, dt -> {dt:.3g}")
             continue
         x = y
-        norm = _rms(eq.residual(x))
+        norm = rms(eq.residual(x))
         hist.append(norm)
         if log:
             log(f"  d0 {eq.ph.d0:.3g} step {steps:3d} dt {dt:.3g} |R| {norm:.3e}")

@@ -7,7 +7,7 @@ from pathlib import Path
 from .. import toolchain
 from ..casefiles import read_meta
 from ..errors import UserError
-from ..runner import read_run
+from ..run_record import read_run
 from .summary import summary_header, write_summary
 
 

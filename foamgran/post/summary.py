@@ -1,10 +1,14 @@
-"""The part of summary.json every case kind shares (DESIGN section 4)."""
+"""summary.json: the part every case kind shares, written whole, and read back."""
 
 from __future__ import annotations
 
 import json
 import os
 from pathlib import Path
+
+from ..errors import UserError
+
+SUMMARY = Path("post") / "summary.json"
 
 
 def summary_header(meta: dict, run: dict, time: float | None) -> dict:
@@ -29,8 +33,16 @@ def summary_header(meta: dict, run: dict, time: float | None) -> dict:
 def write_summary(case: Path, s: dict) -> None:
     """CASE/post/summary.json, whole or not at all: a study reuses a case
     by that file, so a post cut short must not leave half of one."""
-    out = case / "post" / "summary.json"
+    out = case / SUMMARY
     out.parent.mkdir(exist_ok=True)
     tmp = out.with_suffix(".json.tmp")
     tmp.write_text(json.dumps(s, indent=1) + "\n")
     os.replace(tmp, out)
+
+
+def read_summary(case: Path) -> dict:
+    """CASE/post/summary.json (docs/cli.md lists its keys); UserError if the case has not been posted."""
+    f = case / SUMMARY
+    if not f.is_file():
+        raise UserError(f"CASE: {case} has no {SUMMARY}; run `foamgran post {case}` first")
+    return json.loads(f.read_text())

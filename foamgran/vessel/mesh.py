@@ -184,7 +184,7 @@ def _source_cell(layout: Layout, depth: float) -> int:
     raise AssertionError("unreachable: the rows cover the height")
 
 
-def _source_layers(layout: Layout, s: AxisSource) -> range:
+def source_layers(layout: Layout, s: AxisSource) -> range:
     """Cell layers (from the top) of an axis source's zone: the layer holding its
     depth, and with a zone_height every layer whose centre lies in [depth, depth + height]."""
     k0 = _source_cell(layout, s.depth)
@@ -195,7 +195,7 @@ def _source_layers(layout: Layout, s: AxisSource) -> range:
     return range(min([k0] + inside), max([k0] + inside) + 1)
 
 
-def _radial_faces(layout: Layout) -> list[float]:
+def radial_faces(layout: Layout) -> list[float]:
     """Radii of all radial cell faces from the axis to the widest column."""
     out = [layout.r_edges[0]]
     for i, n in enumerate(layout.r_cells):
@@ -204,13 +204,13 @@ def _radial_faces(layout: Layout) -> list[float]:
     return out
 
 
-def _source_rings(layout: Layout, s: AxisSource) -> int:
+def zone_rings(layout: Layout, s: AxisSource) -> int:
     """Cells from the axis in an axis source's zone: centres within zone_radius, or
     within the pipe radius when it is not given (at least the axis cell)."""
     if s.zone_radius is None:
         dr = layout.r_edges[1] / layout.r_cells[0]  # radial cell size next to the axis
         return source_rings(math.sqrt(s.area / math.pi), dr, layout.r_cells[0])
-    faces = _radial_faces(layout)
+    faces = radial_faces(layout)
     return max(1, sum(1 for a, b in zip(faces, faces[1:]) if 0.5 * (a + b) < s.zone_radius - LENGTH_TOL))
 
 
@@ -220,7 +220,7 @@ def _fits(cfg: VesselConfig, nr: int, nz: int) -> bool:
     if nr < n_cols or nz < n_rows:
         return False
     lay = _layout(cfg, nr, nz)
-    return not set(_source_layers(lay, cfg.ports.inlet1)) & set(_source_layers(lay, cfg.ports.inlet2))
+    return not set(source_layers(lay, cfg.ports.inlet1)) & set(source_layers(lay, cfg.ports.inlet2))
 
 
 def _next_fitting_nz(cfg: VesselConfig, nr: int, nz: int) -> int | None:
@@ -432,12 +432,12 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
     # Liquid inlets 1 and 2: the axis-adjacent cells within the pipe radius (or the
     # zone_radius) in one cell layer (or zone_height), as mass and momentum sources.
     cell_edges = lay.cell_depth_edges()
-    faces = _radial_faces(lay)
+    faces = radial_faces(lay)
     cell_sets = []
     for name in ("inlet1", "inlet2"):
         s = getattr(p, name)
-        n_ring = _source_rings(lay, s)
-        layers = _source_layers(lay, s)
+        n_ring = zone_rings(lay, s)
+        layers = source_layers(lay, s)
         r1 = faces[n_ring]  # outer radius of the source zone
         c0, c1 = cell_edges[layers[0]], cell_edges[layers[-1] + 1]
         vol_w = r1 * r1 * sc * (c1 - c0)  # prism of the axis cells and the rings beside them

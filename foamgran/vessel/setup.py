@@ -42,6 +42,9 @@ COUPLED_MAX_ITERATIONS = 5000
 # The most cells on which the coupled solver's first stage has converged
 # (README: on 72x164 it does not); finer set-ups get a note
 COUPLED_CONVERGED_GRID = (36, 82)
+# the coupled solver's first Mohr-Coulomb stage, solved from the slice balance's
+# column (a smaller d0 follows by arclength: no d0 continuation passes its folds)
+COUPLED_FIRST_D0 = 0.1  # 1/s
 DEFAULT_GRID = (36, 82)
 NU_S = 1e-3  # case 2 solid kinematic viscosity [m^2/s] (paper)
 D0 = 1e-5  # Mohr-Coulomb threshold rate [1/s], as for the channel
@@ -172,6 +175,7 @@ def parse_grid(text: str | None) -> tuple[int, int]:
 
 def vessel_spec_from_args(
     preset: str = "paper-case3",
+    *,
     phi: str | float | None = None,
     phi_wall: str | float | None = None,
     grid: str | None = None,
@@ -237,13 +241,11 @@ def _zoned(cfg: VesselConfig) -> bool:
 
 def _check_coupled(rheology: str, d0: float, regularisation: str, map_from: Path | None) -> None:
     """What the coupled solver cannot do (UserError names the flag)."""
-    from ..coupled.case_run import FIRST_D0
-
     if map_from is not None:
         raise UserError("--map-from: the coupled solver starts from the slice balance's column; "
                         "drop --map-from or use --solver granularTwoPhaseFoam")
-    if rheology == "MohrCoulomb" and d0 < FIRST_D0 and regularisation != "smooth":
-        raise UserError(f"--regularisation: the coupled solver follows the branch below d0 = {FIRST_D0:g} 1/s "
+    if rheology == "MohrCoulomb" and d0 < COUPLED_FIRST_D0 and regularisation != "smooth":
+        raise UserError(f"--regularisation: the coupled solver follows the branch below d0 = {COUPLED_FIRST_D0:g} 1/s "
                         "with the smooth form only (max has a kink where its Jacobian jumps); drop --regularisation "
                         "or give smooth")
 
@@ -302,26 +304,9 @@ def threshold_continuation(spec: VesselSpec) -> dict[str, float]:
             "d0_continuation_relax_alpha": D0_CONTINUATION_RELAX_ALPHA}
 
 
-def setup_vessel(
-    case: Path,
-    preset: str = "paper-case3",
-    phi: str | float | None = None,
-    phi_wall: str | float | None = None,
-    grid: str | None = None,
-    config: Path | None = None,
-    force: bool = False,
-    d0: str | float | None = None,
-    max_iterations: str | int | None = None,
-    regularisation: str | None = None,
-    map_from: Path | None = None,
-    eta_interpolation: str | None = None,
-    solver: str | None = None,
-    wall_cell_shear: str | None = None,
-) -> Path:
-    """map_from: a vessel case (or one of its time folders) whose fields start
-    this one (initial.py); solver: granularTwoPhaseFoam (None) or coupled."""
-    spec = vessel_spec_from_args(preset, phi, phi_wall, grid, config, d0, max_iterations, regularisation, map_from,
-                                 eta_interpolation, solver, wall_cell_shear)
+def setup_vessel(case: Path, spec: VesselSpec, force: bool = False) -> Path:
+    """Render, mesh (and with spec.map_from, map the start fields into) the case
+    of `spec` (vessel_spec_from_args) at `case`; an existing case only with force."""
     start = spec.map_from
     toolchain.require_runtime()
     build = toolchain.require_build()

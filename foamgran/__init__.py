@@ -40,7 +40,26 @@ _EXPORTS = {
     "RunError": "foamgran.errors",
 }
 
-__all__ = ["__version__", *_EXPORTS]
+__all__ = [
+    "ChannelSpec",
+    "RunError",
+    "RunResult",
+    "UserError",
+    "VesselConfig",
+    "VesselSpec",
+    "__version__",
+    "channel_spec_from_args",
+    "load_vessel_config",
+    "post_case",
+    "read_run",
+    "read_summary",
+    "run_case",
+    "setup_channel",
+    "setup_vessel",
+    "study_paper",
+    "sweep",
+    "vessel_spec_from_args",
+]
 
 if TYPE_CHECKING:
     from .channel.setup import setup_channel

@@ -142,6 +142,27 @@ def test_vessel_config_field_errors(tmp_path):
     assert not case.exists()
 
 
+@pytest.mark.parametrize(
+    "content, needle",
+    [
+        (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR\xff\xfe", "is not UTF-8"),  # a binary file
+        ("[vessel]\nheight = 12.5\n".encode("utf-16"), "is not UTF-8"),  # text, but not UTF-8
+        (b"[vessel\nheight = 12.5\n", "is not valid TOML"),
+        (b"[vessel]\nheight = = 12.5\n", "is not valid TOML"),
+        (b"[vessel]\nheight = 1\x00\n", "is not valid TOML"),  # UTF-8, but a control character
+    ],
+)
+def test_vessel_config_not_utf8_or_toml(tmp_path, content, needle):
+    bad = tmp_path / "bad.toml"
+    bad.write_bytes(content)
+    case = tmp_path / "v"
+    r = foamgran("setup", "vessel", case, "--config", bad)
+    assert_one_line_error(r, "--config")
+    assert needle in r.stderr and str(bad) in r.stderr, r.stderr
+    assert not case.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.toml"]
+
+
 def test_study_and_sweep_bad_input(tmp_path):
     assert_one_line_error(foamgran("study", "paper", tmp_path / "s", "--jobs", "0"), "--jobs")
     assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w"), "--vary")

@@ -86,6 +86,30 @@ def _print_warning(msg: str) -> None:
     print(msg, file=sys.stderr)
 
 
+def read_config_text(file: Path) -> str:
+    """The text of a case file; UserError (naming --config and the file) if it
+    cannot be read or is not UTF-8, as TOML requires."""
+    try:
+        raw = file.read_bytes()
+    except FileNotFoundError:
+        raise UserError(f"--config: {file} does not exist; give the path of a vessel TOML file") from None
+    except OSError as e:
+        raise UserError(f"--config: cannot read {file} ({e.strerror}); give a readable vessel TOML file") from None
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise UserError(f"--config: {file} is not UTF-8 text ({e.reason} at byte {e.start}); "
+                        "give a vessel TOML file (TOML is UTF-8)") from None
+
+
+def _parse_toml(file: Path, text: str) -> dict:
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        problem = " ".join(str(e).split())  # one line
+        raise UserError(f"--config: {file} is not valid TOML ({problem}); fix the syntax") from None
+
+
 def load_vessel_config(path: Path | None, warn: Callable[[str], None] = _print_warning) -> VesselConfig:
     """Read and validate a vessel case file (None = the default vessel, DESIGN 3.4).
 
@@ -94,16 +118,7 @@ def load_vessel_config(path: Path | None, warn: Callable[[str], None] = _print_w
     """
     file = DEFAULT_CONFIG if path is None else Path(path)
     label = "default" if path is None else str(file)
-    try:
-        text = file.read_text()
-    except FileNotFoundError:
-        raise UserError(f"--config: {file} does not exist; give the path of a vessel TOML file") from None
-    except OSError as e:
-        raise UserError(f"--config: cannot read {file} ({e.strerror}); give a readable vessel TOML file") from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as e:
-        raise UserError(f"--config: {file} is not valid TOML ({e}); fix the syntax") from None
+    data = _parse_toml(file, read_config_text(file))
     cfg = parse_vessel_config(data, label)
     msg = side_flow_warning(cfg)
     if msg:

@@ -25,7 +25,7 @@ from ..errors import UserError
 from ..params import (WALL_CELL_SHEARS, friction_angles, parse_choice, parse_count, parse_eta_interpolation,
                       parse_float, parse_regularisation, parse_wall_cell_shear, require_positive)
 from ..paths import TEMPLATES_DIR
-from .config import DEFAULT_CONFIG, load_vessel_config, with_inlet_solid_pressure
+from .config import DEFAULT_CONFIG, load_vessel_config, read_config_text, with_inlet_solid_pressure
 from .initial import MappedStart, continuation_start, map_fields, mapped_start
 from .mesh import vessel_mesh_context
 from .model import VesselConfig
@@ -312,7 +312,7 @@ def setup_vessel(case: Path, spec: VesselSpec, force: bool = False) -> Path:
     build = toolchain.require_build()
     env = toolchain.run_env(build)
     ctx = template_context(spec) | {"appbin": str(build.appbin), "libbin": str(build.libbin)}
-    config_text = spec.config_file.read_text()
+    config_text = read_config_text(spec.config_file)
 
     def fill(tmp: Path) -> None:
         render_tree(TEMPLATES_DIR / "vessel", tmp, ctx)

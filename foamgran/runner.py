@@ -23,6 +23,7 @@ from pathlib import Path
 from . import toolchain
 from .casefiles import read_meta, run_utility
 from .errors import UserError
+from .foamfiles import read_entry, write_dictionary
 from .run_record import RUN_META, Progress, RunResult, keep_previous, latest_time, write_run, written_times
 from .signals import signals_deferred, signals_held, unblock_stop_signals
 
@@ -42,8 +43,9 @@ _DRIFT = re.compile(r"^Drift over (\d+) iterations: P (\S+)")
 
 
 def _max_iterations(case: Path) -> int:
-    m = re.search(r"^endTime\s+(\d+)", (case / "system" / "controlDict").read_text(), re.M)
-    return int(m.group(1)) if m else 0
+    """The iteration cap: controlDict's endTime (one time step is one iteration)."""
+    end = read_entry(case / "system" / "controlDict", "endTime", default=0)
+    return int(end) if isinstance(end, int | float) else 0
 
 
 @dataclass
@@ -286,8 +288,5 @@ def _reconstruct_newer(case: Path, env: dict[str, str]) -> None:
 def _write_decompose_dict(case: Path, np: int) -> None:
     # Debian's v1912 ships only a dummy scotch; both our geometries are tall
     # (y up), so slabs along y keep the subdomain interfaces short.
-    (case / "system" / "decomposeParDict").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
-        f"numberOfSubdomains {np};\nmethod simple;\n"
-        f"coeffs {{ n (1 {np} 1); delta 0.001; }}\n"
-    )
+    write_dictionary(case / "system" / "decomposeParDict",
+                     {"numberOfSubdomains": np, "method": "simple", "coeffs": {"n": [1, np, 1], "delta": 0.001}})

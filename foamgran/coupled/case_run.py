@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import json
 import math
-import re
 import shutil
 import time
 import warnings
@@ -28,6 +27,7 @@ from typing import Callable, TextIO
 import numpy as np
 
 from ..errors import UserError
+from ..foamfiles import read_entry
 from ..run_record import RUN_META, Progress, RunResult, keep_previous, write_run, written_times
 from ..vessel.config import load_vessel_config, with_inlet_solid_pressure
 from ..vessel.setup import CONFIG_COPY, COUPLED_FIRST_D0, PRESETS
@@ -102,8 +102,8 @@ def case_physics(case: Path, params: dict):
 
 def _h_ref(case: Path) -> float:
     """The height of p_rgh's reference point (constant/twoPhaseProperties hRef)."""
-    m = re.search(r"^hRef\s+\(\s*\S+\s+(\S+)\s+\S+\s*\)", (case / "constant" / "twoPhaseProperties").read_text(), re.M)
-    return float(m.group(1)) if m else 0.0
+    h = read_entry(case / "constant" / "twoPhaseProperties", "hRef")
+    return float(h[1]) if h is not None else 0.0
 
 
 def _latest_state(case: Path) -> tuple[int, dict] | None:

@@ -2,7 +2,8 @@
 
 The coupled solver's MAC grid is the OpenFOAM mesh's cells (grid.py), so every
 OpenFOAM cell is one (k, i) of the grid; the match is made by cell centre, read
-from the ascii polyMesh that blockMesh wrote. Written (what granularTwoPhaseFoam
+from the polyMesh that blockMesh wrote (read, and the fields written, through
+foamgran.foamfiles). Written (what granularTwoPhaseFoam
 writes and post, foamToVTK and liquorPath read): alpha.solid, P, p_rgh, p,
 U.solid and U.liquid at cell centres (face velocities averaged to the centre;
 the imposed superficial liquid velocities at the screens and inlet 3 divided by
@@ -15,7 +16,6 @@ The whole state vector goes with it (uniform/coupled.npz) so that a run can go o
 
 from __future__ import annotations
 
-import re
 import shutil
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -23,11 +23,17 @@ from pathlib import Path
 
 import numpy as np
 
+from ..foamfiles import read_boundary, read_list, write_dictionary, write_field
 from .equations import G, Equations, fields
 from .grid import INLET3, SCREEN, Grid
 
 STATE_FILE = "coupled.npz"
 CONSTRAINT_TYPES = ("wedge", "empty")
+# dimension sets [kg m s K mol A cd]
+DIMLESS = (0, 0, 0, 0, 0, 0, 0)
+PRESSURE = (1, -1, -2, 0, 0, 0, 0)
+VELOCITY = (0, 1, -1, 0, 0, 0, 0)
+FLUX = (0, 3, -1, 0, 0, 0, 0)
 
 
 @dataclass(frozen=True)
@@ -54,24 +60,12 @@ class FoamMesh:
         return len(self.cell_centres)
 
 
-def _list_body(text: str) -> str:
-    """The text between the outer parentheses of an OpenFOAM list file."""
-    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
-    text = re.sub(r"FoamFile\s*\{.*?\}", "", text, count=1, flags=re.S)
-    text = re.sub(r"//[^\n]*", "", text)
-    return text[text.index("(") + 1 : text.rindex(")")]
-
-
-def _ints(path: Path) -> np.ndarray:
-    return np.array(_list_body(path.read_text()).split(), dtype=np.int64)
-
-
 def read_mesh(case: Path) -> FoamMesh:
     poly = case / "constant" / "polyMesh"
-    pts = np.array([p.split() for p in re.findall(r"\(([^()]+)\)", _list_body((poly / "points").read_text()))], dtype=float)
-    faces = [[int(v) for v in f.split()] for f in re.findall(r"\d+\(([^()]*)\)", _list_body((poly / "faces").read_text()))]
-    owner = _ints(poly / "owner")
-    neighbour = _ints(poly / "neighbour")
+    pts = np.asarray(read_list(poly / "points"), dtype=float)
+    faces = [np.asarray(f, dtype=np.int64) for f in read_list(poly / "faces")]
+    owner = np.asarray(read_list(poly / "owner"), dtype=np.int64)
+    neighbour = np.asarray(read_list(poly / "neighbour"), dtype=np.int64)
     centres = np.empty((len(faces), 3))
     areas = np.empty((len(faces), 3))
     sizes = np.array([len(f) for f in faces])
@@ -89,11 +83,8 @@ def read_mesh(case: Path) -> FoamMesh:
     np.add.at(cnt, owner, 1)
     np.add.at(acc, neighbour, centres[: len(neighbour)])
     np.add.at(cnt, neighbour, 1)
-    body = (poly / "boundary").read_text()
-    patches = tuple(
-        Patch(m.group(1), m.group(2), int(m.group(4)), int(m.group(3)))
-        for m in re.finditer(r"(\w+)\s*\{[^}]*?type\s+(\w+);[^}]*?nFaces\s+(\d+);[^}]*?startFace\s+(\d+);[^}]*\}", body)
-    )
+    patches = tuple(Patch(name, str(d["type"]), int(d["startFace"]), int(d["nFaces"]))
+                    for name, d in read_boundary(poly / "boundary"))
     return FoamMesh(owner, neighbour, centres, areas, acc / cnt[:, None], patches)
 
 
@@ -171,33 +162,16 @@ def liquid_face_flux(mesh: FoamMesh, gm: GridMatch, ufr: np.ndarray, ufy: np.nda
     return phi
 
 
-def _scalars(values: np.ndarray) -> str:
-    # (Python floats: formatting NumPy scalars one by one is ~3x slower)
-    return f"nonuniform List<scalar>\n{len(values)}\n(\n" + "\n".join(map("{:.10g}".format, np.asarray(values).tolist())) + "\n)"
-
-
-def _vectors(values: np.ndarray) -> str:
-    rows = "\n".join(map("({:.10g} {:.10g} {:.10g})".format, *np.asarray(values).T.tolist()))
-    return f"nonuniform List<vector>\n{len(values)}\n(\n{rows}\n)"
-
-
-def _header(cls: str, name: str, time_name: str) -> str:
-    return (f"FoamFile\n{{\n    version     2.0;\n    format      ascii;\n    class       {cls};\n"
-            f"    location    \"{time_name}\";\n    object      {name};\n}}\n"
-            "// Written by foamgran's coupled solver (foamgran.coupled.foam_fields)\n\n")
-
-
-def _boundary(mesh: FoamMesh, face_values: Callable[[Patch], str], surface: bool = False) -> str:
+def _boundary(mesh: FoamMesh, face_values: Callable[[Patch], np.ndarray], surface: bool = False) -> dict:
     """boundaryField: constraint patches keep their type (a surface field's with its
     values, which OpenFOAM requires), every other patch is calculated."""
-    parts = []
+    out: dict[str, dict] = {}
     for p in mesh.patches:
         if p.kind in CONSTRAINT_TYPES:
-            value = f"\n        value           {face_values(p)};" if surface else ""
-            parts.append(f"    {p.name}\n    {{\n        type            {p.kind};{value}\n    }}")
+            out[p.name] = {"type": p.kind, "value": face_values(p)} if surface else {"type": p.kind}
         else:
-            parts.append(f"    {p.name}\n    {{\n        type            calculated;\n        value           {face_values(p)};\n    }}")
-    return "boundaryField\n{\n" + "\n".join(parts) + "\n}\n"
+            out[p.name] = {"type": "calculated", "value": face_values(p)}
+    return out
 
 
 def write_time(case: Path, time_name: str, eq: Equations, x: np.ndarray, mesh: FoamMesh, gm: GridMatch,
@@ -223,30 +197,24 @@ def write_time(case: Path, time_name: str, eq: Equations, x: np.ndarray, mesh: F
     if out.exists():
         shutil.rmtree(out)
     out.mkdir()
-    scalars = {"alpha.solid": (a, "[0 0 0 0 0 0 0]"), "P": (ph.P(a), "[1 -1 -2 0 0 0 0]"),
-               "p_rgh": (p_rgh, "[1 -1 -2 0 0 0 0]"), "p": (p, "[1 -1 -2 0 0 0 0]")}
+    scalars = {"alpha.solid": (a, DIMLESS), "P": (ph.P(a), PRESSURE), "p_rgh": (p_rgh, PRESSURE), "p": (p, PRESSURE)}
     for name, (vals, dims) in scalars.items():
-        body = _boundary(mesh, lambda pt, vals=vals: _scalars(vals[owner[pt.start : pt.start + pt.size]]))
-        (out / name).write_text(_header("volScalarField", name, time_name) + f"dimensions      {dims};\n\n"
-                                f"internalField   {_scalars(vals)};\n\n" + body)
+        write_field(out / name, "volScalarField", dims, vals,
+                    _boundary(mesh, lambda pt, vals=vals: vals[owner[pt.start : pt.start + pt.size]]), time_name)
     for name, vals in (("U.solid", us), ("U.liquid", uf)):
-        body = _boundary(mesh, lambda pt, vals=vals: _vectors(vals[owner[pt.start : pt.start + pt.size]]))
-        (out / name).write_text(_header("volVectorField", name, time_name) + "dimensions      [0 1 -1 0 0 0 0];\n\n"
-                                f"internalField   {_vectors(vals)};\n\n" + body)
+        write_field(out / name, "volVectorField", VELOCITY, vals,
+                    _boundary(mesh, lambda pt, vals=vals: vals[owner[pt.start : pt.start + pt.size]]), time_name)
     phi = liquid_face_flux(mesh, gm, v["ufr_faces"], v["ufy_faces"])
     n_int = len(mesh.neighbour)
     # (empty patches hold no faces of the finite-volume mesh)
-    body = _boundary(mesh, lambda pt: _scalars(phi[pt.start : pt.start + pt.size] if pt.kind != "empty" else phi[:0]),
-                     surface=True)
-    (out / "phi.liquid").write_text(_header("surfaceScalarField", "phi.liquid", time_name)
-                                    + "dimensions      [0 3 -1 0 0 0 0];\n\n"
-                                    f"internalField   {_scalars(phi[:n_int])};\n\n" + body)
+    write_field(out / "phi.liquid", "surfaceScalarField", FLUX, phi[:n_int],
+                _boundary(mesh, lambda pt: phi[pt.start : pt.start + pt.size] if pt.kind != "empty" else phi[:0],
+                          surface=True), time_name)
     (out / "uniform").mkdir()
     # the time's index (foamToVTK names its files by it), as OpenFOAM writes it
-    (out / "uniform" / "time").write_text(
-        _header("dictionary", "time", f"{time_name}/uniform")
-        + f"value           {time_name};\nname            \"{time_name}\";\nindex           {time_name};\n"
-        "deltaT          1;\ndeltaT0         1;\n")
+    write_dictionary(out / "uniform" / "time", {"value": int(time_name), "name": f'"{time_name}"',
+                                                "index": int(time_name), "deltaT": 1, "deltaT0": 1},
+                     location=f"{time_name}/uniform")
     np.savez(out / "uniform" / STATE_FILE, x=x, **{key: np.array(val) for key, val in state.items()})
     final = case / time_name
     if final.exists():

@@ -4,7 +4,7 @@ Everything (config, preset, angles, grid against the ports) is validated before 
 file is written; the case is built in a hidden sibling folder and renamed into
 place (foamgran.casefiles.create_case).
 
-Presets (DESIGN 3.4):
+Presets:
   paper-case2  viscous chips (nu_s = 1e-3 m^2/s); inlet solid pressure from the EOS,
                whatever the file says;
   paper-case3  Mohr-Coulomb chips, phi = 45 deg unless --phi; inlet solid pressure
@@ -32,44 +32,26 @@ from .model import VesselConfig
 from .solver_values import solver_template_values
 
 SOLVER = "granularTwoPhaseFoam"
-# --solver: the OpenFOAM solver (default) or the coupled Newton solver of
-# foamgran.coupled, run in Python on the same case (the mesh and the fields it
-# writes are OpenFOAM's, so post reads both alike)
+# --solver: OpenFOAM's solver (default) or foamgran.coupled's Newton solver, on the same case files
 SOLVERS = (SOLVER, "coupled")
-# the coupled solver's cap on Newton iterations (linear solves), all stages
-# together: 18x41 paper-case3 takes ~230, 36x82 ~730 (README, coupled)
-COUPLED_MAX_ITERATIONS = 5000
-# The most cells on which the coupled solver's first stage has converged
-# (README: on 72x164 it does not); finer set-ups get a note
-COUPLED_CONVERGED_GRID = (36, 82)
-# the coupled solver's first Mohr-Coulomb stage, solved from the slice balance's
-# column (a smaller d0 follows by arclength: no d0 continuation passes its folds)
-COUPLED_FIRST_D0 = 0.1  # 1/s
+# Why each number below is what it is: docs/notebook/2026-12-23-vessel-setup-constants.md
+COUPLED_MAX_ITERATIONS = 5000  # Newton iterations, all stages: ~20x what 18x41 case 3 takes (~230)
+COUPLED_CONVERGED_GRID = (36, 82)  # finest coupled case 3 converged without source zones; finer: a note
+COUPLED_FIRST_D0 = 0.1  # 1/s: coupled case 3's first stage; a smaller d0 follows by arclength (folds)
 DEFAULT_GRID = (36, 82)
 NU_S = 1e-3  # case 2 solid kinematic viscosity [m^2/s] (paper)
 D0 = 1e-5  # Mohr-Coulomb threshold rate [1/s], as for the channel
 MAX_ITERATIONS = 20000  # default iteration cap
-# Mohr-Coulomb below this d0 (a mostly plastic bed) runs a continuation in d0
-# (solver SIMPLE.thresholdContinuation): converged at D0_CONTINUATION_FROM,
-# then d0 divided by D0_CONTINUATION_FACTOR at each convergence down to the
-# case's d0. From the start, d0 <= 0.01 1/s does not converge
-# (benchmarks/vessel_case3_d0.txt); 0.1 converges from the start. With the
-# stages relaxed as the last, factor 100 (0.1, 1e-3, 1e-5) took 62573
-# iterations on 18x41, factor 10 105338.
+# Mohr-Coulomb below D0_CONTINUATION_FROM runs a continuation in d0: from the start only d0 >= 0.1 1/s
+# converges (benchmarks/vessel_case3_d0.txt)
 D0_CONTINUATION_FROM = 0.1  # 1/s
-D0_CONTINUATION_FACTOR = 100
-# The stages before the last run without momentum or r_s relaxation (their
-# answer is only the start of the next stage): on 18x41 case 3 this cuts the
-# run from 60046 to 25019 iterations (62573 with the old 5000-iteration
-# start-up). The last, mostly plastic stage keeps 0.7 and 0.3: without
-# relaxation it circles (benchmarks/vessel_case3_relax.txt).
+D0_CONTINUATION_FACTOR = 100  # d0 / 100 per stage: 40 % fewer iterations than / 10 on 18x41
+# the stages before the last are only a start for the next: unrelaxed (2.4x fewer iterations on 18x41);
+# the last keeps the template's relaxation, without which it circles
 D0_CONTINUATION_RELAX_U = 1.0
 D0_CONTINUATION_RELAX_ALPHA = 1.0
 MC_MAX_ITERATIONS = 200000  # cap for paper-case3: all the continuation stages
-# The most cells on which a Mohr-Coulomb vessel has met its criterion below
-# D0_CONTINUATION_FROM (18x41; README, case 3: on 36x82 and 72x164 a stage
-# after the first stalls; so do 36x41 and 18x82). Set-ups with more cells get
-# a note, so that nobody waits hours for a convergence no one has seen.
+# finest grid on which the continuation below D0_CONTINUATION_FROM has met its criterion; finer: a note
 MC_CONVERGED_GRID = (18, 41)
 CONFIG_COPY = "vessel.toml"  # the case file, kept in the case for the record
 
@@ -83,9 +65,8 @@ class Preset:
     max_iterations: int = MAX_ITERATIONS  # default iteration cap
 
 
-# Mohr-Coulomb: solid continuity as a bed-stress correction (the r_s transport
-# packs the bed into a jam, benchmarks/vessel_case3_attempts.txt), with small
-# r_s steps for the first iterations.
+# Mohr-Coulomb: solid continuity as a bed-stress correction (the r_s transport packs the bed into a
+# jam), with small r_s steps for the first iterations
 MOHR_COULOMB_NUMERICS = (
     ("bed_stress_correction", "yes"),
     ("startup_iterations", 1000),
@@ -94,34 +75,17 @@ MOHR_COULOMB_NUMERICS = (
     ("relax_alpha", 0.3),
     ("max_delta_alpha", 0.05),
     ("solver_rel_tol", "1e-4"),
-    # the inflow cells carry the imposed inlet load: without it the amount of
-    # solid in the vessel, and so the level of P, depends on the initial r_s
+    # the inflow cells carry the imposed inlet load: else the level of P depends on the initial r_s
     ("inlet_load", "yes"),
-    # a last stage caught in a two-iteration cycle gets a smaller momentum
-    # relaxation (SIMPLE.cycleDamping): phi = 20 deg on 18x41 circled there
-    # for 90000 iterations at 0.7 and converges at 40530 with 0.7 -> 0.343;
-    # phi = 10 and 45 deg never trigger it (17254 and 25018 iterations
-    # either way; docs/vessel_case3_notebook.md, "A two-iteration cycle")
+    # a last stage caught in a two-iteration cycle gets a smaller momentum relaxation (phi = 20 deg)
     ("cycle_damping_window", 200),
 )
 
-# Viscous: r_s relaxed 0.1 (template default 0.3). At 0.3 the 72x164 grid
-# settles into an r_s oscillation along the axis below liquid inlet 1 (solid
-# continuity error ~3 after 3000 iterations); 0.1 converges there and costs
-# nothing on the coarser grids (18x41: 727 against 719 iterations).
-# Anderson mixing of the last 6 iterates from iteration 100 on (solver
-# SIMPLE.anderson), with the change tolerances 10x below the template's: a
-# third of the iterations (72x164: 765 against 2143) to a state nearer the
-# fixed point than the plain run's. At the template's tolerances the mixed
-# run stops after 722 iterations but 0.04 % of max P from a run converged
-# 100x tighter, the plain run 0.02 %, the preset 0.013 %
-# (benchmarks/vessel_case2_grids.txt).
+# Viscous: r_s relaxed 0.1, not the template's 0.3 (at 0.3 72x164 oscillates below inlet 1); Anderson
+# mixing from iteration 100 with 10x tighter change tolerances (a third of the iterations on 72x164,
+# nearer the fixed point: benchmarks/vessel_case2_grids.txt)
 VISCOUS_NUMERICS = (
-    # The level of r_s P from the inflow's load (SIMPLE.inletLoad with the r_s
-    # transport, inletLoadShift.H) after 100 iterations (from the first one
-    # 36x82 diverged): without it the answer depends on the start, r_s 0.5
-    # instead of 0.42 puts P 26 % of max P higher on 18x41
-    # (benchmarks/vessel_case2_start.txt)
+    # the level of P from the inflow's load after 100 iterations: else the answer depends on the start
     ("inlet_load", "yes"),
     ("startup_iterations", 100),
     ("relax_alpha", 0.1),

@@ -44,7 +44,8 @@ def one(tmp: Path, **flags) -> dict:
 def table(title: str, rows: list[dict], key: str) -> None:
     j3, j9 = janssen_pressure(np.array([3.0, 9.0]), 2.0, 30.0, 1132.4)
     print(f"\n{title}  (Janssen K=1: P3 = {j3 / 1e3:.2f} kPa, P9 = {j9 / 1e3:.2f} kPa)")
-    print(f"| {key} | converged | iterations | P(3 m) kPa | P(9 m) kPa | P(9 m)/Janssen | core spread | wall cell v / centre v |")
+    print(f"| {key} | converged | iterations | P(3 m) kPa | P(9 m) kPa | P(9 m)/Janssen | core spread | wall cell v / "
+          "centre v |")
     print("|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r[key]} | {r['converged']} | {r['iterations']} | {r['P3_Pa'] / 1e3:.2f} | {r['P9_Pa'] / 1e3:.2f} | "

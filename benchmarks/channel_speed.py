@@ -71,11 +71,13 @@ def main() -> int:
         for grid in a.grids.split(","):
             case = Path(tmp) / f"c{grid}"
             spec = channel_spec_from_args(phi=a.phi, cells=grid, **numerics)
-            stats, results = timed_runs(lambda: setup_channel(case, spec, force=True), a.repeat, grid)
+            stats, results = timed_runs(lambda case=case, spec=spec: setup_channel(case, spec, force=True), a.repeat,
+                                        grid)
             rows.append({"grid": grid, "cells": spec.nx * spec.ny,
                          "converged": all(r.converged for r in results)} | stats)
     print(f"\nChannel phi = {a.phi}, D = 2 m, H = 12 m, serial; median of {a.repeat} runs ({load_note()})")
-    print("| grid | cells | converged | iterations | wall time (s) median [min-max] | ms/iteration | iterations ratio |")
+    print("| grid | cells | converged | iterations | wall time (s) median [min-max] | ms/iteration "
+          "| iterations ratio |")
     print("|---|---|---|---|---|---|---|")
     prev = None
     for r in rows:

@@ -27,15 +27,15 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from vessel_case3_stages import zones_config  # the benchmark beside this one
 
 from foamgran.coupled import sparse_lu
+from foamgran.coupled.case_run import solve_first_stage
 from foamgran.coupled.equations import Equations
 from foamgran.coupled.grid import vessel_grid
 from foamgran.coupled.jacobian import ColouredJacobian
-from foamgran.coupled.case_run import solve_first_stage
 from foamgran.coupled.start import physics_for
 from foamgran.vessel.config import load_vessel_config
-from vessel_case3_stages import zones_config  # the benchmark beside this one
 
 
 def jacobian(grid: str, zones: Path):
@@ -77,7 +77,8 @@ def main() -> int:
         raise SystemExit("lu_backends: python-mumps is not installed (scripts/bootstrap.sh installs it)")
     print(f"coupled Jacobian (paper-case3, zones, without the slip, at the converged d0 = 0.1 state), sparse LU "
           f"(MUMPS ordering {sparse_lu.ORDERING}); median [min-max] of {a.repeat}, "
-          f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}, load average {os.getloadavg()[0]:.1f} at the start")
+          f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}, load average {os.getloadavg()[0]:.1f} at the "
+          "start")
     print("| grid | unknowns | nonzeros of A | backend | factorisation (s) | solve (s) | relative residual |")
     print("|---|---|---|---|---|---|---|")
     tmp = tempfile.TemporaryDirectory(prefix="foamgran-lu-")

@@ -21,8 +21,8 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-
 from channel_speed import load_note, time_cell, timed_runs  # the benchmark beside this one
+
 from foamgran.post.dispatch import post_case
 from foamgran.study.report import grid_study
 from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
@@ -41,8 +41,9 @@ def main() -> int:
         for grid in a.grids.split(","):
             nr, nz = (int(v) for v in grid.split("x"))
             case = Path(tmp) / f"c{grid}"
-            stats, results = timed_runs(lambda: setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid=grid), force=True),
-                                        a.repeat, grid)
+            spec = vessel_spec_from_args(preset="paper-case2", grid=grid)
+            stats, results = timed_runs(lambda case=case, spec=spec: setup_vessel(case, spec, force=True), a.repeat,
+                                        grid)
             s = post_case(case)
             summaries[grid] = s
             grid_cases.append((grid, (nr, nz)))
@@ -68,7 +69,8 @@ def main() -> int:
         g = grid["grids"]
 
         def steps(v: list[float]) -> str:
-            return ", ".join(f"{g0} -> {g1}: {b / a_ - 1:+.2%}" for g0, g1, a_, b in zip(g, g[1:], v, v[1:]))
+            return ", ".join(f"{g0} -> {g1}: {b / a_ - 1:+.2%}"
+                             for g0, g1, a_, b in zip(g, g[1:], v, v[1:], strict=False))
 
         print("\nChange of the inlet-outlet p difference per refinement: " + steps(grid["dp"]))
         print("The same without the liquid's hydrostatic head: " + steps(grid["dp_excess"])

@@ -29,11 +29,11 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from vessel_case3_attempts import edit_file  # the benchmark beside this one
 
 from foamgran.post.dispatch import post_case
 from foamgran.runner import run_case
 from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
-from vessel_case3_attempts import edit_file  # the benchmark beside this one
 
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
 
@@ -68,7 +68,8 @@ def main() -> int:
 
         def case(name: str, grid: str, level: bool = True, r_s: float | None = None,
                  map_from: Path | None = None) -> Path:
-            c = setup_vessel(root / name.replace(" ", "_"), vessel_spec_from_args(preset="paper-case2", grid=grid, map_from=map_from))
+            spec = vessel_spec_from_args(preset="paper-case2", grid=grid, map_from=map_from)
+            c = setup_vessel(root / name.replace(" ", "_"), spec)
             if r_s is not None:
                 _uniform_start(c, r_s)
             return c if level else _no_level(c)

@@ -43,8 +43,8 @@ from foamgran.post.dispatch import post_case
 from foamgran.runner import run_case
 from foamgran.study.study import mean_P_below
 from foamgran.vessel.config import load_vessel_config
-from foamgran.vessel.slice_balance import liquid_flow_down, slice_profile
 from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
+from foamgran.vessel.slice_balance import liquid_flow_down, slice_profile
 
 ALPHA_MAX = 0.8
 DEPTHS = (0.5, 3.0, 6.0, 9.0, 11.5)
@@ -62,7 +62,8 @@ VARIANTS: list[tuple[str, dict, dict]] = [
      TRANSPORT | {"transposeStress": "no", "maxDeltaAlpha": "1e-3"}),
     ("transport, no transpose, d0 = 1e2", {"d0": "1e2"}, TRANSPORT | {"transposeStress": "no"}),
     ("transport, no transpose, d0 = 1e3", {"d0": "1e3"}, TRANSPORT | {"transposeStress": "no"}),
-    ("r_s frozen at the slice balance", {}, TRANSPORT | {"transposeStress": "no", "maxDeltaAlpha": "1e-7", "slice": "45"}),
+    ("r_s frozen at the slice balance", {}, TRANSPORT | {"transposeStress": "no", "maxDeltaAlpha": "1e-7",
+                                                         "slice": "45"}),
     ("bed-stress correction, no transpose stress", {}, {"transposeStress": "no"}),
     ("bed-stress correction (the preset)", {}, {}),
 ]
@@ -198,7 +199,8 @@ def main() -> int:
         for name, flags, switches in VARIANTS:
             rows.append(one(Path(t), name, flags, switches, a.grid, a.cap))
             print(f"  done: {name}: {rows[-1]['status']}", file=sys.stderr, flush=True)
-    print(f"paper-case3 (phi = phi_w = 45 deg unless stated, d0 = 1e-5 1/s unless stated), grid {a.grid}, cap {a.cap} iterations")
+    print(f"paper-case3 (phi = phi_w = 45 deg unless stated, d0 = 1e-5 1/s unless stated), grid {a.grid}, cap {a.cap} "
+          "iterations")
     print("| variant | end | iterations | time s | mid-radius r_s at bound | solid continuity error | "
           + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " |")
     print("|---" * (6 + len(DEPTHS)) + "|")
@@ -211,7 +213,7 @@ def main() -> int:
               f"{r['continuity_error']:.2g} | " + " | ".join(cells) + " |")
     for r in ratio_rows:
         print(f"\n{r['variant']}: solid speed on mid-radius / speed solid continuity needs, at "
-              + ", ".join(f"{d:g} m: {v:.2f}" for d, v in zip(DEPTHS, r["speed_over_continuity"])))
+              + ", ".join(f"{d:g} m: {v:.2f}" for d, v in zip(DEPTHS, r["speed_over_continuity"], strict=False)))
     if a.json:
         a.json.write_text(json.dumps(rows, indent=1))
     return 0

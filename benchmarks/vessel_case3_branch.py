@@ -43,16 +43,19 @@ def _progress(msg: str) -> None:
 def _summary(grid: str, d0_natural: float, br: Branch) -> None:
     pts = br.points
     first = next((j for j, p in enumerate(pts) if p.loose), None)
-    print(f"{grid}: d0 continuation's last converged stage {d0_natural:.4g}; branch: {len(pts) - 1} steps, {br.seconds:.0f} s, ended: {br.ended}")
+    print(f"{grid}: d0 continuation's last converged stage {d0_natural:.4g}; branch: {len(pts) - 1} steps, "
+          f"{br.seconds:.0f} s, ended: {br.ended}")
     if first is not None:
         p = pts[first]
         cell = p.loose[0]
         # how far that cell's r_s falls before d0 moves by 1 %
         d_end = next((q for q in pts[first:] if abs(q.d0 / p.d0 - 1) > 0.01), pts[-1])
-        print(f"  first loose cell {cell} (row from the top, column from the axis) at d0 {p.d0:.5g}; r_s min {p.r_s_min:.4f} there, {d_end.r_s_min:.4f} when d0 has moved 1 % (at {d_end.d0:.5g})")
+        print(f"  first loose cell {cell} (row from the top, column from the axis) at d0 {p.d0:.5g}; r_s min "
+              f"{p.r_s_min:.4f} there, {d_end.r_s_min:.4f} when d0 has moved 1 % (at {d_end.d0:.5g})")
     print(f"  turning points of d0: {', '.join(f'{f:.5g}' for f in br.folds) or 'none'}")
     low = min(pts, key=lambda p: p.d0)
-    print(f"  smallest d0 on the branch: {low.d0:.5g}; there {len(low.loose)} loose cells, r_s min {low.r_s_min:.4f}: {_cells(low.loose)}")
+    print(f"  smallest d0 on the branch: {low.d0:.5g}; there {len(low.loose)} loose cells, r_s min {low.r_s_min:.4f}: "
+          f"{_cells(low.loose)}")
 
 
 def _cells(cells: tuple[tuple[int, int], ...]) -> str:
@@ -72,7 +75,8 @@ def main() -> None:
     ap.add_argument("--start", default="first-stage", choices=("natural", "first-stage"))
     ap.add_argument("--ds-max", type=float, default=5.0, help="largest arclength step (scaled unknowns)")
     args = ap.parse_args()
-    print(f"paper-case3, coupled equations, smooth regularisation, corner eta: {args.eta_mean} mean; start: {args.start}; ds_max {args.ds_max:g}")
+    print(f"paper-case3, coupled equations, smooth regularisation, corner eta: {args.eta_mean} mean; start: "
+          f"{args.start}; ds_max {args.ds_max:g}")
     warnings.filterwarnings("ignore", category=RuntimeWarning)
     cfg = load_vessel_config(None, warn=lambda m: None)
     branches: dict[str, Branch] = {}
@@ -88,11 +92,13 @@ def main() -> None:
             print(f"{grid}: the first stage did not converge; no branch to follow")
             continue
         eq = eq.with_physics(replace(eq.ph, smooth=True))
-        br = follow_branch(eq, x, cfg.height, max_steps=args.max_steps, ds_max=args.ds_max, max_folds=args.max_folds, log=_progress)
+        br = follow_branch(eq, x, cfg.height, max_steps=args.max_steps, ds_max=args.ds_max, max_folds=args.max_folds,
+                           log=_progress)
         branches[grid] = br
         _summary(grid, done[-1].d0, br)
         its = sum(s.iterations for s in done)
-        print(f"  wall time: start {t_start:.0f} s ({len(done)} stage(s), {its} Newton iterations) + branch {br.seconds:.0f} s"
+        print(f"  wall time: start {t_start:.0f} s ({len(done)} stage(s), {its} Newton iterations) + branch "
+              f"{br.seconds:.0f} s"
               f" ({sum(p.iterations for p in br.points)} corrector iterations)")
         if br.ended == "d0 reached":
             e = eq.with_physics(replace(eq.ph, d0=br.points[-1].d0))
@@ -103,8 +109,11 @@ def main() -> None:
         print("|---|---|---|---|---|")
         every = max(1, len(br.points) // 40)
         for j, p in enumerate(br.points):
-            if j % every == 0 or j == len(br.points) - 1 or (j and (p.dsdsigma * br.points[j - 1].dsdsigma < 0 or len(p.loose) != len(br.points[j - 1].loose))):
-                print(f"| {j} | {p.d0:.5g} | {p.r_s_min:.4f} | {len(p.loose)} | {' / '.join(f'{q:.0f}' for q in p.P_mid)} |")
+            prev = br.points[j - 1]
+            turned = j and (p.dsdsigma * prev.dsdsigma < 0 or len(p.loose) != len(prev.loose))
+            if j % every == 0 or j == len(br.points) - 1 or turned:
+                P_mid = " / ".join(f"{q:.0f}" for q in p.P_mid)
+                print(f"| {j} | {p.d0:.5g} | {p.r_s_min:.4f} | {len(p.loose)} | {P_mid} |")
     _figure(branches, args.eta_mean)
 
 

@@ -28,12 +28,12 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from vessel_case3_attempts import DEPTHS, case3_arguments, mid_radius_columns, run_and_read
 
 from foamgran import toolchain
 from foamgran.casefiles import run_utility
 from foamgran.post.foamdata import read_latest
 from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
-from vessel_case3_attempts import DEPTHS, case3_arguments, mid_radius_columns, run_and_read
 
 D0_VALUES = (10.0, 1.0, 0.1, 1e-2, 1e-3, 1e-5)
 
@@ -61,7 +61,8 @@ def without_continuation(case: Path) -> None:
 
 def one(tmp: Path, d0: float, grid: str, cap: int, continuation: bool) -> dict:
     case = tmp / f"d0_{d0:g}"
-    setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=grid, d0=str(d0), max_iterations=str(cap)), force=True)
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=grid, d0=str(d0), max_iterations=str(cap)),
+                 force=True)
     if not continuation:
         without_continuation(case)
     run, ax = run_and_read(case)

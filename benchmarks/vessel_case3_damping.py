@@ -19,13 +19,13 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from vessel_case3_attempts import case3_arguments, edit_file, run_and_read
+from vessel_case3_speed import stage_iterations
 
 from foamgran.post.vessel import column_sawtooth
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 from foamgran.vessel.slice_balance import slice_profile
-from vessel_case3_attempts import edit_file, case3_arguments, run_and_read
-from vessel_case3_speed import stage_iterations
 
 COEFFS = (0.0, 1.0)
 TOP_ROWS = 6  # cell rows below the inlet row whose P is printed

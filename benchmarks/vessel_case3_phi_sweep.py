@@ -37,7 +37,8 @@ def main() -> int:
     for r in rows:
         print(f"phi {r['phi']:>3}: {r['status']:<13} {r['iterations']} iterations {r['wall_time_s']:.0f} s  "
               f"P(0.5/3/9/11.5 m) {r['P_at_0.5m']:.0f} / {r['P_at_3m']:.0f} / {r['P_at_9m']:.0f} / "
-              f"{r['P_at_11.5m']:.0f} Pa  mean below 0.5 m {r['P_mean_below_0.5m_Pa']:.0f} Pa  drift {r['P_drift_last']}")
+              f"{r['P_at_11.5m']:.0f} Pa  mean below 0.5 m {r['P_mean_below_0.5m_Pa']:.0f} Pa  drift "
+              f"{r['P_drift_last']}")
     return 0
 
 

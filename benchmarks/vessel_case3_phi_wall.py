@@ -25,11 +25,11 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from vessel_case3_attempts import case3_arguments, run_and_read
 
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel, vessel_spec_from_args
 from foamgran.vessel.slice_balance import slice_profile
-from vessel_case3_attempts import case3_arguments, run_and_read
 
 PHI_WALL = (1.5, 5.0, 20.0, 45.0)
 D0 = (1e-5, 0.1)
@@ -39,7 +39,8 @@ BELOW = 0.5  # m: below the inlet layer
 
 def one(tmp: Path, phi_wall: float, d0: float, grid: str, cap: int, solver: str) -> dict:
     case = tmp / f"phiw_{phi_wall:g}_d0_{d0:g}"
-    setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=grid, phi_wall=str(phi_wall), d0=str(d0), max_iterations=str(cap), solver=solver), force=True)
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=grid, phi_wall=str(phi_wall), d0=str(d0),
+                                             max_iterations=str(cap), solver=solver), force=True)
     run, ax = run_and_read(case)
     row = {"phi_wall_deg": phi_wall, "d0_per_s": d0} | run
     if ax is not None:

@@ -22,8 +22,9 @@ import sys
 import tempfile
 from pathlib import Path
 
+from vessel_case3_attempts import DEPTHS, case3_arguments, edit_file, mid_radius_columns, run_and_read
+
 from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
-from vessel_case3_attempts import DEPTHS, edit_file, case3_arguments, mid_radius_columns, run_and_read
 
 # (U, alpha, start-up iterations) of part 1
 STAGE1 = ((0.7, 0.3, 5000), (0.9, 0.6, 5000), (0.95, 1.0, 5000), (1.0, 1.0, 5000), (1.0, 1.0, 1000))
@@ -72,12 +73,14 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="foamgran-case3-relax-") as t:
         for u, alpha, startup in STAGE1:
             case = Path(t) / f"s_{u}_{alpha}_{startup}"
-            setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=a.grid, d0="0.1", max_iterations=str(a.cap)), force=True)
+            setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=a.grid, d0="0.1",
+                                                     max_iterations=str(a.cap)), force=True)
             relax(case, u, alpha, startup)
             first.append(row(f"U {u:g}, alpha {alpha:g}, start-up {startup}", case))
         for u, alpha in STAGES:
             case = Path(t) / f"c_{u}_{alpha}"
-            setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=a.grid, max_iterations=str(a.cap)), force=True)
+            setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=a.grid, max_iterations=str(a.cap)),
+                         force=True)
             relax(case, u, alpha, stage=True)
             whole.append(row(f"stages before the last: U {u:g}, alpha {alpha:g}", case))
     table(f"paper-case3, first stage only (d0 = 0.1 1/s), grid {a.grid}, one run each", first)

@@ -94,7 +94,7 @@ def main() -> int:
 
         t, xy, modes = first
         fig, axes = plt.subplots(1, len(modes), figsize=(2.6 * len(modes), 4.2), sharey=True)
-        for ax, (lam, m) in zip(np.atleast_1d(axes), modes):
+        for ax, (lam, m) in zip(np.atleast_1d(axes), modes, strict=False):
             v = np.abs(m) / np.abs(m).max()
             sc = ax.tripcolor(xy[:, 0], a.height - xy[:, 1], v, shading="gouraud", cmap="magma_r", vmin=0, vmax=1)
             ax.set_ylim(a.height, a.height - 2.0)

@@ -26,18 +26,19 @@ import tempfile
 from pathlib import Path
 
 from channel_speed import load_note, time_cell, timed_runs  # the benchmark beside this one
-from foamgran.post.dispatch import post_case
-from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel, vessel_spec_from_args
 from vessel_case3_attempts import DEPTHS, mid_radius_columns
-from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
 from vessel_case3_stages import zones_config
+
 from foamgran.params import WALL_CELL_SHEARS
+from foamgran.post.dispatch import post_case
+from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
+from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel, vessel_spec_from_args
 
 
 def stage_iterations(stages: list[list[float]], total: int) -> list[tuple[float, int]]:
     """(d0, iterations spent at it) from the runner's [d0, started after] list."""
     ends = [s[1] for s in stages[1:]] + [total]
-    return [(d0, int(end - start)) for (d0, start), end in zip(stages, ends)]
+    return [(d0, int(end - start)) for (d0, start), end in zip(stages, ends, strict=False)]
 
 
 def main() -> int:
@@ -62,8 +63,10 @@ def main() -> int:
             elif a.point_sources:
                 config = Path(tmp) / "point_sources.toml"
                 config.write_text(source_zone_text(DEFAULT_CONFIG.read_text(), None))
-            stats, results = timed_runs(lambda: setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=grid, solver=a.solver, config=config, wall_cell_shear=a.wall_cell_shear), force=True),
-                                        a.repeat, grid)
+            spec = vessel_spec_from_args(preset="paper-case3", grid=grid, solver=a.solver, config=config,
+                                         wall_cell_shear=a.wall_cell_shear)
+            stats, results = timed_runs(lambda case=case, spec=spec: setup_vessel(case, spec, force=True), a.repeat,
+                                        grid)
             row = {"grid": grid, "status": sorted({r.status for r in results})} | stats | {
                 "stages": stage_iterations(results[-1].stages, results[-1].iterations)}
             s = post_case(case)

@@ -39,12 +39,12 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+from vessel_case3_attempts import DEPTHS, case3_arguments, edit_file, mid_radius_columns
 
 from foamgran.post.logs import VESSEL_CONVERGENCE, convergence_history
 from foamgran.post.vessel import kept_stages
 from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
 from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
-from vessel_case3_attempts import DEPTHS, edit_file, case3_arguments, mid_radius_columns
 
 ZONES = (0.05, 0.3)  # zone_radius, zone_height (m) of this benchmark's source zones
 
@@ -60,7 +60,9 @@ def set_up(case: Path, grid: str, factor: float, cap: int, viscous: float = 0.1,
            regularisation: str = "max", last_stage_relaxed: bool = False,
            averaging: tuple[int, int] = (0, 0), newton_krylov: tuple[int, int, int] = (0, 100, 0),
            volume_stress: bool = False, viscous_stages: int = -1) -> None:
-    setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid=grid, config=zones_config(case.with_suffix(".toml")), max_iterations=str(cap), regularisation=regularisation), force=True)
+    spec = vessel_spec_from_args(preset="paper-case3", grid=grid, config=zones_config(case.with_suffix(".toml")),
+                                 max_iterations=str(cap), regularisation=regularisation)
+    setup_vessel(case, spec, force=True)
     fv = case / "system" / "fvSolution"
     for key, value in (("relaxU", 0.9), ("relaxAlpha", 0.6), ("viscous", viscous), ("viscousStages", viscous_stages),
                        ("factor", factor)):
@@ -148,7 +150,8 @@ def print_table(case: Path, rows: list[dict]) -> None:
         plus = f" + {r['in_steps']}" if "in_steps" in r else ""
         if r["converged_at"] is None and "P_mid_Pa" in r:
             P = " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"])
-            print(f"| {r['d0_1_s']:g} | {r['iterations']}{plus} (the run converged) | {P} | {r['mean_P_below_0_5_m_Pa']:.0f} |")
+            print(f"| {r['d0_1_s']:g} | {r['iterations']}{plus} (the run converged) | {P} | "
+                  f"{r['mean_P_below_0_5_m_Pa']:.0f} |")
         elif r["converged_at"] is None:
             ran = r["iterations"] - r["started_after"]
             m = r["last_median_dUs_dP"]
@@ -160,7 +163,8 @@ def print_table(case: Path, rows: list[dict]) -> None:
             P = " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"])
             print(f"| {r['d0_1_s']:g} | {r['converged_at']}{plus} | {P} | {r['mean_P_below_0_5_m_Pa']:.0f} |")
         else:
-            print(f"| {r['d0_1_s']:g} | {r['converged_at']}{plus} (not kept: an older solver) |" + " - |" * (len(DEPTHS) + 1))
+            print(f"| {r['d0_1_s']:g} | {r['converged_at']}{plus} (not kept: an older solver) |"
+                  + " - |" * (len(DEPTHS) + 1))
 
 
 def main() -> int:

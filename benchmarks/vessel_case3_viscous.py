@@ -19,9 +19,10 @@ import sys
 import tempfile
 from pathlib import Path
 
-from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
-from vessel_case3_attempts import DEPTHS, edit_file, case3_arguments, mid_radius_columns, run_and_read
+from vessel_case3_attempts import DEPTHS, case3_arguments, edit_file, mid_radius_columns, run_and_read
 from vessel_case3_speed import stage_iterations
+
+from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
 C = 0.1
 VARIANTS = {"shipped": (0.0, -1.0), "stages": (0.0, C), "all": (C, -1.0)}  # (SIMPLE, stages; -1 = as SIMPLE)

@@ -40,7 +40,8 @@ def main() -> None:
     base = load_vessel_config(None, warn=lambda m: None)
     cfg2 = with_inlet_solid_pressure(base, None)
     print("case 2 (viscous), coupled Newton, serial")
-    print("| grid | unknowns | Newton iterations | wall time (s), median [min-max] | |R| | solid / liquid imbalance | P(0.5/3/6/9/11.5 m) Pa | OpenFOAM P | largest difference |")
+    print("| grid | unknowns | Newton iterations | wall time (s), median [min-max] | |R| | solid / liquid imbalance | "
+          "P(0.5/3/6/9/11.5 m) Pa | OpenFOAM P | largest difference |")
     print("|---|---|---|---|---|---|---|---|---|")
     for grid in args.grids.split(","):
         nr, nz = (int(v) for v in grid.split("x"))
@@ -53,7 +54,7 @@ def main() -> None:
         mb = mass_balance(eq, x)
         P = mid_radius_P(eq, x, DEPTHS, cfg2.height)
         ref = OPENFOAM_CASE2.get(grid)
-        diff = max(abs(p / r - 1) for p, r in zip(P, ref)) if ref else float("nan")
+        diff = max(abs(p / r - 1) for p, r in zip(P, ref, strict=False)) if ref else float("nan")
         print(
             f"| {grid} | {eq.lay.n} | {st.iterations} ({'converged' if st.converged else 'NOT converged'}) | "
             f"{statistics.median(times):.1f} [{min(times):.1f}-{max(times):.1f}] | {st.residual:.1e} | "
@@ -73,10 +74,11 @@ def main() -> None:
             done = [s for s in stages if s.converged]
             last = stages[-1]
             its = " / ".join(str(s.iterations) for s in done)
-            print(f"  {grid} {'smooth' if smooth else 'max'}: converged d0 = {' / '.join(f'{s.d0:.3g}' for s in done) or 'none'} "
-                  f"in {its or '-'} iterations; "
-                  f"{'stopped at d0 = %.3g (%s, %d iterations, |R| %.2e)' % (last.d0, last.method, last.iterations, last.residual) if not last.converged else 'reached the final d0'}; "
-                  f"{time.perf_counter() - t0:.1f} s", flush=True)
+            reached = " / ".join(f"{s.d0:.3g}" for s in done) or "none"
+            print(f"  {grid} {'smooth' if smooth else 'max'}: converged d0 = {reached} in {its or '-'} iterations; "
+                  + (f"stopped at d0 = {last.d0:.3g} ({last.method}, {last.iterations} iterations, "
+                     f"|R| {last.residual:.2e}); " if not last.converged else "reached the final d0; ")
+                  + f"{time.perf_counter() - t0:.1f} s", flush=True)
             if done:
                 P = mid_radius_P(eq, x, DEPTHS, base.height)
                 print(f"    P at d0 = {done[-1].d0:.3g}: {' / '.join(f'{p:.0f}' for p in P)} Pa", flush=True)

@@ -61,14 +61,16 @@ def main() -> int:
     print("|---|---|---|---|---|---|---|---|")
     rows = []
     zr, zh = FIXED
-    fixed = replace(cfg, ports=replace(cfg.ports, **{n: replace(s, zone_radius=zr, zone_height=zh) for n, s in inlets.items()}))
+    fixed = replace(cfg, ports=replace(cfg.ports, **{n: replace(s, zone_radius=zr, zone_height=zh) for n,
+                                                     s in inlets.items()}))
     # the one-layer zones within the pipe radius (the case file without zone_ lines)
     point = replace(cfg, ports=replace(cfg.ports, **{n: replace(s, zone_radius=None, zone_height=None)
                                                       for n, s in inlets.items()}))
     zones = [(f"{nr}x{nz}", vessel_mesh_context(point, nr, nz)["ports"]) for nr, nz in GRIDS]
-    zones += [(f"{nr}x{nz}, zone r < {zr:g} m, {zh:g} m", vessel_mesh_context(fixed, nr, nz)["ports"]) for nr, nz in GRIDS]
+    zones += [(f"{nr}x{nz}, zone r < {zr:g} m, {zh:g} m", vessel_mesh_context(fixed, nr, nz)["ports"]) for nr,
+              nz in GRIDS]
     for name, ports in zones:
-        for n, s in inlets.items():
+        for n in inlets:
             p = ports[n]
             a, (d0, d1) = p["cell_radius_m"], p["cell_depth_range_m"]
             rows.append((name, n, a, d1 - d0))

@@ -56,15 +56,20 @@ def _parser() -> argparse.ArgumentParser:
     ve.add_argument("--d0", metavar="PER_S", help="Mohr-Coulomb threshold rate (default 1e-5)")
     ve.add_argument("--regularisation", metavar="FORM", help=REG_HELP)
     ve.add_argument("--eta-interpolation", metavar="FORM",
-                    help="face interpolation of the solid viscosity: linear (default) | harmonic (loose cells carry no shear)")
-    ve.add_argument("--max-iterations", metavar="N", help="iteration cap of the run (default 20000; paper-case3 200000, its d0 continuation included; "
+                    help="face interpolation of the solid viscosity: linear (default) | harmonic (loose cells carry no "
+                    "shear)")
+    ve.add_argument("--max-iterations", metavar="N",
+                    help="iteration cap of the run (default 20000; paper-case3 200000, its d0 continuation included; "
                     "--solver coupled: Newton iterations, default 5000)")
-    ve.add_argument("--solver", metavar="NAME", help="granularTwoPhaseFoam (default, OpenFOAM) | coupled (foamgran's coupled Newton "
-                    "solver: case 3 to d0 = 1e-5 by arclength; defaults --regularisation smooth, --eta-interpolation harmonic)")
+    ve.add_argument("--solver", metavar="NAME",
+                    help="granularTwoPhaseFoam (default, OpenFOAM) | coupled (foamgran's coupled Newton "
+                    "solver: case 3 to d0 = 1e-5 by arclength; defaults --regularisation smooth, --eta-interpolation "
+                    "harmonic)")
     ve.add_argument("--wall-cell-shear", metavar="FORM",
                     help="--solver coupled: the wall cells' shear rate with-slip (default: the slip at the wall over "
-                    "half a cell, as granularTwoPhaseFoam) | without-slip (their bulk deformation only; with it case 3's "
-                    "first stage converges with Picard steps on 45x103 and, with fixed source zones, on 72x164; README)")
+                    "half a cell, as granularTwoPhaseFoam) | without-slip (their bulk deformation only; with it "
+                    "case 3's first stage converges with Picard steps on 45x103 and, with fixed source zones, on "
+                    "72x164; README)")
     ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
     ve.add_argument("--map-from", metavar="CASE", type=Path,
@@ -158,7 +163,8 @@ def _cmd_study(a: argparse.Namespace) -> int:
     s = study_paper(a.outdir, jobs=_jobs(a.jobs), quick=a.quick)
     bad = [c["name"] for c in s["cases"] if not c["converged"]]
     print(f"foamgran: wrote {a.outdir / 'report.html'} and {a.outdir / 'study.json'}; "
-          f"{len(s['cases']) - len(bad)}/{len(s['cases'])} cases converged" + (f" (not: {', '.join(bad)})" if bad else ""))
+          f"{len(s['cases']) - len(bad)}/{len(s['cases'])} cases converged"
+          + (f" (not: {', '.join(bad)})" if bad else ""))
     return 0 if not bad else 1
 
 

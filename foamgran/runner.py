@@ -157,7 +157,8 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     if np > 1:
         if shutil.which("mpirun") is None:
             raise UserError("--np: mpirun not found; apt-get install openmpi-bin, or run with --np 1")
-        cmd = ["mpirun", *(["--allow-run-as-root"] if os.geteuid() == 0 else []), "--oversubscribe", "-np", str(np), *cmd, "-parallel"]
+        cmd = ["mpirun", *(["--allow-run-as-root"] if os.geteuid() == 0 else []), "--oversubscribe", "-np", str(np),
+               *cmd, "-parallel"]
         _reconstruct_newer(case, env)
     logf = case / f"log.{solver}"
     # startFrom latestTime: a second run goes on from the last written time
@@ -212,7 +213,8 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         status, msg = "diverged", (f"diverged ({detail}); log {logf.name} and last good time "
                                    f"{latest_time(case)} kept{unreconstructed}")
     else:
-        status, msg = "failed", f"solver failed (exit {rc}: {detail or 'see log'}); log {logf.name} kept{unreconstructed}"
+        status, msg = "failed", (f"solver failed (exit {rc}: {detail or 'see log'}); log {logf.name} "
+                                 f"kept{unreconstructed}")
     if status == "converged" and seen.drift:
         msg += f"; P moved {seen.drift[-1][2]:.1e} of max P over the last {seen.drift[-1][1]} iterations"
     stages, drift = with_history(case, start, seen)
@@ -247,7 +249,8 @@ def _record_interrupted(case: Path, env: dict[str, str], np: int, step: str, see
         if step == "decomposePar":
             return "interrupted in decomposePar, before the solver started"
         ended = f" after the solver ended {seen.marker.replace('_', ' ')}" if step == "reconstructPar" else ""
-        return f"interrupted at iteration {seen.it}{ended}; log {log} and last written time {latest_time(case)} kept{note}"
+        return (f"interrupted at iteration {seen.it}{ended}; log {log} and last written time "
+                f"{latest_time(case)} kept{note}")
 
     if proc is not None and step == solver:
         _watch(proc, case / log, None, seen)  # the rest of the log

@@ -287,7 +287,8 @@ def run_env(build: Build) -> dict[str, str]:
     tree = user_tree()
     env["WM_PROJECT_DIR"] = str(tree) if tree else str(DEBIAN_RUNTIME_DIR)
     env["PATH"] = f"{build.appbin}:{env.get('PATH', '')}"
-    env["LD_LIBRARY_PATH"] = f"{build.libbin}:{env['LD_LIBRARY_PATH']}" if env.get("LD_LIBRARY_PATH") else str(build.libbin)
+    old = env.get("LD_LIBRARY_PATH")
+    env["LD_LIBRARY_PATH"] = f"{build.libbin}:{old}" if old else str(build.libbin)
     return env
 
 
@@ -319,7 +320,8 @@ def doctor() -> list[Check]:
             checks.append(Check("wmake helpers built", bool(wm), str(wm[0]) if wm else "not built", "foamgran build"))
     for tool in ("g++", "make", "mpirun", "foamToVTK", "decomposePar"):
         p = shutil.which(tool)
-        checks.append(Check(tool, p is not None, p or "not found", FIX_INSTALL if tool != "g++" else "apt-get install g++ make"))
+        checks.append(Check(tool, p is not None, p or "not found",
+                            FIX_INSTALL if tool != "g++" else "apt-get install g++ make"))
     b = current_build()
     checks.append(Check(
         "foamgran solvers built for current solver_src",

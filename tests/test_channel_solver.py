@@ -7,6 +7,7 @@ so widths 1, 2, 3 m use 8, 16, 24 cells across.
 from __future__ import annotations
 
 import json
+from itertools import pairwise
 from pathlib import Path
 
 import numpy as np
@@ -65,7 +66,7 @@ def test_pressure_decreases_with_friction(channel_runs):
     runs = [channel_runs(phi=str(phi), cells="16x48") for phi in phis]
     assert all(r["converged"] for r in runs)
     p9 = [p_at(r, 9.0) for r in runs]
-    assert all(a > b for a, b in zip(p9, p9[1:])), p9
+    assert all(a > b for a, b in pairwise(p9)), p9
 
 
 def test_smooth_regularisation_gives_the_same_column(channel_runs):

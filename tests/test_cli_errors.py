@@ -7,7 +7,6 @@ import subprocess
 import sys
 
 import pytest
-
 from conftest import HAVE_OPENFOAM
 
 
@@ -168,7 +167,8 @@ def test_study_and_sweep_bad_input(tmp_path):
     assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w"), "--vary")
     assert_one_line_error(foamgran("sweep", "tank", tmp_path / "w", "--vary", "phi=1"), "KIND")
     assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi"), "--vary")
-    assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=1", "--output", "bogus"), "--output")
+    assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=1", "--output", "bogus"),
+                          "--output")
     # every case's setup flags are checked before any case is written
     assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=10,abc"), "--phi")
     assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=10",

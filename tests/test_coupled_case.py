@@ -11,8 +11,8 @@ import time
 
 import numpy as np
 import pytest
-
 from conftest import cli
+
 from foamgran.coupled.foam_fields import read_state
 from foamgran.post.foamdata import read_latest
 from foamgran.vessel.config import load_vessel_config

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import replace
+from itertools import pairwise
 
 import numpy as np
 import pytest
@@ -14,8 +15,8 @@ from foamgran.coupled.equations import Equations
 from foamgran.coupled.grid import INLET, vessel_grid
 from foamgran.coupled.jacobian import ColouredJacobian
 from foamgran.coupled.newton import Controls, solve_continuation, solve_stage
-from foamgran.coupled.start import initial_state, physics_for
 from foamgran.coupled.report import mass_balance, mid_radius_P
+from foamgran.coupled.start import initial_state, physics_for
 from foamgran.vessel.config import load_vessel_config, with_inlet_solid_pressure
 from foamgran.vessel.slice_balance import slice_profile
 
@@ -117,12 +118,12 @@ def test_case2_converges_and_agrees_with_the_openfoam_solver_on_18x41():
     mb = mass_balance(eq, x)
     assert abs(mb["solid_imbalance"]) < 1e-6 and abs(mb["liquid_imbalance"]) < 1e-6
     P = mid_radius_P(eq, x, (0.5, 3.0, 6.0, 9.0, 11.5), cfg.height)
-    assert all(b > a for a, b in zip(P, P[1:]))  # the paper's rise with depth
+    assert all(b > a for a, b in pairwise(P))  # the paper's rise with depth
     # granularTwoPhaseFoam's paper-case2 on 18x41 (README): a different discretisation
     # (collocated, with both phases' inertia and the liquor's viscosity), so not equal;
     # measured 1.5-4.2 % apart
     openfoam = (1379, 4222, 8492, 13049, 15135)
-    for p, ref in zip(P, openfoam):
+    for p, ref in zip(P, openfoam, strict=True):
         assert abs(p / ref - 1) < 0.05
 
 
@@ -144,7 +145,7 @@ def test_case3_first_stage_converges_and_agrees_with_the_openfoam_stage_on_18x41
     # agree within 5 % (measured 4.4, 0.0, 3.4 %); at 0.5 m, inside the inlet load's
     # decay (P falls from ~4.8 kPa in the first row to ~0.2 kPa within a metre), and
     # at 11.5 m, over the outlet, they differ by 13.8 % and 7.8 %
-    for p, ref in zip(P[1:4], (226, 340, 327)):
+    for p, ref in zip(P[1:4], (226, 340, 327), strict=True):
         assert abs(p / ref - 1) < 0.05
     for p, ref in ((P[0], 1549), (P[4], 345)):
         assert abs(p / ref - 1) < 0.2
@@ -366,6 +367,7 @@ def test_case3_first_stage_on_45x103_converges_without_the_slip_in_the_wall_cell
     import tomllib
 
     from conftest import point_source_text
+
     from foamgran.vessel.config import parse_vessel_config
 
     cfg = parse_vessel_config(tomllib.loads(point_source_text()))

@@ -8,7 +8,6 @@ import re
 from pathlib import Path
 
 import pytest
-
 from conftest import cli
 
 pytestmark = pytest.mark.solver
@@ -159,8 +158,8 @@ def test_stopped_sweep_stops_its_cases_and_starts_no_more(build, tmp_path):
     assert not (out / "cases" / "channel_phi20").exists() and not (out / "cases" / "channel_phi30").exists()
 
 
-def test_parallel_run_stopped_in_decompose_or_failing_reconstruct_records_run_json(build, tmp_path, capsys,
-                                                                                    monkeypatch):
+def test_parallel_run_stopped_in_decompose_or_failing_reconstruct_records_run_json(
+        build, tmp_path, capsys, monkeypatch):
     # A stop while decomposePar runs, and a reconstructPar that fails after
     # the solver ended: either way run.json says what happened
     from foamgran import runner

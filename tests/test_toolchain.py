@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import pytest
+from conftest import HAVE_OPENFOAM
 
 from foamgran import toolchain
 from foamgran.errors import UserError
-from conftest import HAVE_OPENFOAM
 
 
 def test_version_mapping():

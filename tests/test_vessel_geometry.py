@@ -26,8 +26,8 @@ from typing import Any
 
 import numpy as np
 import pytest
-
 from conftest import point_source_config, point_source_text, zoned_config
+
 from foamgran.errors import UserError
 from foamgran.vessel.config import (
     DEFAULT_CONFIG,
@@ -179,7 +179,8 @@ BAD_INPUT = [
     ("screen band above its zone", {"ports.screen1.depth_bottom": 3.05}, "ports.screen1.area"),
     ("screen below its zone", {"ports.screen1.depth_bottom": 7.0}, "ports.screen1.depth_bottom"),
     ("screen on unknown zone", {"ports.screen2.zone": "drying"}, "ports.screen2.zone"),
-    ("screens overlap", {"ports.screen2.zone": "heating", "ports.screen2.depth_bottom": 4.9}, "ports.screen2.depth_bottom"),
+    ("screens overlap", {"ports.screen2.zone": "heating", "ports.screen2.depth_bottom": 4.9},
+     "ports.screen2.depth_bottom"),
     ("negative velocity", {"ports.screen1.velocity": -1.7e-3}, "ports.screen1.velocity"),
     ("r_s above 1", {"ports.inlet.r_s": 1.2}, "ports.inlet.r_s"),
     ("r_s zero", {"ports.inlet.r_s": 0.0}, "ports.inlet.r_s"),
@@ -290,7 +291,8 @@ def test_too_coarse_grid_names_grid_and_smallest_grid():
 def test_port_velocities_give_table1_flow_rates():
     cfg = load_vessel_config(None, warn=lambda _: None)
     ports = vessel_mesh_context(cfg, 18, 41)["ports"]
-    table = {"inlet": (2.4e-3, 9.8e-2), "inlet3": (4.3e-3, 5.5e-2), "screen1": (1.7e-3, 0.19), "screen2": (4.24e-3, 0.11)}
+    table = {"inlet": (2.4e-3, 9.8e-2), "inlet3": (4.3e-3, 5.5e-2), "screen1": (1.7e-3, 0.19),
+             "screen2": (4.24e-3, 0.11)}
     for name, (v, a) in table.items():
         p = ports[name]
         assert p["flow_m3_s"] == pytest.approx(v * a, rel=EXACT)
@@ -335,7 +337,8 @@ def test_fixed_size_source_zones(radius, grid, rings, layers):
 
 def test_source_zone_text_sets_and_removes_the_zones():
     text = DEFAULT_CONFIG.read_text()
-    assert parse_vessel_config(tomllib.loads(source_zone_text(text, (0.0089, 0.3)))) == parse_vessel_config(default_data())
+    assert parse_vessel_config(tomllib.loads(source_zone_text(text, (0.0089,
+                                                                     0.3)))) == parse_vessel_config(default_data())
     wide = parse_vessel_config(tomllib.loads(source_zone_text(text, (0.1, 0.25))))
     point = parse_vessel_config(point_source_data())
     for n in ("inlet1", "inlet2"):
@@ -435,7 +438,8 @@ def read_boundary(mesh: Path) -> dict[str, dict[str, Any]]:
 def read_cell_zones(mesh: Path) -> dict[str, list[int]]:
     text = (mesh / "cellZones").read_text()
     zones = {}
-    for name, n, labels in re.findall(r"(\w+)\s*\{\s*type cellZone;\s*cellLabels\s+List<label>\s*(\d+)\s*\(([^)]*)\)", text):
+    for name, n, labels in re.findall(r"(\w+)\s*\{\s*type cellZone;\s*cellLabels\s+List<label>\s*(\d+)\s*\(([^)]*)\)",
+                                      text):
         zones[name] = [int(i) for i in labels.split()]
         assert len(zones[name]) == int(n)
     return zones
@@ -484,7 +488,7 @@ class Mesh:
 
     def cell_points(self, cell: int) -> np.ndarray:
         idx = set()
-        for i in np.where((self.owner == cell))[0]:
+        for i in np.where(self.owner == cell)[0]:
             idx.update(self.faces[i])
         for i in np.where(self.neighbour == cell)[0]:
             idx.update(self.faces[i])
@@ -631,7 +635,8 @@ def test_point_source_zones_mesh(tmp_path):
         port = ctx["ports"][name]
         assert len(cells) == port["n_cells"] == 2 and port["n_layers"] == 1
         pts = np.vstack([mesh.cell_points(c) for c in cells])
-        assert [cfg.height - pts[:, 1].max(), cfg.height - pts[:, 1].min()] == pytest.approx(port["cell_depth_range_m"], abs=1e-9)
+        depths = [cfg.height - pts[:, 1].max(), cfg.height - pts[:, 1].min()]
+        assert depths == pytest.approx(port["cell_depth_range_m"], abs=1e-9)
         assert pts[:, 0].max() == pytest.approx(port["cell_radius_m"] * math.cos(a), rel=EXACT)
         assert float(mesh.V[cells].sum()) == pytest.approx(port["zone_volume_wedge_m3"], rel=EXACT)
         # and no cell left out: every centroid in the zone's box is in the zone

@@ -6,11 +6,11 @@ from __future__ import annotations
 import json
 
 import pytest
+from test_cli_errors import assert_one_line_error, foamgran
 
 from foamgran.errors import UserError
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.initial import REQUIRED_FIELDS, continuation_start, mapped_start, stage_d0_at
-from test_cli_errors import assert_one_line_error, foamgran
 
 # run.json stages of a resumed 36x82 run: 0.0125 from 60000, converged at 74534, ...
 STAGES = [[0.0125, 60000], [0.00625, 74534], [0.003125, 101247]]

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import zoned_config
+
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.slice_balance import slice_profile
 
@@ -346,7 +346,7 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     case = Path(s["case_dir"])
     kept = s["stages"]
     assert [k["d0_1_s"] for k in kept] == pytest.approx([0.1, 1e-3])
-    for (d0, _), (_, end), k in zip(run["stages"], run["stages"][1:], kept):
+    for (d0, _), (_, end), k in zip(run["stages"], run["stages"][1:], kept, strict=False):
         assert k["converged_at"] == end < s["iterations"]
         assert f"Continuation stage d0 = {d0:g} 1/s converged: kept in {end}" in log
         cont = (case / str(end) / "uniform" / "continuation").read_text()
@@ -501,7 +501,8 @@ def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_run
 
     shipped = json.loads((Path(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"]) / "run.json").read_text())
     cap = int(shipped["stages"][1][1]) + 300  # 300 iterations into d0 = 1e-3
-    case = setup_vessel(tmp_path / "again", vessel_spec_from_args(preset="paper-case3", grid="18x41", max_iterations=str(cap)))
+    spec = vessel_spec_from_args(preset="paper-case3", grid="18x41", max_iterations=str(cap))
+    case = setup_vessel(tmp_path / "again", spec)
     first = run_case(case, np=np_, show_progress=False)
     assert first.status == "not_converged" and [d for d, _ in first.stages] == [0.1, 0.001]
     assert (case / str(cap) / "uniform" / "continuation").is_file()
@@ -560,7 +561,8 @@ def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):
     profiles = []
     for start in ("0.42", "0.525"):
         case = tmp_path / f"start{start}"
-        setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid="18x41", d0="10", phi_wall="1.5", max_iterations="40000"))
+        setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid="18x41", d0="10", phi_wall="1.5",
+                                                 max_iterations="40000"))
         f = case / "0" / "alpha.solid"
         f.write_text(re.sub(r"^internalField\s+uniform\s+\S+;", f"internalField   uniform {start};",
                             f.read_text(), count=1, flags=re.M))
@@ -636,7 +638,8 @@ def test_map_from_carries_the_state_onto_the_same_and_a_finer_grid(vessel_runs, 
     P1 = np.array(post_case(again)["axial"]["P_Pa"])
     assert np.max(np.abs(P1 - P0)) < 1e-6 * P0.max()
 
-    mapped = setup_vessel(tmp_path / "mapped", vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=coarse))
+    mapped = setup_vessel(tmp_path / "mapped",
+                          vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=coarse))
     meta = json.loads((mapped / "foamgran.json").read_text())["parameters"]["map_from"]
     assert meta["case"] == str(coarse.resolve()) and meta["d0"] is None
     res = run_case(mapped, show_progress=False)

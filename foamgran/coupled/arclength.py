@@ -199,7 +199,7 @@ class _Anderson:
         # the Gram matrix is 1e-7 on the differences, plenty for a mixing
         gamma = np.linalg.lstsq(self.G, np.array([c @ d for c in self.dD]), rcond=1e-14)[0]
         out = y + d
-        for gm, dy, dd in zip(gamma, self.dY, self.dD):
+        for gm, dy, dd in zip(gamma, self.dY, self.dD, strict=True):
             out -= gm * (dy + dd)
         return out
 
@@ -322,7 +322,7 @@ def follow_branch(
     max_folds: int = 4,
     keep_states: bool = False,
     log: Log = None,
-    on_point: Callable[["BranchPoint", np.ndarray], bool] | None = None,
+    on_point: Callable[[BranchPoint, np.ndarray], bool] | None = None,
     chord: bool = True,
     anderson: int = ANDERSON_DEPTH,
 ) -> Branch:
@@ -374,7 +374,7 @@ def follow_branch(
             pred = np.append(zz, ss)
             prev, age, built = math.inf, -1, 0  # age: iterations since lu was built (read once built)
             mix = _Anderson(anderson if chord else 0)
-            for its in range(1, (MAX_CORRECTOR if chord else 10) + 1):
+            for its in range(1, (MAX_CORRECTOR if chord else 10) + 1):  # noqa: B007 (read after the loop)
                 r = _at(eq, ss).residual(zz * scale)
                 c = v[:-1] @ (zz - z) + v[-1] * (ss - s) - ds
                 norm = rms(r)
@@ -391,7 +391,8 @@ def follow_branch(
                 if verdict == "stop":
                     break  # a shorter step
                 if verdict == "new":
-                    lu, age, built = _Factored(_jacobian(eq, zz * scale, ss, scale, r), _ds_derivative(eq, zz * scale, ss, r),
+                    lu, age, built = _Factored(_jacobian(eq, zz * scale, ss, scale, r),
+                                               _ds_derivative(eq, zz * scale, ss, r),
                                                SINGLE), 0, built + 1
                     factorizations += 1
                     mix.reset()
@@ -422,7 +423,8 @@ def follow_branch(
         if keep_states:
             states.append(xn)
         if log:
-            log(f"  d0 {p.d0:.5g} its {its} LUs {factorizations} ds {ds:.3g} dlnd0/dsigma {p.dsdsigma:+.2e} r_s min {p.r_s_min:.4f} "
+            log(f"  d0 {p.d0:.5g} its {its} LUs {factorizations} ds {ds:.3g} dlnd0/dsigma {p.dsdsigma:+.2e} r_s min "
+                f"{p.r_s_min:.4f} "
                 f"loose {len(p.loose)} P {[round(q) for q in p.P_mid]}")
         if its <= (GROW_ITERATIONS if chord else 3):
             ds = min(ds * 1.5, ds_max)

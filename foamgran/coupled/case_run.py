@@ -20,9 +20,10 @@ import math
 import shutil
 import time
 import warnings
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
-from typing import Callable, TextIO
+from typing import TextIO
 
 import numpy as np
 
@@ -282,7 +283,8 @@ def _first_stage(eq: Equations, cfg, resumed, log: _Log, writer: _Writer, progre
         writer.write(res.iterations, eq, xs, "first-stage", keep=True)
     else:
         seen["status"], seen["detail"] = "not_converged", (
-            f"the stage at d0 = {ph.d0:g} did not converge: rms residual {res.residual:.2e} after {res.iterations} iterations")
+            f"the stage at d0 = {ph.d0:g} did not converge: rms residual {res.residual:.2e} after {res.iterations} "
+            "iterations")
     return xs, ph.d0, res.iterations
 
 
@@ -309,7 +311,8 @@ def solve_first_stage(eq: Equations, cfg, wall_deg: float, cap: int, monitor: Mo
         ec = Equations(coarse, ph)
         t0 = time.monotonic()
         xc, rc = solve_first_stage(ec, cfg, wall_deg, 2 * FIRST_STAGE_ITERATIONS, None, log)
-        log(f"Grid sequencing: the stage on {coarse.nr}x{coarse.nz} {'converged' if rc.converged else 'did not converge'} "
+        outcome = "converged" if rc.converged else "did not converge"
+        log(f"Grid sequencing: the stage on {coarse.nr}x{coarse.nz} {outcome} "
             f"in {rc.iterations} iterations ({time.monotonic() - t0:.1f} s)")
         if rc.converged:
             start = x.copy()
@@ -381,7 +384,8 @@ def _branch(eq: Equations, x: np.ndarray, d0_from: float, target: float, height:
     finally:  # stopped, failed or not: the last converged branch point is on disk
         writer.flush()
     restarts = f", {br.restarts} steps again from the tangent" if br.restarts else ""
-    log(f"Branch: {len(br.points) - 1} points, {len(br.folds)} turning points, {br.factorizations} Jacobian LUs{restarts}, "
+    log(f"Branch: {len(br.points) - 1} points, {len(br.folds)} turning points, {br.factorizations} Jacobian "
+        f"LUs{restarts}, "
         f"{br.seconds:.0f} s ({br.ended})")
     if br.ended == "d0 reached":
         seen["status"] = "converged"

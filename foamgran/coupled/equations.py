@@ -93,7 +93,8 @@ class Unknowns:
         self.names = ["p", "a", "usr", "ufr", "usy", "ufy", "ufo", "uOut", "lam"]
         # location (k, i) of every unknown (globals at -100 so no window holds them)
         loc = np.concatenate(
-            [self.cells, self.cells, self.rfaces, self.rfaces, self.yfaces, self.yfaces, self.ofaces, [[-100, -100]] * 2]
+            [self.cells, self.cells, self.rfaces, self.rfaces, self.yfaces, self.yfaces, self.ofaces,
+             [[-100, -100]] * 2]
         )
         self.loc = loc.astype(int)
         self.kind = np.repeat(np.arange(len(sizes)), sizes)
@@ -162,7 +163,8 @@ def fields(x: np.ndarray, lay: Unknowns, ph: Physics) -> dict[str, np.ndarray]:
     u_out = lay.block(x, "uOut")[0]
     usy[g.ykind == OUTLET] = -u_out
     lay.at_ofaces.put(ufy, lay.block(x, "ufo"))
-    return {"p": p, "a": a, "usr": usr, "ufr": ufr, "usy": usy, "ufy": ufy, "uOut": u_out, "lam": lay.block(x, "lam")[0]}
+    return {"p": p, "a": a, "usr": usr, "ufr": ufr, "usy": usy, "ufy": ufy, "uOut": u_out,
+            "lam": lay.block(x, "lam")[0]}
 
 
 def volume_fluxes(g: Grid, ph: Physics, f: dict[str, np.ndarray]) -> tuple[np.ndarray, ...]:
@@ -330,7 +332,7 @@ class Equations:
         self.c_scale = ph.u_in * np.where(g.cell, g.area_y[None, :], 1.0)
         self.q_in = ph.a_in * ph.u_in * g.area_y[g.ykind[0] == INLET].sum()
 
-    def with_physics(self, ph: Physics) -> "Equations":
+    def with_physics(self, ph: Physics) -> Equations:
         return Equations(self.g, ph)
 
     # ------------------------------------------------------------------ stresses
@@ -417,7 +419,6 @@ class Equations:
         depend on nothing else), instead of computing them again (a Jacobian's
         columns of p and the liquid velocities)."""
         g, ph, lay = self.g, self.ph, self.lay
-        nz, nr = g.nz, g.nr
         f = fields(x, lay, ph)
         st = self.stresses(f, frozen) if stresses is None else stresses
         p, a, usr, ufr, usy, ufy = f["p"], f["a"], f["usr"], f["ufr"], f["usy"], f["ufy"]

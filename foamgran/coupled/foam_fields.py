@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from ..foamfiles import read_boundary, read_list, write_dictionary, write_field
-from .equations import G, Equations, fields
+from .equations import Equations, G, fields
 from .grid import INLET3, SCREEN, Grid
 
 STATE_FILE = "coupled.npz"
@@ -110,7 +110,8 @@ def grid_match(mesh: FoamMesh, g: Grid) -> GridMatch:
     k = np.abs(c[:, 1][:, None] - g.yc[None, :]).argmin(axis=1)
     i = np.abs(c[:, 0][:, None] - g.rc[None, :]).argmin(axis=1)
     ok = (np.abs(c[:, 1] - g.yc[k]) < 0.25 * g.dy[k]) & (np.abs(c[:, 0] - g.rc[i]) < 0.5 * g.dr[i]) & g.cell[k, i]
-    if not ok.all() or len(set(zip(k.tolist(), i.tolist()))) != mesh.n_cells or mesh.n_cells != int(g.cell.sum()):
+    if not ok.all() or len(set(zip(k.tolist(), i.tolist(),
+                                   strict=True))) != mesh.n_cells or mesh.n_cells != int(g.cell.sum()):
         raise ValueError("the case's mesh is not the coupled grid's (cell centres do not match one to one)")
     S, fc = mesh.face_areas, mesh.face_centres
     mag = np.linalg.norm(S, axis=1)

@@ -111,7 +111,7 @@ class ColouredJacobian:
     def __call__(self, x: np.ndarray, r0: np.ndarray | None = None, picard: bool = False) -> sp.csc_matrix:
         """The Jacobian at x; picard: with the rheology's rates frozen at x (eta and the
         wall's eta vary with P but not with the strain rate)."""
-        eq, n, nl = self.eq, self.n, self.n_local
+        eq, n = self.eq, self.n
         frozen = eq.rates(x) if picard else None
         if r0 is None or frozen is not None:  # the caller's r0 is the unfrozen residual
             r0 = eq.residual(x, frozen)
@@ -147,7 +147,8 @@ class ColouredJacobian:
     def typical(self, x: np.ndarray) -> np.ndarray:
         lay, ph = self.eq.lay, self.eq.ph
         t = np.empty(self.n)
-        scale = {"p": 100.0, "a": 0.01, "usr": ph.u_in, "ufr": ph.u_in, "usy": ph.u_in, "ufy": ph.u_in, "ufo": ph.u_in, "uOut": ph.u_in, "lam": 1e-4}
+        scale = {"p": 100.0, "a": 0.01, "usr": ph.u_in, "ufr": ph.u_in, "usy": ph.u_in, "ufy": ph.u_in, "ufo": ph.u_in,
+                 "uOut": ph.u_in, "lam": 1e-4}
         for j, name in enumerate(lay.names):
             t[lay.offsets[j] : lay.offsets[j + 1]] = scale[name]
         return t

@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
-from typing import Callable
 
 import numpy as np
 import scipy.sparse as sp
@@ -87,7 +87,8 @@ def _time_matrix(eq: Equations) -> sp.csc_matrix:
     w = eq.g.volume[kc, ic] / eq.c_scale[kc, ic]
     ia = np.arange(len(kc)) + lay.offsets[1]
     ip = np.arange(len(kc)) + lay.offsets[0]
-    return sp.csc_matrix((np.concatenate([w, -w]), (np.concatenate([ia, ip]), np.concatenate([ia, ia]))), shape=(lay.n, lay.n))
+    return sp.csc_matrix((np.concatenate([w, -w]), (np.concatenate([ia, ip]), np.concatenate([ia, ia]))),
+                         shape=(lay.n, lay.n))
 
 
 def solve_stage(eq: Equations, x: np.ndarray, ctl: Controls, max_iter: int = 200, dt0: float = 10.0, log: Log = None,
@@ -142,7 +143,8 @@ def solve_stage(eq: Equations, x: np.ndarray, ctl: Controls, max_iter: int = 200
 
 
 def march(
-    eq: Equations, x: np.ndarray, ctl: Controls, dt0: float = 1.0, max_steps: int = 150, newton_tol: float = 1e-6, newton_iter: int = 12, log: Log = None,
+    eq: Equations, x: np.ndarray, ctl: Controls, dt0: float = 1.0, max_steps: int = 150, newton_tol: float = 1e-6,
+    newton_iter: int = 12, log: Log = None,
     monitor: Monitor = None,
 ) -> tuple[np.ndarray, StageResult]:
     """Implicit Euler in pseudo-time, each step solved by Newton to newton_tol
@@ -160,7 +162,7 @@ def march(
         x_old = x
         y = x.copy()
 
-        def step_residual(z: np.ndarray) -> np.ndarray:
+        def step_residual(z: np.ndarray, x_old: np.ndarray = x_old, dt: float = dt) -> np.ndarray:
             return eq.residual(z) + T @ (z - x_old) / dt
 
         ry = step_residual(y)
@@ -235,7 +237,8 @@ def solve_continuation(
     Returns the grid, the equations and state of the last converged stage (the
     start, if none) and every stage's result."""
     g = vessel_grid(cfg, nr, nz)
-    ph = replace(physics_for(cfg, phi, phi if phi_wall is None else phi_wall, d0_start, viscous_nu), smooth=smooth, eta_mean=eta_mean)
+    ph = replace(physics_for(cfg, phi, phi if phi_wall is None else phi_wall, d0_start, viscous_nu), smooth=smooth,
+                 eta_mean=eta_mean)
     eq = Equations(g, ph)
     if a_min_first is None:
         a_min_first = ph.r_loose + 1e-3
@@ -254,7 +257,8 @@ def solve_continuation(
             res = res2
         stages.append(res)
         if log:
-            log(f"stage d0 {d0:.3g}: {'converged' if res.converged else 'NOT converged'} ({res.method}) in {res.iterations} iterations, {res.seconds:.1f} s")
+            log(f"stage d0 {d0:.3g}: {'converged' if res.converged else 'NOT converged'} ({res.method}) in "
+                f"{res.iterations} iterations, {res.seconds:.1f} s")
         if not res.converged:
             break  # x, eq_done: the last converged stage
         x, eq_done = xs, eq

@@ -12,7 +12,8 @@ from .equations import Equations, Physics
 from .grid import INLET, OUTLET
 
 
-def physics_for(cfg: VesselConfig, phi_deg: float, phi_wall_deg: float, d0: float, viscous_nu: float | None = None) -> Physics:
+def physics_for(cfg: VesselConfig, phi_deg: float, phi_wall_deg: float, d0: float,
+                viscous_nu: float | None = None) -> Physics:
     """The model's constants for a case: Mohr-Coulomb with the wall law, or (viscous_nu)
     the viscous chips with no-slip walls. An imposed inlet P sets the inflow r_s by the
     EOS inverse, as granularTwoPhaseFoam does."""
@@ -64,7 +65,8 @@ def initial_state(eq: Equations, cfg: VesselConfig, phi_wall_deg: float) -> np.n
         kf = lay.yfaces[:, 0]
         frac = np.interp(depth_f[kf], prof.depth_m, prof.r_s)
         frac = frac if name == "usy" else 1 - frac
-        x[lay.offsets[j] : lay.offsets[j + 1]] = [-flow(depth_f[k]) / (fr * area[k]) for k, fr in zip(kf, frac)]
+        x[lay.offsets[j] : lay.offsets[j + 1]] = [-flow(depth_f[k]) / (fr * area[k])
+                                                  for k, fr in zip(kf, frac, strict=True)]
     # the outlet's liquid: the main inlet's, through the outlet's faces. (The net
     # liquid flow down a bottom cross-section is not it: inlet 3's upflow is in
     # that, and it put the liquor into the vessel through the outlet at the start.)

@@ -10,11 +10,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .summary import summary_header, write_summary  # noqa: E402
 from .foamdata import CellData, column_average, read_latest  # noqa: E402
 from .janssen import G, janssen_pressure, janssen_saturation  # noqa: E402
 from .logs import CHANNEL_CONVERGENCE, convergence_history  # noqa: E402
 from .plotting import finish_depth  # noqa: E402
+from .summary import summary_header, write_summary  # noqa: E402
 
 
 def channel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:

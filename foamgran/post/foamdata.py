@@ -56,7 +56,8 @@ def read_time(case: Path, time: float | None) -> CellData:
             pcentres[name] = np.asarray(blk.cell_centers().points)
             pareas[name] = np.asarray(blk.compute_cell_sizes(length=False, volume=False)["Area"])
     vols = np.asarray(internal.compute_cell_sizes(length=False, area=False)["Volume"])
-    return CellData(float(r.active_time_value), np.asarray(internal.cell_centers().points), fields, patches, pcentres, pareas,
+    return CellData(float(r.active_time_value), np.asarray(internal.cell_centers().points), fields, patches, pcentres,
+                    pareas,
                     vols)
 
 

@@ -8,6 +8,7 @@ r = half the local vessel radius, interpolated along each cell row.
 from __future__ import annotations
 
 import re
+from itertools import pairwise
 from pathlib import Path
 
 import matplotlib
@@ -17,10 +18,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .channel import convergence_figure  # noqa: E402
-from .summary import summary_header, write_summary  # noqa: E402
 from .foamdata import CellData, read_latest, read_time  # noqa: E402
 from .logs import COUPLED_CONVERGENCE, VESSEL_CONVERGENCE  # noqa: E402
 from .plotting import finish_depth  # noqa: E402
+from .summary import summary_header, write_summary  # noqa: E402
 
 _PORT = re.compile(r"^Port (\S+): solid (\S+) liquid (\S+)")
 _SOURCES = re.compile(r"^Port sources: solid (\S+) liquid (\S+)")
@@ -47,7 +48,7 @@ def axial_profile(data: CellData, height: float, zones: list[dict]) -> dict:
     depth = height - ys
     R = local_radius(zones, depth)
     out = {"r_m": [], "depth_m": [], "P_Pa": [], "p_Pa": [], "r_s": [], "v_s_m_s": [], "v_f_m_s": []}
-    for d, rr, ii in sorted(zip(depth, R, idx), key=lambda t: t[0]):
+    for d, rr, ii in sorted(zip(depth, R, idx, strict=True), key=lambda t: t[0]):
         x = data.centres[ii, 0]
         rm = 0.5 * rr
         out["r_m"].append(float(rm))
@@ -75,7 +76,7 @@ def column_profile(data: CellData, height: float, outermost: bool) -> dict:
     ys, idx = rows(data)
     k = -1 if outermost else 0
     pairs = sorted(((height - yy, float(data.fields["P"][ii[k]]), float(data.centres[ii[k], 0]))
-                    for yy, ii in zip(ys, idx)))
+                    for yy, ii in zip(ys, idx, strict=True)))
     return {"depth_m": [p[0] for p in pairs], "P_Pa": [p[1] for p in pairs], "r_m": [p[2] for p in pairs]}
 
 
@@ -147,7 +148,8 @@ def operator_view(data: CellData, meta: dict, ports: dict, wall: dict) -> dict:
             "criterion": f"|u_s| < {HANG_UP_FRACTION:g} x inflow speed {v_in:g} m/s",
             "volume_fraction": float(vol[slow].sum() / vol.sum()),
             "depth_range_m": [float(depths.min()), float(depths.max())] if slow.any() else None,
-            "radius_range_m": [float(data.centres[slow, 0].min()), float(data.centres[slow, 0].max())] if slow.any() else None,
+            "radius_range_m": ([float(data.centres[slow, 0].min()), float(data.centres[slow, 0].max())]
+                               if slow.any() else None),
         },
     }
 
@@ -159,7 +161,7 @@ def kept_stages(case: Path, run: dict, height: float, zones: list[dict]) -> list
     from. On the finer grids it can be the only converged state of a run."""
     stages = run.get("stages") or []
     out = []
-    for (d0, _), (_, end) in zip(stages, stages[1:]):
+    for (d0, _), (_, end) in pairwise(stages):
         if (case / str(int(end)) / "P").is_file():
             out.append({"d0_1_s": float(d0), "converged_at": int(end),
                         "axial": axial_profile(read_time(case, float(end)), height, zones)})

@@ -8,6 +8,7 @@ loosened to pass. Cases that are missing or did not converge give "not run"
 from __future__ import annotations
 
 import math
+from itertools import pairwise
 
 import numpy as np
 
@@ -73,9 +74,9 @@ def channel_claims(runs: dict[str, dict]) -> list[dict]:
     phis = sorted((s["parameters"]["phi"], s) for k, s in runs.items() if k.startswith("channel_D2_phi"))
     if len(phis) >= 2:
         p9 = [_interp(s["centerline"]["depth_m"], s["centerline"]["P_Pa"], 9.0) for _, s in phis]
-        txt = ", ".join(f"{ph:g}: {p / 1e3:.1f}" for (ph, _), p in zip(phis, p9))
+        txt = ", ".join(f"{ph:g}: {p / 1e3:.1f}" for (ph, _), p in zip(phis, p9, strict=True))
         rows.append(_row("P decreases as phi grows (D = 2)", "monotone", f"P(9 m) kPa: {txt}", "-",
-                         all(a > b for a, b in zip(p9, p9[1:])), "strictly decreasing",
+                         all(a > b for a, b in pairwise(p9)), "strictly decreasing",
                          _basis(runs, *(k for k in runs if k.startswith("channel_D2_phi")))))
     s20 = runs.get("channel_D2_phi20")
     if s20:
@@ -126,7 +127,8 @@ def vessel_claims(runs: dict[str, dict], grid: dict | None) -> list[dict]:
                          f"{top:.3g} -> {bot:.3g} Pa, mean {mean:.3g}", f"{mean / 5.3e3 - 1:+.0%} (mean)",
                          abs(mean / 5.3e3 - 1) < 0.2, "mean within 20 %", _basis(runs, "vessel_case3")))
         if c2:
-            rows.append(_row("case 3 P far below case 2's", "5.6e3 vs 1.8e4 at the bottom", f"{bot:.3g} vs {c2['axial']['P_Pa'][-1]:.3g} Pa",
+            rows.append(_row("case 3 P far below case 2's", "5.6e3 vs 1.8e4 at the bottom",
+                             f"{bot:.3g} vs {c2['axial']['P_Pa'][-1]:.3g} Pa",
                              "-", bot < 0.5 * c2["axial"]["P_Pa"][-1], "case 3 bottom < half of case 2's",
                              _basis(runs, "vessel_case3", "vessel_case2")))
         r1, r2 = _inlet_drop(c3, 3.0), _inlet_drop(c3, 5.0)
@@ -141,15 +143,15 @@ def vessel_claims(runs: dict[str, dict], grid: dict | None) -> list[dict]:
                          "needs two converged Mohr-Coulomb vessel cases"))
     else:
         means = [float(np.mean(s["axial"]["P_Pa"])) for _, s in phis]
-        txt = ", ".join(f"{ph:g}: {m / 1e3:.2f}" for (ph, _), m in zip(phis, means))
+        txt = ", ".join(f"{ph:g}: {m / 1e3:.2f}" for (ph, _), m in zip(phis, means, strict=True))
         rows.append(_row("P decreases as phi grows (vessel)", "monotone", f"mean P kPa: {txt}", "-",
-                         all(x > y for x, y in zip(means, means[1:])), "strictly decreasing", _basis(runs, *mc)))
+                         all(x > y for x, y in pairwise(means)), "strictly decreasing", _basis(runs, *mc)))
     if not (grid and grid.get("dp")):
         rows.append(_row("grid: inlet-outlet p difference changes ~30 %, ~3 %, ~0 % per refinement",
                          "30 %, 3 %, ~0 %", "-", "-", None, "needs at least two converged grids"))
     else:
         def steps(v: list[float]) -> list[float]:
-            return [abs(b / a - 1) for a, b in zip(v, v[1:])]
+            return [abs(b / a - 1) for a, b in pairwise(v)]
 
         ch, che = steps(grid["dp"]), steps(grid["dp_excess"])
         txt = (", ".join(f"{c:.1%}" for c in ch) + " (without the hydrostatic head: "

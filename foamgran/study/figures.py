@@ -20,7 +20,7 @@ def fig03_profiles(out: Path, runs: dict[str, dict]) -> str | None:
     if not sel:
         return None
     fig, ax = plt.subplots(figsize=(5, 3.5))
-    for k, s in sel.items():
+    for s in sel.values():
         cs = s["cross_section"]
         ax.plot(cs["x_m"], np.array(cs["v_m_s"]) * 1e3, "o-", ms=3,
                 label=f"$\\phi$ = {s['parameters']['phi']:g}°")
@@ -49,7 +49,9 @@ def fig04_width(out: Path, runs: dict[str, dict]) -> str | None:
     fig, ax = plt.subplots(figsize=(5, 4.5))
     for k in keys:
         _p_depth(ax, runs[k], f"D = {runs[k]['parameters']['width']:g} m")
-    return _finish_depth(fig, ax, "P (kPa)", "Fig. 4: effect of width, $\\phi = \\phi_w$ = 30° (dotted: Janssen, K = 1)", out / "fig04_pressure_width.png")
+    return _finish_depth(fig, ax, "P (kPa)",
+                         "Fig. 4: effect of width, $\\phi = \\phi_w$ = 30° (dotted: Janssen, K = 1)",
+                         out / "fig04_pressure_width.png")
 
 
 def fig05_phi(out: Path, runs: dict[str, dict]) -> str | None:
@@ -62,7 +64,8 @@ def fig05_phi(out: Path, runs: dict[str, dict]) -> str | None:
         _p_depth(ax, runs[k], f"$\\phi$ = {runs[k]['parameters']['phi']:g}°")
     zz = np.linspace(0, 12, 50)
     ax.plot(1132.4 * G * zz / 1e3, zz, "k--", lw=0.8, label="hydrostatic")
-    return _finish_depth(fig, ax, "P (kPa)", "Fig. 5: effect of $\\phi$, D = 2 m (dotted: Janssen, K = 1)", out / "fig05_pressure_phi.png")
+    return _finish_depth(fig, ax, "P (kPa)", "Fig. 5: effect of $\\phi$, D = 2 m (dotted: Janssen, K = 1)",
+                         out / "fig05_pressure_phi.png")
 
 
 def _mid(ax, s: dict, key: str, label: str) -> None:
@@ -77,7 +80,8 @@ def fig08_cases(out: Path, runs: dict[str, dict]) -> str | None:
     fig, ax = plt.subplots(figsize=(5, 4.5))
     for k in keys:
         _mid(ax, runs[k], "P_Pa", f"{runs[k]['parameters']['preset']} ({runs[k]['parameters']['rheology']})")
-    return _finish_depth(fig, ax, "P (kPa)", "Fig. 8: solid pressure at mid-radius, viscous vs Mohr-Coulomb", out / "fig08_pressure_cases.png")
+    return _finish_depth(fig, ax, "P (kPa)", "Fig. 8: solid pressure at mid-radius, viscous vs Mohr-Coulomb",
+                         out / "fig08_pressure_cases.png")
 
 
 def fig09_phi(out: Path, runs: dict[str, dict]) -> str | None:
@@ -88,7 +92,8 @@ def fig09_phi(out: Path, runs: dict[str, dict]) -> str | None:
     fig, ax = plt.subplots(figsize=(5, 4.5))
     for k in keys:
         _mid(ax, runs[k], "P_Pa", f"$\\phi$ = {runs[k]['parameters']['phi']:g}°")
-    return _finish_depth(fig, ax, "P (kPa)", "Fig. 9: effect of $\\phi$ on P at mid-radius (Mohr-Coulomb)", out / "fig09_pressure_phi.png")
+    return _finish_depth(fig, ax, "P (kPa)", "Fig. 9: effect of $\\phi$ on P at mid-radius (Mohr-Coulomb)",
+                         out / "fig09_pressure_phi.png")
 
 
 def fig10_grid(out: Path, runs: dict[str, dict], grid_cases: list[tuple[str, tuple[int, int]]]) -> str | None:
@@ -98,7 +103,8 @@ def fig10_grid(out: Path, runs: dict[str, dict], grid_cases: list[tuple[str, tup
     fig, ax = plt.subplots(figsize=(5, 4.5))
     for k, (nr, nz) in keys:
         _mid(ax, runs[k], "p_Pa", f"{nr}x{nz}")
-    return _finish_depth(fig, ax, "pore pressure p (kPa)", "Fig. 10: effect of grid size on p at mid-radius (case 2)", out / "fig10_grid.png")
+    return _finish_depth(fig, ax, "pore pressure p (kPa)", "Fig. 10: effect of grid size on p at mid-radius (case 2)",
+                         out / "fig10_grid.png")
 
 
 def fig_wall_load(out: Path, runs: dict[str, dict]) -> str | None:
@@ -110,7 +116,8 @@ def fig_wall_load(out: Path, runs: dict[str, dict]) -> str | None:
     for k in keys:
         w = runs[k]["wall"]
         ax.plot(np.array(w["P_Pa"]) / 1e3, w["depth_m"], lw=1.5, label=k.replace("vessel_", ""))
-    return _finish_depth(fig, ax, "P on the wall (kPa)", "Load on the shell: solid pressure in the wall cells", out / "operator_wall_load.png")
+    return _finish_depth(fig, ax, "P on the wall (kPa)", "Load on the shell: solid pressure in the wall cells",
+                         out / "operator_wall_load.png")
 
 
 def fig_hang_up(out: Path, runs: dict[str, dict]) -> str | None:

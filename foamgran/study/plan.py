@@ -81,7 +81,8 @@ def paper_plan(quick: bool = False, with_vessel: bool = True) -> list[StudyCase]
         g = f"{nr}x{nz}"
         if g == grid:
             continue  # the case-2 run above is this grid
-        cases.append(StudyCase(f"{GRID_STUDY_BASE}_grid{g}", "vessel", {"preset": "paper-case2", "grid": g}, "vessel-grid"))
+        cases.append(StudyCase(f"{GRID_STUDY_BASE}_grid{g}", "vessel", {"preset": "paper-case2", "grid": g},
+                               "vessel-grid"))
     return cases
 
 

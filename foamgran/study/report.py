@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
+from ..vessel.slice_balance import G
 from . import figures
 from .claims import channel_claims, grid_label, vessel_claims
-from ..vessel.slice_balance import G
 from .gci import grid_convergence
 
 
@@ -32,7 +32,7 @@ def grid_study(runs: dict[str, dict], grid_cases: list[tuple[str, tuple[int, int
     # The same difference without the liquid's hydrostatic head between the
     # two mid-radius points (~99 % of it for paper-case2, and grid-free):
     # the part the flow makes, a sharper test of grid independence
-    dp_excess = [d + _hydrostatic_head(runs[k]) for d, (k, _) in zip(dp, have)]
+    dp_excess = [d + _hydrostatic_head(runs[k]) for d, (k, _) in zip(dp, have, strict=True)]
     out: dict = {"preset": runs[have[0][0]]["parameters"]["preset"],
                  "grids": [f"{g[0]}x{g[1]}" for _, g in have], "cells": cells, "dp": dp,
                  "dp_excess": dp_excess, "converged": [runs[k]["converged"] for k, _ in have]}
@@ -76,7 +76,8 @@ def operator_numbers(runs: dict[str, dict]) -> dict:
 
 def _img(path: Path) -> str:
     data = base64.b64encode(path.read_bytes()).decode()
-    return f'<figure><img src="data:image/png;base64,{data}" alt="{path.name}"><figcaption>{path.name}</figcaption></figure>'
+    return (f'<figure><img src="data:image/png;base64,{data}" alt="{path.name}">'
+            f"<figcaption>{path.name}</figcaption></figure>")
 
 
 def write_report(outdir: Path, runs: dict[str, dict], outcomes: list, grid_cases, quick: bool) -> dict:
@@ -130,7 +131,8 @@ def write_report(outdir: Path, runs: dict[str, dict], outcomes: list, grid_cases
 
     def table(rows: list[dict], cols: list[str]) -> str:
         head = "".join(f"<th>{html.escape(c)}</th>" for c in cols)
-        body = "".join("<tr>" + "".join(f"<td>{html.escape(str(r.get(c, '')))}</td>" for c in cols) + "</tr>" for r in rows)
+        body = "".join("<tr>" + "".join(f"<td>{html.escape(str(r.get(c, '')))}</td>" for c in cols) + "</tr>"
+                       for r in rows)
         return f"<table><tr>{head}</tr>{body}</table>"
 
     parts = [
@@ -149,13 +151,18 @@ def write_report(outdir: Path, runs: dict[str, dict], outcomes: list, grid_cases
         table(study["cases"], ["name", "grid", "status", "iterations", "wall_time_s", "drift", "message"]),
     ]
     if grid:
-        parts += ["<h2>Grid study</h2>", f"<pre>{html.escape(json.dumps({k: v for k, v in grid.items() if k != 'gci_P_mid_radius'}, indent=1, default=float))}</pre>"]
+        parts += ["<h2>Grid study</h2>",
+                  "<pre>" + html.escape(json.dumps({k: v for k, v in grid.items() if k != "gci_P_mid_radius"},
+                                                   indent=1, default=float)) + "</pre>"]
         if "gci_P_mid_radius" in grid:
             g = grid["gci_P_mid_radius"]
-            parts.append(f"<p>GCI of P at mid-radius (fine grid): median {g['gci_fine_median']}, max {g['gci_fine_max']}, "
-                         f"observed order median {g['order_median']}, points without an order {g['points_without_order']}</p>")
+            parts.append(f"<p>GCI of P at mid-radius (fine grid): median {g['gci_fine_median']}, max "
+                         f"{g['gci_fine_max']}, "
+                         f"observed order median {g['order_median']}, points without an order "
+                         f"{g['points_without_order']}</p>")
     if study["operator"]:
-        parts += ["<h2>For the operator</h2>", f"<pre>{html.escape(json.dumps(study['operator'], indent=1, default=float))}</pre>"]
+        parts += ["<h2>For the operator</h2>",
+                  f"<pre>{html.escape(json.dumps(study['operator'], indent=1, default=float))}</pre>"]
     parts += ["<h2>Figures</h2>"] + [_img(f) for f in figs] + ["</body></html>"]
     (outdir / "report.html").write_text("\n".join(parts))
     return study

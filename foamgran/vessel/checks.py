@@ -4,6 +4,7 @@ liquid side-flow balance (a warning, not an error)."""
 from __future__ import annotations
 
 import math
+from itertools import pairwise
 
 from ..errors import UserError
 from .model import (
@@ -227,7 +228,7 @@ def _check_spacing(cfg: VesselConfig) -> None:
         depths += [(f"ports.{name}.area", d0), (f"ports.{name}.depth_bottom", d1)]
     for kind, items in (("radius", radii), ("depth", depths)):
         items = sorted(items, key=lambda fv: fv[1])
-        for (f0, v0), (f1, v1) in zip(items, items[1:]):
+        for (f0, v0), (f1, v1) in pairwise(items):
             if LENGTH_TOL < v1 - v0 < MIN_FEATURE_GAP:
                 # Name the port rather than the zone: ports are the usual thing to move.
                 (fa, va), (fb, vb) = ((f0, v0), (f1, v1)) if f0.startswith("ports.") else ((f1, v1), (f0, v0))
@@ -250,7 +251,8 @@ def _check_properties(cfg: VesselConfig) -> None:
             "give kappa below that (Eq. 17: 195)"
         )
     if not 0 < e.r_loose < 1:
-        raise UserError(f"eos.r_loose: {e.r_loose:g} is outside (0, 1); give the loose-packing fraction (Eq. 17: 0.356)")
+        raise UserError(f"eos.r_loose: {e.r_loose:g} is outside (0, 1); "
+                        "give the loose-packing fraction (Eq. 17: 0.356)")
     _positive("drag.darcy", cfg.drag.darcy, " kg m^-3 s^-1", "the Darcy coefficient (Table 1: 4.6e3)")
     _non_negative("drag.forchheimer", cfg.drag.forchheimer, " kg m^-4", "the Forchheimer coefficient (Table 1: 3.9e6)")
 

@@ -72,7 +72,8 @@ def mapped_start(source: Path, config: dict) -> MappedStart:
     if not (source / CASE_META).is_file() and _NUMBER.match(source.name) and (source.parent / CASE_META).is_file():
         case, time = source.parent, source.name
     if not (case / CASE_META).is_file():
-        raise UserError(f"{flag}: {source} is not a foamgran case ({CASE_META} missing); give a case made by `foamgran setup vessel`")
+        raise UserError(f"{flag}: {source} is not a foamgran case ({CASE_META} missing); give a case made by `foamgran "
+                        "setup vessel`")
     meta = json.loads((case / CASE_META).read_text())
     if meta.get("kind") != "vessel":
         raise UserError(f"{flag}: {case} is a {meta.get('kind')} case; map only from a vessel case")

@@ -50,6 +50,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from itertools import pairwise
 from typing import Any
 
 from ..errors import UserError
@@ -156,8 +157,8 @@ def _row_screens(cfg: VesselConfig, d_edges: tuple[float, ...]) -> tuple[str | N
 def _layout(cfg: VesselConfig, nr: int, nz: int) -> Layout:
     r_edges = column_edges(cfg)
     d_edges = row_edges(cfg)
-    r_cells = allocate_cells([b - a for a, b in zip(r_edges, r_edges[1:])], nr)
-    d_cells = allocate_cells([b - a for a, b in zip(d_edges, d_edges[1:])], nz)
+    r_cells = allocate_cells([b - a for a, b in pairwise(r_edges)], nr)
+    d_cells = allocate_cells([b - a for a, b in pairwise(d_edges)], nz)
     rows = len(d_edges) - 1
     radius = tuple(cfg.zone_at(0.5 * (d_edges[j] + d_edges[j + 1])).radius for j in range(rows))
     return Layout(r_edges, tuple(r_cells), d_edges, tuple(d_cells), radius, _row_screens(cfg, d_edges))
@@ -211,7 +212,7 @@ def zone_rings(layout: Layout, s: AxisSource) -> int:
         dr = layout.r_edges[1] / layout.r_cells[0]  # radial cell size next to the axis
         return source_rings(math.sqrt(s.area / math.pi), dr, layout.r_cells[0])
     faces = radial_faces(layout)
-    return max(1, sum(1 for a, b in zip(faces, faces[1:]) if 0.5 * (a + b) < s.zone_radius - LENGTH_TOL))
+    return max(1, sum(1 for a, b in pairwise(faces) if 0.5 * (a + b) < s.zone_radius - LENGTH_TOL))
 
 
 def _fits(cfg: VesselConfig, nr: int, nz: int) -> bool:
@@ -425,7 +426,8 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
     for name in ("screen1", "screen2"):
         s = getattr(p, name)
         d0, d1, r = cfg.screen_band(s)
-        d = _patch_port(name, s.area, 2 * math.pi * r * (d1 - d0), 2 * r * math.sin(a) * (d1 - d0), n_faces[name], factor)
+        d = _patch_port(name, s.area, 2 * math.pi * r * (d1 - d0), 2 * r * math.sin(a) * (d1 - d0), n_faces[name],
+                        factor)
         d |= {"radius_m": r, "depth_range_m": [d0, d1], "band_height_m": d1 - d0, "cell_layers": n_faces[name]}
         ports[name] = _with_flow(d, s.velocity, s.area, [1.0, 0.0, 0.0], factor)
 

@@ -23,7 +23,6 @@ from .model import (
     annulus_area,
 )
 
-
 # Keys allowed in each table; anything else is a typo and is reported first, so
 # that `velocty = ...` reads as "unknown key", not as "velocity missing".
 KEYS: dict[str, tuple[str, ...]] = {
@@ -152,7 +151,8 @@ def _read_ports(t: _Table) -> Ports:
             area=ta.number("area", "the pipe area in m^2 (Table 1: 2.5e-4)"),
             velocity=ta.number("velocity", f"the downward liquid velocity in m/s (Table 1: {example})"),
             zone_radius=ta.number_or_none("zone_radius", "the source zone's radius in metres, e.g. 0.05"),
-            zone_height=ta.number_or_none("zone_height", "the source zone's height below the depth in metres, e.g. 0.3"),
+            zone_height=ta.number_or_none("zone_height",
+                                          "the source zone's height below the depth in metres, e.g. 0.3"),
         )
         return s
 

@@ -22,8 +22,17 @@ from typing import Any
 from .. import toolchain
 from ..casefiles import create_case, render_tree, run_utility
 from ..errors import UserError
-from ..params import (WALL_CELL_SHEARS, friction_angles, parse_choice, parse_count, parse_eta_interpolation,
-                      parse_float, parse_regularisation, parse_wall_cell_shear, require_positive)
+from ..params import (
+    WALL_CELL_SHEARS,
+    friction_angles,
+    parse_choice,
+    parse_count,
+    parse_eta_interpolation,
+    parse_float,
+    parse_regularisation,
+    parse_wall_cell_shear,
+    require_positive,
+)
 from ..paths import TEMPLATES_DIR
 from .config import DEFAULT_CONFIG, load_vessel_config, read_config_text, with_inlet_solid_pressure
 from .initial import MappedStart, continuation_start, map_fields, mapped_start
@@ -163,14 +172,16 @@ def vessel_spec_from_args(
              "--eta-interpolation": eta_interpolation, "--wall-cell-shear": wall_cell_shear}
     if p.rheology != "MohrCoulomb" and any(v is not None for v in given.values()):
         flag = next(k for k, v in given.items() if v is not None)
-        raise UserError(f"{flag}: {preset} is viscous and takes no Mohr-Coulomb parameter; drop {flag} or use --preset paper-case3")
+        raise UserError(f"{flag}: {preset} is viscous and takes no Mohr-Coulomb parameter; drop {flag} or use --preset "
+                        "paper-case3")
     ph, pw = friction_angles(phi, phi_wall, p.phi)
     dd = D0 if d0 is None else parse_float("--d0", d0, "the threshold rate in 1/s, e.g. 1e-5")
     require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
     slv = parse_choice("--solver", solver, SOLVERS, "a solver", " or ".join(SOLVERS))
     coupled = slv == "coupled"
     mc_coupled = coupled and p.rheology == "MohrCoulomb"
-    reg = parse_regularisation("--regularisation", "smooth" if mc_coupled and regularisation is None else regularisation)
+    reg = parse_regularisation("--regularisation",
+                               "smooth" if mc_coupled and regularisation is None else regularisation)
     eta_int = parse_eta_interpolation("--eta-interpolation",
                                       "harmonic" if mc_coupled and eta_interpolation is None else eta_interpolation)
     shear = parse_wall_cell_shear("--wall-cell-shear", wall_cell_shear)
@@ -191,10 +202,12 @@ def vessel_spec_from_args(
         cfg = with_inlet_solid_pressure(cfg, None)
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
     start = mapped_start(map_from, cfg.to_dict()) if map_from is not None else None
-    note = coupled_grid_note(p.rheology, nr, nz, _zoned(cfg)) if coupled else fine_grid_note(p.rheology, dd, nr, nz, cap)
+    note = (coupled_grid_note(p.rheology, nr, nz, _zoned(cfg)) if coupled
+            else fine_grid_note(p.rheology, dd, nr, nz, cap))
     for w in warnings + ([note] if note else []):
         print(w, file=sys.stderr)
-    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start, eta_int,
+    return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start,
+                      eta_int,
                       slv, shear)
 
 

@@ -8,8 +8,33 @@
 #  3. The virtual environment .venv with foamgran (editable) and its tests.
 #  4. `foamgran build`: our solvers, built once per solver_src version into
 #     ~/.local/share/foamgran/build/<hash>.
+# It prints a line per step it takes; apt's and pip's output goes to
+# .venv/bootstrap.log (this run's), whose tail it shows if a step fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+mkdir -p .venv
+LOG="$PWD/.venv/bootstrap.log"
+: >"$LOG"
+
+say() {
+    echo "bootstrap: $*"
+    echo "bootstrap: $*" >>"$LOG"
+}
+
+# step WHAT CMD...: run CMD with its output in the log; on failure show the
+# log's last lines and where the whole of it is, and stop
+step() {
+    local what=$1
+    shift
+    echo "+ $*" >>"$LOG"
+    if ! "$@" >>"$LOG" 2>&1; then
+        echo "bootstrap: $what failed; the end of its output:" >&2
+        tail -n 25 "$LOG" | sed 's/^/    /' >&2
+        echo "bootstrap: the whole output is in $LOG" >&2
+        exit 1
+    fi
+}
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -30,7 +55,7 @@ python3 -c 'import ensurepip, venv' >/dev/null 2>&1 || need+=(python3-venv)
 
 # `apt-get source` needs a deb-src line for Debian's main archive
 if ! grep -RqsE '^(deb-src|Types:.*deb-src)' /etc/apt/sources.list /etc/apt/sources.list.d/; then
-    echo "bootstrap: adding a deb-src entry (/etc/apt/sources.list.d/foamgran-src.sources) for apt-get source openfoam"
+    say "adding a deb-src entry (/etc/apt/sources.list.d/foamgran-src.sources) for apt-get source openfoam"
     $SUDO tee /etc/apt/sources.list.d/foamgran-src.sources >/dev/null <<'SRC'
 Types: deb-src
 URIs: http://deb.debian.org/debian
@@ -42,26 +67,29 @@ SRC
 fi
 
 if [ ${#need[@]} -gt 0 ] || [ -n "${fresh_src:-}" ]; then
-    echo "bootstrap: apt-get update${need[*]:+; installing ${need[*]}}"
-    $SUDO apt-get update -qq
+    say "apt-get update${need[*]:+; installing ${need[*]}}"
+    step "apt-get update" $SUDO apt-get update -q
     if [ ${#need[@]} -gt 0 ]; then
-        $SUDO apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null
+        step "apt-get install" $SUDO apt-get install -y -q --no-install-recommends "${need[@]}"
     fi
 fi
 
 # Python environment: reinstall only when pyproject.toml changed
 stamp=.venv/.foamgran-installed
 if [ ! -x .venv/bin/python ]; then
-    python3 -m venv .venv
+    say "creating the virtual environment .venv"
+    step "python3 -m venv" python3 -m venv .venv
 fi
 if [ ! -f "$stamp" ] || ! cmp -s pyproject.toml "$stamp"; then
-    echo "bootstrap: installing foamgran and its Python packages into .venv"
-    .venv/bin/python -m pip install -q --upgrade pip >/dev/null
+    say "installing foamgran and its Python packages into .venv (a few minutes the first time)"
+    step "pip install --upgrade pip" .venv/bin/python -m pip install --upgrade pip
     # the venv first on PATH: python-mumps's build runs a `#!/usr/bin/env python`
     # script, and a bare `python` may be missing or a pyenv shim that fails there
-    PATH="$PWD/.venv/bin:$PATH" .venv/bin/python -m pip install -q -e '.[test]'
+    step "pip install -e '.[test]'" env PATH="$PWD/.venv/bin:$PATH" .venv/bin/python -m pip install -e '.[test]'
     cp pyproject.toml "$stamp"
 fi
 
-# Headers + wmake from the source package, then our solvers (only if changed)
-.venv/bin/foamgran build
+# Headers + wmake from the source package, then our solvers (only if changed);
+# foamgran build prints its own few lines and keeps the compiler's in build.log
+.venv/bin/foamgran build 2>&1 | tee -a "$LOG"
+say "ready; the set-up's output is in $LOG"

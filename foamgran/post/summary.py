@@ -1,4 +1,4 @@
-"""summary.json: the part every case kind shares, written whole, and read back."""
+"""summary.json: the part every case kind shares (docs/design.md section 4), written whole, and read back."""
 
 from __future__ import annotations
 

@@ -4,7 +4,7 @@ Everything (config, preset, angles, grid against the ports) is validated before 
 file is written; the case is built in a hidden sibling folder and renamed into
 place (foamgran.casefiles.create_case).
 
-Presets:
+Presets (docs/design.md 3.4):
   paper-case2  viscous chips (nu_s = 1e-3 m^2/s); inlet solid pressure from the EOS,
                whatever the file says;
   paper-case3  Mohr-Coulomb chips, phi = 45 deg unless --phi; inlet solid pressure
@@ -52,7 +52,7 @@ NU_S = 1e-3  # case 2 solid kinematic viscosity [m^2/s] (paper)
 D0 = 1e-5  # Mohr-Coulomb threshold rate [1/s], as for the channel
 MAX_ITERATIONS = 20000  # default iteration cap
 # Mohr-Coulomb below D0_CONTINUATION_FROM runs a continuation in d0: from the start only d0 >= 0.1 1/s
-# converges (benchmarks/vessel_case3_d0.txt)
+# converges (validation/vessel_case3_d0.txt)
 D0_CONTINUATION_FROM = 0.1  # 1/s
 D0_CONTINUATION_FACTOR = 100  # d0 / 100 per stage: 40 % fewer iterations than / 10 on 18x41
 # the stages before the last are only a start for the next: unrelaxed (2.4x fewer iterations on 18x41);

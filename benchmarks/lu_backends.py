@@ -86,7 +86,8 @@ def main() -> int:
         raise SystemExit("lu_backends: python-mumps is not installed (scripts/bootstrap.sh installs it)")
     print(f"coupled Jacobian (paper-case3, zones, without the slip, at the converged d0 = 0.1 state), sparse LU "
           f"(MUMPS ordering {sparse_lu.ORDERING}); median [min-max] of {a.repeat}, "
-          f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}, load average {os.getloadavg()[0]:.1f} at the start")
+          f"OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS', 'unset')}, load average {os.getloadavg()[0]:.1f} at the "
+          "start")
     print("| grid | unknowns | nonzeros of A | backend | factorisation (s) | solve (s) | relative residual |")
     print("|---|---|---|---|---|---|---|")
     tmp = tempfile.TemporaryDirectory(prefix="foamgran-lu-")

@@ -48,13 +48,13 @@ from foamgran.bench import (
 from foamgran.params import WALL_CELL_SHEARS
 from foamgran.post.dispatch import post_case
 from foamgran.provenance import header_line, load_now, provenance
-from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel
+from foamgran.vessel.setup import SOLVER, SOLVERS, setup_vessel, vessel_spec_from_args
 
 
 def stage_iterations(stages: list[list[float]], total: int) -> list[tuple[float, int]]:
     """(d0, iterations spent at it) from the runner's [d0, started after] list."""
     ends = [s[1] for s in stages[1:]] + [total]
-    return [(d0, int(end - start)) for (d0, start), end in zip(stages, ends)]
+    return [(d0, int(end - start)) for (d0, start), end in zip(stages, ends, strict=False)]
 
 
 def main() -> int:
@@ -65,7 +65,8 @@ def main() -> int:
     ap.add_argument("--solver", default=SOLVER, choices=SOLVERS)
     ap.add_argument("--wall-cell-shear", choices=WALL_CELL_SHEARS, help="setup's flag (--solver coupled)")
     sources = ap.add_mutually_exclusive_group()
-    sources.add_argument("--zones", action="store_true", help="source zones of {:g} m x {:g} m for inlets 1 and 2".format(*WIDE_ZONES))
+    sources.add_argument("--zones", action="store_true",
+                         help="source zones of {:g} m x {:g} m for inlets 1 and 2".format(*WIDE_ZONES))
     sources.add_argument("--point-sources", action="store_true",
                     help="inlets 1 and 2 without source zones (the cells within the pipe radius, one layer)")
     a = ap.parse_args()
@@ -80,12 +81,10 @@ def main() -> int:
                 config = wide_zones_config(Path(tmp) / "zones.toml")
             elif a.point_sources:
                 config = point_sources_config(Path(tmp) / "point_sources.toml")
-
-            def fresh(case: Path = case, grid: str = grid, config: Path | None = config) -> Path:
-                return setup_vessel(case, preset="paper-case3", grid=grid, force=True, solver=a.solver,
-                                    config=config, wall_cell_shear=a.wall_cell_shear)
-
-            stats, results = timed_runs(fresh, a.repeat, grid)
+            spec = vessel_spec_from_args(preset="paper-case3", grid=grid, solver=a.solver, config=config,
+                                         wall_cell_shear=a.wall_cell_shear)
+            stats, results = timed_runs(lambda case=case, spec=spec: setup_vessel(case, spec, force=True), a.repeat,
+                                        grid)
             row = {"grid": grid, "status": sorted({r.status for r in results})} | stats | {
                 "stages": stage_iterations(results[-1].stages, results[-1].iterations)}
             s = post_case(case)

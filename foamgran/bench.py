@@ -17,7 +17,8 @@ import numpy as np
 
 from foamgran.post.dispatch import post_case
 from foamgran.provenance import Provenance
-from foamgran.runner import RunResult, run_case
+from foamgran.run_record import RunResult
+from foamgran.runner import run_case
 from foamgran.study.study import mean_P_below
 from foamgran.vessel.config import DEFAULT_CONFIG, source_zone_text
 

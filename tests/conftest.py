@@ -95,7 +95,7 @@ def case_runs(build, tmp_path_factory):
     from foamgran.channel.spec import channel_spec_from_args
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     root = tmp_path_factory.mktemp("runs")
     cache: dict[tuple[str, str], dict] = {}
@@ -108,7 +108,7 @@ def case_runs(build, tmp_path_factory):
             if kind == "channel":
                 setup_channel(case, channel_spec_from_args(**flags))
             else:
-                setup_vessel(case, **flags)
+                setup_vessel(case, vessel_spec_from_args(**flags))
             run_case(case, show_progress=False)
             cache[key] = post_case(case) | {"case_dir": str(case)}
         return copy.deepcopy(cache[key])
@@ -124,5 +124,5 @@ def channel_runs(case_runs):
 
 @pytest.fixture(scope="session")
 def vessel_runs(case_runs):
-    """vessel_runs(**flags): case_runs("vessel", ...), flags as setup_vessel's."""
+    """vessel_runs(**flags): case_runs("vessel", ...), flags as vessel_spec_from_args's."""
     return lambda **flags: case_runs("vessel", **flags)

@@ -31,9 +31,9 @@ def _edited_case(
     """A set-up 18x41 case of `preset` whose `dictionary` has one entry edited."""
     import re
 
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
-    setup_vessel(case, preset=preset, grid="18x41", **flags)
+    setup_vessel(case, vessel_spec_from_args(preset=preset, grid="18x41", **flags))
     path = case / dictionary
     text, n = re.subn(pattern, repl, path.read_text(), flags=re.M)
     assert n == 1, pattern
@@ -127,11 +127,11 @@ def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
 def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
     from foamgran.post.foamdata import read_latest
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     serial = vessel_runs(preset="paper-case2", grid="18x41")
     case = tmp_path / "np2"
-    setup_vessel(case, preset="paper-case2", grid="18x41")
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid="18x41"))
     r = run_case(case, np=2, show_progress=False)
     assert r.converged
     from pathlib import Path
@@ -202,7 +202,7 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     case = Path(s["case_dir"])
     kept = s["stages"]
     assert [k["d0_1_s"] for k in kept] == pytest.approx([0.1, 1e-3])
-    for (d0, _), (_, end), k in zip(run["stages"], run["stages"][1:], kept):
+    for (d0, _), (_, end), k in zip(run["stages"], run["stages"][1:], kept, strict=False):
         assert k["converged_at"] == end < s["iterations"]
         assert f"Continuation stage d0 = {d0:g} 1/s converged: kept in {end}" in log
         cont = (case / str(end) / "uniform" / "continuation").read_text()
@@ -304,11 +304,12 @@ def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_run
     from pathlib import Path
 
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     shipped = json.loads((Path(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"]) / "run.json").read_text())
     cap = int(shipped["stages"][1][1]) + 300  # 300 iterations into d0 = 1e-3
-    case = setup_vessel(tmp_path / "again", preset="paper-case3", grid="18x41", max_iterations=str(cap))
+    spec = vessel_spec_from_args(preset="paper-case3", grid="18x41", max_iterations=str(cap))
+    case = setup_vessel(tmp_path / "again", spec)
     first = run_case(case, np=np_, show_progress=False)
     assert first.status == "not_converged" and [d for d, _ in first.stages] == [0.1, 0.001]
     assert (case / str(cap) / "uniform" / "continuation").is_file()
@@ -362,12 +363,13 @@ def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):
 
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     profiles = []
     for start in ("0.42", "0.525"):
         case = tmp_path / f"start{start}"
-        setup_vessel(case, preset="paper-case3", grid="18x41", d0="10", phi_wall="1.5", max_iterations="40000")
+        setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid="18x41", d0="10", phi_wall="1.5",
+                                                 max_iterations="40000"))
         f = case / "0" / "alpha.solid"
         f.write_text(re.sub(r"^internalField\s+uniform\s+\S+;", f"internalField   uniform {start};",
                             f.read_text(), count=1, flags=re.M))
@@ -429,7 +431,7 @@ def test_map_from_carries_the_state_onto_the_same_and_a_finer_grid(vessel_runs, 
     iterations: no faster for case 2; validation/vessel_case2_start.txt)."""
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     coarse = Path(vessel_runs(preset="paper-case2", grid="18x41")["case_dir"])
     scratch = vessel_runs(preset="paper-case2", grid="36x82")
@@ -437,13 +439,14 @@ def test_map_from_carries_the_state_onto_the_same_and_a_finer_grid(vessel_runs, 
     assert scratch["converged"]
     P0 = np.array(scratch["axial"]["P_Pa"])
 
-    again = setup_vessel(tmp_path / "again", preset="paper-case2", grid="36x82", map_from=fine)
+    again = setup_vessel(tmp_path / "again", vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=fine))
     res = run_case(again, show_progress=False)
     assert res.converged and res.iterations < 0.7 * scratch["iterations"]
     P1 = np.array(post_case(again)["axial"]["P_Pa"])
     assert np.max(np.abs(P1 - P0)) < 1e-6 * P0.max()
 
-    mapped = setup_vessel(tmp_path / "mapped", preset="paper-case2", grid="36x82", map_from=coarse)
+    mapped = setup_vessel(tmp_path / "mapped",
+                          vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=coarse))
     meta = json.loads((mapped / "foamgran.json").read_text())["parameters"]["map_from"]
     assert meta["case"] == str(coarse.resolve()) and meta["d0"] is None
     res = run_case(mapped, show_progress=False)

@@ -39,7 +39,7 @@ from foamgran.bench import DEPTHS, edit_case_file, mid_radius_P, write_json
 from foamgran.post.dispatch import post_case
 from foamgran.provenance import header_line, provenance
 from foamgran.runner import run_case
-from foamgran.vessel.setup import setup_vessel
+from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
 
 def uniform_start(case: Path, r_s: float) -> None:
@@ -75,7 +75,8 @@ def main() -> int:
 
         def case(name: str, grid: str, level: bool = True, r_s: float | None = None,
                  map_from: Path | None = None) -> Path:
-            c = setup_vessel(root / name.replace(" ", "_"), preset="paper-case2", grid=grid, map_from=map_from)
+            spec = vessel_spec_from_args(preset="paper-case2", grid=grid, map_from=map_from)
+            c = setup_vessel(root / name.replace(" ", "_"), spec)
             if r_s is not None:
                 uniform_start(c, r_s)
             return c if level else no_level(c)

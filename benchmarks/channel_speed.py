@@ -5,8 +5,9 @@
 
 Produces docs/results.md#channel-speed ("Channel speed"): per grid the
 iterations to convergence, the median [min-max] solver wall time, ms per
-iteration and the growth of the iterations per grid doubling (README.md's
-speed of the channel). Stored output: channel_speed.txt and .json.
+iteration and the growth of the iterations per grid doubling (README.md,
+"Quick start": the channel's run time). Stored output: channel_speed.txt
+and .json.
 
 Each run is a fresh case (setup --force) of the paper's channel, phi = 30,
 D = 2 m, H = 12 m; the time is the solver's wall time measured by

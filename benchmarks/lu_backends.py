@@ -5,8 +5,8 @@
 
 Produces docs/results.md#lu-backends ("LU backends"): the factorisation and
 solve times of MUMPS (double and single precision) and SuperLU per grid;
-README.md and foamgran/coupled/sparse_lu.py quote the 72x164 factorisation
-times for the coupled solver's choice of MUMPS.
+docs/design.md 1.3 and foamgran/coupled/sparse_lu.py quote the 72x164
+factorisation times for the coupled solver's choice of MUMPS.
 
 The matrix is the exact (not Picard) Jacobian of paper-case3 (d0 = 0.1, smooth
 regularisation, fixed source zones of 0.05 m x 0.3 m for inlets 1 and 2

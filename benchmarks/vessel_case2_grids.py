@@ -4,12 +4,12 @@
         [--json benchmarks/vessel_case2_grids.json] > benchmarks/vessel_case2_grids.txt
 
 Produces docs/results.md#vessel-case-2-grids ("Vessel case 2 grids"): the
-iterations and median wall time per grid (README.md, table "Paper against
-foamgran": case 2's iterations and wall time on 72x164) and the change of
-the inlet-outlet pore-pressure difference per refinement, with and without
-the liquor's hydrostatic head (the table's grid-study row), with Roache's
-GCI. Its JSON
-gives validation/vessel_source_loosening.py the case-2 column on 72x164.
+iterations and median wall time per grid (README.md, table "The paper
+against foamgran", row "both cases on 72x164": case 2's iterations and wall
+time on 72x164) and the change of the inlet-outlet pore-pressure difference
+per refinement, with and without the liquor's hydrostatic head (the table's
+row "grid study"), with Roache's GCI. Its JSON gives
+validation/vessel_source_loosening.py the case-2 column on 72x164.
 
 Each run is a fresh case (`setup --force`) of the preset; the wall time is
 the solver's, measured by `foamgran run` (mesh generation excluded), serial.

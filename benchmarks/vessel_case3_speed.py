@@ -5,9 +5,9 @@
         [--zones | --point-sources]
 
 Produces docs/results.md#vessel-case-3-speed ("Vessel case 3 speed") and
-README.md, table "Paper against foamgran": case 3 on 72x164 with the
-coupled solver: its iterations and median wall time (the speed-target
-row) and the column's mean P below 0.5 m (the case-3 row).
+README.md, table "The paper against foamgran": case 3 on 72x164 with the
+coupled solver: its iterations and median wall time (row "both cases on
+72x164") and the column's mean P below 0.5 m (row "case 3 (phi = 45 deg)").
 Stored outputs (benchmarks/):
   vessel_case3_speed.txt/.json                 granularTwoPhaseFoam, 18x41 (its JSON gives
                                                validation/vessel_source_loosening.py the case-3 column)

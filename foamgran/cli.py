@@ -69,7 +69,7 @@ def _parser() -> argparse.ArgumentParser:
                     help="--solver coupled: the wall cells' shear rate with-slip (default: the slip at the wall over "
                     "half a cell, as granularTwoPhaseFoam) | without-slip (their bulk deformation only; with it "
                     "case 3's first stage converges with Picard steps on 45x103 and, with fixed source zones, on "
-                    "72x164; README)")
+                    "72x164; docs/notebook/2026-12-19-wall-cell-shear-coupled-first-stage.md)")
     ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
     ve.add_argument("--map-from", metavar="CASE", type=Path,

@@ -58,7 +58,7 @@ def parse_regularisation(name: str, text: str | None) -> str:
 
 # Face interpolation of the solid viscosity r_s eta in its Laplacian: linear (the
 # arithmetic mean of the two cells) or harmonic (a loose cell, eta = 0, then
-# carries no shear across its faces; README, "The corner mean of eta")
+# carries no shear across its faces; docs/design.md 3.6, decision 13)
 ETA_INTERPOLATIONS = ("linear", "harmonic")
 
 

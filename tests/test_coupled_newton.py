@@ -143,8 +143,9 @@ def test_case2_converges_and_agrees_with_the_openfoam_solver_on_18x41():
     _assert_continuity(eq, x)
     P = mid_radius_P(eq, x, (0.5, 3.0, 6.0, 9.0, 11.5), cfg.height)
     assert all(b > a for a, b in pairwise(P))  # the paper's rise with depth
-    # granularTwoPhaseFoam's paper-case2 on 18x41 (README): a different discretisation
-    # (collocated, with both phases' inertia and the liquor's viscosity), so not equal;
+    # granularTwoPhaseFoam's paper-case2 on 18x41 (docs/results.md, "Vessel case 2 grids"):
+    # a different discretisation (collocated, with both phases' inertia and the
+    # liquor's viscosity), so not equal;
     # measured 1.5-4.2 % apart
     openfoam = (1379, 4222, 8492, 13049, 15135)
     for p, ref in zip(P, openfoam, strict=True):
@@ -186,7 +187,7 @@ def test_case3_branch_on_18x41_with_the_arithmetic_corner_eta_turns_back_short_o
     # state on it there. The d0 continuation, which cannot pass a fold, stops
     # converging above it. Where the loose cells appear and where the fold lies
     # are this grid's (18x41 measured: the axis cell of the second row at
-    # d0 = 0.0596, the fold at 0.0473; README "Where the steady branch goes"), so
+    # d0 = 0.0596, the fold at 0.0473; docs/notebook/2026-12-18-steady-branch-arclength.md), so
     # they are not pinned here.
     cfg = _cfg()
     _, eq, x, stages = solve_continuation(cfg, 18, 41, smooth=True, eta_mean="arithmetic", march_fallback=False)
@@ -207,8 +208,9 @@ def test_case3_branch_on_18x41_with_the_arithmetic_corner_eta_turns_back_short_o
 def test_case3_reaches_the_papers_d0_on_18x41_with_the_harmonic_corner_eta():
     # With the harmonic mean (the default: a loose cell, eta = 0, carries no shear
     # across its corners) the branch from the d0 = 0.1 stage has no fold and no
-    # loose cell down to the paper's d0 = 1e-5 (README "Where the steady branch
-    # goes"): the whole discrete system solved to |R| < 1e-8 there
+    # loose cell down to the paper's d0 = 1e-5
+    # (docs/notebook/2026-12-18-corner-mean-eta-harmonic.md): the whole discrete
+    # system solved to |R| < 1e-8 there
     cfg = _cfg()
     _, eq, x, stages = solve_continuation(cfg, 18, 41, smooth=True, d0_final=0.1)
     assert stages[-1].converged

@@ -827,8 +827,9 @@ def test_setup_arguments_are_checked_before_anything_is_written(tmp_path):
 
 
 def test_mohr_coulomb_setup_finer_than_18x41_gets_a_note(capsys):
-    """The note says what README's case 3 measured: no Mohr-Coulomb run below
-    d0 = 0.1 has met its criterion on a grid finer than 18x41."""
+    """The note says what docs/results.md, "Vessel case 3 speed", measured: no
+    Mohr-Coulomb run below d0 = 0.1 has met its criterion on a grid finer than
+    18x41."""
     from foamgran.vessel.setup import fine_grid_note, vessel_spec_from_args
 
     vessel_spec_from_args("paper-case3", grid="36x82")
@@ -844,8 +845,9 @@ def test_mohr_coulomb_setup_finer_than_18x41_gets_a_note(capsys):
 
 
 def test_coupled_setup_above_36x82_gets_a_note_unless_its_sources_are_zoned(capsys, tmp_path):
-    """Above 36x82 the coupled first stage has converged (72x164, README) only
-    with fixed source zones for inlets 1 and 2, which the default case file has."""
+    """Above 36x82 the coupled first stage has converged (72x164, docs/results.md,
+    "Vessel case 3 speed") only with fixed source zones for inlets 1 and 2, which
+    the default case file has."""
     from foamgran.vessel.setup import coupled_grid_note, vessel_spec_from_args
 
     point = point_source_config(tmp_path / "point.toml")

@@ -185,7 +185,7 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     assert "Cycle damping: mean cosine" not in log
     # how far P moved over each 1000 iterations, in the log and in run.json:
     # the criterion tests single iterations and the plastic bed still drifts
-    # (README), so the run must say how much
+    # (docs/design.md 3.5, "Drift"), so the run must say how much
     drift = [float(v) for v in re.findall(r"^Drift over 1000 iterations: P (\S+)", log, re.M)]
     run = json.loads((Path(s["case_dir"]) / "run.json").read_text())
     assert len(drift) >= 20 and all(d >= 0 for d in drift)

@@ -6,7 +6,8 @@
 Produces docs/results.md#channel-sensitivity ("Channel sensitivity"): P at
 3 m and 9 m on the centreline against Janssen, the plug's core spread and
 the wall cell's slip, by threshold rate d0 (24x72) and by grid (d0 = 1e-5)
-(README.md, the channel's dependence on d0 and on the grid).
+(README.md, table "The paper against foamgran", rows "channel, phi > 0" and
+"channel: plug flow with wall shear layers").
 
 phi = phi_w = 30 deg, D = 2 m, H = 12 m. Prints P on the centreline at 3 m
 and 9 m depth (Janssen for K = 1, mu_w = sin phi_w: 17.3 kPa and 22.0 kPa),

@@ -5,8 +5,9 @@
 
 Produces docs/results.md#case-3-wall-friction ("Case 3 wall friction"): per
 wall friction angle phi_w, the 2-D model's mean P on mid-radius below 0.5 m
-against the slice balance's, and their ratio (README.md, table "Paper
-against foamgran", case-3 row: the wall friction the paper's level needs).
+against the slice balance's, and their ratio (README.md, the paragraph
+after the table "The paper against foamgran": why case 3 lies so far below
+the paper, in the 2-D model and in its slice balance alike).
 Stored outputs (validation/): vessel_case3_phi_wall.txt/.json
 (granularTwoPhaseFoam, --d0 0.1 --cap 60000) and vessel_case3_phi_wall_coupled.txt/.json
 (--solver coupled --cap 5000 --d0 1e-5).

@@ -4,10 +4,10 @@
         > validation/vessel_slice_balance.txt
 
 Produces docs/results.md#slice-balance ("Slice balance") and README.md,
-table "Paper against foamgran", case-3 row: the slice balance's P from 1 m
-down at phi_w = 45 deg and the wall friction angle the paper's mean P of
-5.3e3 Pa needs; the frictionless column from the EOS inlet stress beside
-the paper's case 2. The balance is foamgran/vessel/slice_balance.py.
+table "The paper against foamgran", row "the model's own slice balance for
+case 3": the slice balance's P from 1 m down at phi_w = 45 deg and the wall
+friction angle the paper's mean P of 5.3e3 Pa needs; the frictionless
+column from the EOS inlet stress beside the paper's case 2. The balance is foamgran/vessel/slice_balance.py.
 
 Prints the cross-section-averaged solid pressure down the default vessel for
 several wall friction angles, from the paper-case3 inlet value 5000 Pa, and

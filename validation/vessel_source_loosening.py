@@ -4,10 +4,10 @@
 
 Produces docs/results.md#source-loosening ("Source loosening"): per grid and
 source zone, the drop dPi of the bed stress at the zone's edge and its
-ratio to the column's Pi, for case 2's and case 3's packing (README.md,
-table "Paper against foamgran", case-2 row: how deep P drops below inlets 1
-and 2 depends on how concentrated the source is). Writes
-vessel_source_loosening.json beside this file.
+ratio to the column's Pi, for case 2's and case 3's packing
+(docs/results.md, "Vessel case 2 grids": how deep P dips below inlets 1
+and 2 depends on how concentrated the source is; docs/design.md 3.6,
+decision 4). Writes vessel_source_loosening.json beside this file.
 
 For each grid a case file without source zones puts liquid inlets 1 and 2 into
 a zone of axis cells (radius a, one cell layer of height H;

@@ -24,7 +24,7 @@ def summary_header(meta: dict, run: dict, time: float | None) -> dict:
         "parameters": meta["parameters"],
         "time": time,
         # max|P - P `window` iterations before| / max P at `iteration`: a
-        # run can meet its criterion while P still creeps (README, case 3)
+        # run can meet its criterion while P still creeps (docs/design.md 3.5, "Drift")
         "drift": None if drift is None else
         {"iteration": int(drift[0]), "window": int(drift[1]), "value": float(drift[2])},
     }

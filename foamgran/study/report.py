@@ -146,8 +146,8 @@ def write_report(outdir: Path, runs: dict[str, dict], outcomes: list, grid_cases
         "<h2>Cases</h2>",
         "<p>drift: max|P - P one drift window before| / max P at the end of the run (the solver's "
         "SIMPLE.convergence.driftWindow, 1000 iterations by default). A Mohr-Coulomb vessel "
-        "case meets its criterion while P still creeps (README, case 3): read its values as the state where "
-        "the criterion held, not as a steady state.</p>",
+        "case meets its criterion while P still creeps (docs/design.md 3.5, \"Drift\"): read its values as the "
+        "state where the criterion held, not as a steady state.</p>",
         table(study["cases"], ["name", "grid", "status", "iterations", "wall_time_s", "drift", "message"]),
     ]
     if grid:

@@ -6,8 +6,8 @@ interpolated onto the new mesh by OpenFOAM's mapFields, into the new case's
 d0 = 0.1 stage from the converged 36x82 one (the stages benchmark's set-up
 with Newton-Krylov steps) took 4961 iterations plus 549 in the steps; from
 the uniform start the same set-up had not converged after 9597 + 3355
-(README, case 3). The face fluxes are formed again from the mapped cell
-fields.
+(docs/notebook/2026-12-18-map-from-72x164.md). The face fluxes are formed
+again from the mapped cell fields.
 
 Where the source is Mohr-Coulomb with a continuation in d0, the mapped state
 belongs to one of its stages; the new case's continuation starts at that

@@ -167,7 +167,8 @@ def vessel_spec_from_args(
     """Validated spec from CLI values (None = default); UserError names the flag or field.
     The coupled solver's defaults differ: the smooth regularisation (its arclength
     needs a Jacobian without the kink of max) and the harmonic mean of eta (with the
-    linear one the branch folds; README, "The corner mean of eta")."""
+    linear one the branch folds; docs/design.md 3.6, decision 13, and
+    docs/notebook/2026-12-18-steady-branch-arclength.md)."""
     if preset not in PRESETS:
         raise UserError(f"--preset: '{preset}' is not a preset; use one of: {', '.join(PRESETS)}")
     p = PRESETS[preset]
@@ -233,7 +234,7 @@ def _check_coupled(rheology: str, d0: float, regularisation: str, map_from: Path
 def coupled_grid_note(rheology: str, nr: int, nz: int, zoned: bool = False) -> str | None:
     """One line for a coupled Mohr-Coulomb set-up finer than COUPLED_CONVERGED_GRID
     without fixed source zones for inlets 1 and 2, which its first stage has
-    converged with on 72x164 (README); None otherwise."""
+    converged with on 72x164 (docs/results.md, "Vessel case 3 speed"); None otherwise."""
     gr, gz = COUPLED_CONVERGED_GRID
     if rheology != "MohrCoulomb" or nr * nz <= gr * gz or zoned:
         return None
@@ -242,7 +243,7 @@ def coupled_grid_note(rheology: str, nr: int, nz: int, zoned: bool = False) -> s
             f"fixed source zones for inlets 1 and 2 (the one-layer sources loosen the chips to the loose limit); "
             f"on {nr}x{nz} without them expect the run to end not converged; to fix it, add the default case "
             f"file's zone_radius = {s.zone_radius:g} and zone_height = {s.zone_height:g} under [ports.inlet1] "
-            f"and [ports.inlet2] of the --config file (README, coupled)")
+            f"and [ports.inlet2] of the --config file (docs/results.md, \"Source loosening\")")
 
 
 def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str | None:
@@ -252,9 +253,9 @@ def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str 
     if rheology != "MohrCoulomb" or d0 >= D0_CONTINUATION_FROM or nr * nz <= gr * gz:
         return None
     return (f"note: a Mohr-Coulomb vessel below d0 = {D0_CONTINUATION_FROM:g} 1/s has met its criterion only on "
-            f"grids up to {gr}x{gz} (README, case 3); on {nr}x{nz} expect the run to stop unconverged at its cap "
+            f"grids up to {gr}x{gz}; on {nr}x{nz} expect the run to stop unconverged at its cap "
             f"of {cap} iterations, with each converged d0 stage kept (post: summary.json 'stages'); "
-            f"--solver coupled reaches d0 = 1e-5 up to 72x164 (README)")
+            f"--solver coupled reaches d0 = 1e-5 up to 72x164 (docs/results.md, \"Vessel case 3 speed\")")
 
 
 def template_context(spec: VesselSpec) -> dict[str, Any]:

@@ -26,9 +26,10 @@ def solver_template_values(cfg: VesselConfig, ctx: Mapping[str, Any]) -> dict[st
         # The bed starts packed as the chips enter. With every solid boundary
         # velocity fixed, steady solid continuity fixes the flux but not the
         # inventory: where the walls do not carry the column, its P level is
-        # the one it started from (README, case 3: two starts, two answers). With
-        # an imposed inlet P the chips enter at the EOS inverse r_s(P), so a
-        # bed started there carries that load.
+        # the one it started from (two starts, two answers:
+        # docs/notebook/2026-12-13-case3-bed-stress-continuation.md; docs/design.md
+        # 3.6, decision 7). With an imposed inlet P the chips enter at the EOS
+        # inverse r_s(P), so a bed started there carries that load.
         "initial_r_s": cfg.eos.r_s(imposed) if imposed is not None else cfg.ports.inlet.r_s,
         "inlet_P_mode": inlet["solid_pressure_mode"],
         # Only read in "fixed" mode; in "eos" mode the EOS value, for the record.

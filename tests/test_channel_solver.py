@@ -93,7 +93,7 @@ def _patch_flux(case: Path, time: float, patch: str) -> float:
     phi = ParsedParameterFile(str(case / f"{time:g}" / "phi"))["boundaryField"][patch]["value"]
     if phi.isUniform():  # one value for every face of the patch
         faces = ParsedParameterFile(str(case / "constant" / "polyMesh" / "boundary"), boundaryDict=True)
-        n = next(int(d["nFaces"]) for name, d in zip(faces[::2], faces[1::2]) if name == patch)
+        n = next(int(d["nFaces"]) for name, d in zip(faces[::2], faces[1::2], strict=True) if name == patch)
         return n * float(phi.val)
     return float(np.sum(np.asarray(phi.val, dtype=float)))
 

@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import assert_continuity, cli
+
 from foamgran.coupled.foam_fields import read_state
 from foamgran.post.foamdata import read_latest
 from foamgran.vessel.config import load_vessel_config

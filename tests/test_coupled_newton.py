@@ -165,7 +165,7 @@ def test_case3_first_stage_converges_and_agrees_with_the_openfoam_stage_on_18x41
     assert st.converged and st.residual <= 1e-8 and st.iterations <= 60
     _assert_continuity(eq, x)
     P = mid_radius_P(eq, x, (0.5, 3.0, 6.0, 9.0, 11.5), cfg.height)
-    # granularTwoPhaseFoam's d0 = 0.1 stage on 18x41 (notebook-2026-12:benchmarks/vessel_case3_stages.txt,
+    # granularTwoPhaseFoam's d0 = 0.1 stage on 18x41 (ee3a019:benchmarks/vessel_case3_stages.txt,
     # r18x41): 1549 / 226 / 340 / 327 / 345 Pa. In the column the two discretisations
     # agree within 5 % (measured 4.4, 0.0, 3.4 %); at 0.5 m, inside the inlet load's
     # decay (P falls from ~4.8 kPa in the first row to ~0.2 kPa within a metre), and

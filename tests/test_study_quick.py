@@ -7,7 +7,6 @@ import re
 from pathlib import Path
 
 import pytest
-
 from conftest import assert_continuity, cli
 
 pytestmark = pytest.mark.solver

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from conftest import assert_continuity, zoned_config
+
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.slice_balance import slice_profile
 

@@ -33,6 +33,10 @@ def solver_names(src: Path) -> list[str]:
     return sorted(n for n in names if (src / n / "Make" / "files").is_file())
 
 FIX_INSTALL = "run ./scripts/bootstrap.sh (or: apt-get install openfoam)"
+FIX_PETSC = "run ./scripts/bootstrap.sh (or: apt-get install petsc-dev)"
+# Debian's version-neutral PETSc alternative (include/, lib/ with petsc_real)
+DEBIAN_PETSC_DIR = Path("/usr/lib/petsc")
+PETSC_LIBRARY = "petsc_real"
 FIX_SOURCE = (
     "run ./scripts/bootstrap.sh (adds a deb-src entry and runs "
     "`apt-get source openfoam`), then `foamgran build`"
@@ -168,6 +172,75 @@ def fetch_debian_source(binary_version: str) -> None:
         raise UserError(f"OpenFOAM source: `apt-get source` failed ({last}); {FIX_SOURCE}")
 
 
+@dataclass(frozen=True)
+class Petsc:
+    """Where PETSc's headers and library are, and the MPI headers it needs."""
+
+    include: Path
+    lib: Path
+    mpi_include: Path | None
+    version: str | None
+
+
+def petsc_dir() -> Path:
+    """PETSC_DIR if the user set one, else Debian's alternative link."""
+    val = os.environ.get("FOAMGRAN_PETSC_DIR") or os.environ.get("PETSC_DIR")
+    return Path(val) if val else DEBIAN_PETSC_DIR
+
+
+def petsc_version(include: Path) -> str | None:
+    """x.y.z from petscversion.h (None if the header is missing)."""
+    try:
+        text = (include / "petscversion.h").read_text(errors="replace")
+    except OSError:
+        return None
+    parts = [re.search(rf"#define\s+PETSC_VERSION_{k}\s+(\d+)", text) for k in ("MAJOR", "MINOR", "SUBMINOR")]
+    return ".".join(m.group(1) for m in parts) if all(parts) else None  # type: ignore[union-attr]
+
+
+def mpi_include_dir() -> Path | None:
+    """The folder with mpi.h (OpenMPI's wrapper compiler, else pkg-config)."""
+    for cmd in (["mpicc", "--showme:incdirs"], ["pkg-config", "--cflags-only-I", "ompi-c"]):
+        if shutil.which(cmd[0]) is None:
+            continue
+        r = _run(cmd)
+        for word in r.stdout.split() if r.returncode == 0 else []:
+            d = Path(word.removeprefix("-I"))
+            if (d / "mpi.h").is_file():
+                return d
+    return None
+
+
+def find_petsc() -> Petsc:
+    """PETSc as wmake needs it; the fields are None/missing paths when absent."""
+    root = petsc_dir()
+    return Petsc(root / "include", root / "lib", mpi_include_dir(), petsc_version(root / "include"))
+
+
+def require_petsc() -> Petsc:
+    """PETSc and the MPI headers, or a UserError saying what is missing."""
+    p = find_petsc()
+    if p.version is None:
+        raise UserError(f"PETSc: {p.include / 'petscversion.h'} not found; {FIX_PETSC}")
+    if not list(p.lib.glob(f"lib{PETSC_LIBRARY}.so*")):
+        raise UserError(f"PETSc: lib{PETSC_LIBRARY}.so not found in {p.lib}; {FIX_PETSC}")
+    if p.mpi_include is None:
+        raise UserError("MPI headers: mpi.h not found (mpicc --showme:incdirs); apt-get install libopenmpi-dev")
+    return p
+
+
+def petsc_build_env(p: Petsc) -> dict[str, str]:
+    """The variables solver_src's Make/options read. (wmake runs Make/options
+    through cpp, which turns the word `linux` in a multiarch path into 1, so
+    the paths come in through the environment, never written there.)"""
+    return {
+        "FOAMGRAN_PETSC_INC": str(p.include),
+        "FOAMGRAN_PETSC_LIB": str(p.lib),
+        "FOAMGRAN_PETSC_LIBNAME": PETSC_LIBRARY,
+        "FOAMGRAN_MPI_INC": str(p.mpi_include),
+    }
+
+
 def debian_build_env(src: Path) -> dict[str, str]:
     """wmake environment matching Debian's build (label 32, DP, system OpenMPI, Gcc Opt)."""
     env = dict(os.environ)
@@ -213,6 +286,7 @@ def prepare_source(src: Path) -> None:
 def solver_digest(tc_version: str) -> str:
     """Hash of solver_src and the toolchain version: rebuild only when it changes."""
     h = hashlib.sha256(tc_version.encode())
+    h.update(str(find_petsc().version).encode())
     for f in sorted(SOLVER_SRC_DIR.rglob("*")):
         rel = f.relative_to(SOLVER_SRC_DIR)
         if f.is_file() and "lnInclude" not in rel.parts and not any(
@@ -262,6 +336,7 @@ def _build(tc: Toolchain, b: Build, log) -> Build:
     shutil.rmtree(tmp, ignore_errors=True)
     shutil.copytree(SOLVER_SRC_DIR, tmp / "src")
     env = debian_build_env(tc.source_dir) if tc.mode == "debian" else dict(os.environ)
+    env.update(petsc_build_env(require_petsc()))
     # Build in tmp and rename only when complete: a failed build never looks
     # finished. (No rpath: the library is found through LD_LIBRARY_PATH.)
     env["FOAM_USER_LIBBIN"] = str(tmp / "lib")
@@ -320,6 +395,20 @@ def doctor() -> list[Check]:
     for tool in ("g++", "make", "mpirun", "foamToVTK", "decomposePar"):
         p = shutil.which(tool)
         checks.append(Check(tool, p is not None, p or "not found", FIX_INSTALL if tool != "g++" else "apt-get install g++ make"))
+    pz = find_petsc()
+    checks.append(Check(
+        "PETSc (petsc-dev)", pz.version is not None,
+        f"{pz.version} in {pz.include.parent}" if pz.version else f"{pz.include / 'petscversion.h'} missing",
+        FIX_PETSC,
+    ))
+    libs = sorted(pz.lib.glob(f"lib{PETSC_LIBRARY}.so*"))
+    checks.append(Check(
+        f"PETSc library lib{PETSC_LIBRARY}", bool(libs), str(libs[0]) if libs else f"not in {pz.lib}", FIX_PETSC,
+    ))
+    checks.append(Check(
+        "MPI headers (mpi.h)", pz.mpi_include is not None, str(pz.mpi_include or "not found"),
+        "apt-get install libopenmpi-dev (petsc-dev brings it)",
+    ))
     b = current_build()
     checks.append(Check(
         "foamgran solvers built for current solver_src",

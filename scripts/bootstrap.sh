@@ -2,7 +2,7 @@
 # Idempotent set-up on Debian 12: everything foamgran needs, nothing twice.
 #  1. Debian packages: openfoam (runtime, v1912), g++/make/dpkg-dev (build),
 #     python3-venv, libmumps-seq-dev + python3-dev + libopenblas0-serial (the
-#     coupled solver's MUMPS LU); a deb-src entry so `apt-get source openfoam` works.
+#     coupled solver's MUMPS LU), petsc-dev (the Newton solver's SNES); a deb-src entry so `apt-get source openfoam` works.
 #  2. OpenFOAM's source package of the installed version (headers, wmake),
 #     unpacked under ~/.cache/foamgran/src (done by `foamgran build`).
 #  3. The virtual environment .venv with foamgran (editable) and its tests.
@@ -27,6 +27,8 @@ python3 -c 'import ensurepip, venv' >/dev/null 2>&1 || need+=(python3-venv)
 [ -e /usr/include/dmumps_c.h ] && [ -e /usr/lib/x86_64-linux-gnu/libdmumps_seq.so ] || need+=(libmumps-seq-dev)
 [ -e /usr/include/python3.11/Python.h ] || need+=(python3-dev)
 [ -d /usr/lib/x86_64-linux-gnu/openblas-serial ] || need+=(libopenblas0-serial)
+# the OpenFOAM Newton solver: PETSc 3.18 (MUMPS, hypre, SuperLU_dist) on the same OpenMPI
+[ -e /usr/lib/petsc/include/petscversion.h ] || need+=(petsc-dev)
 
 # `apt-get source` needs a deb-src line for Debian's main archive
 if ! grep -RqsE '^(deb-src|Types:.*deb-src)' /etc/apt/sources.list /etc/apt/sources.list.d/; then

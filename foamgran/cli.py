@@ -41,6 +41,8 @@ def _parser() -> argparse.ArgumentParser:
     ch.add_argument("--outflow-velocity", metavar="M_S", help="bulk velocity at the bottom (default 0.001)")
     ch.add_argument("--d0", metavar="PER_S", help="Mohr-Coulomb threshold rate (default 1e-5)")
     ch.add_argument("--regularisation", metavar="FORM", help=REG_HELP)
+    ch.add_argument("--algorithm", metavar="NAME",
+                    help="simple (default: SIMPLE iterations) | newton (Newton on PETSc, continuation in d0)")
     ch.add_argument("--force", action="store_true", help="replace an existing case")
 
     ve = kinds.add_parser("vessel", help="paper cases 2/3: two-phase digester vessel")
@@ -99,7 +101,8 @@ def _validate_setup(a: argparse.Namespace) -> None:
     if a.kind == "channel":
         from .channel.spec import channel_spec_from_args
 
-        channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0, a.regularisation)
+        channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0, a.regularisation,
+                               a.algorithm)
     else:
         from .vessel.setup import vessel_spec_from_args
 
@@ -112,7 +115,8 @@ def _cmd_setup(a: argparse.Namespace) -> int:
         from .channel.setup import setup_channel
         from .channel.spec import channel_spec_from_args
 
-        spec = channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0, a.regularisation)
+        spec = channel_spec_from_args(a.width, a.height, a.phi, a.phi_wall, a.cells, a.outflow_velocity, a.d0, a.regularisation,
+                               a.algorithm)
         case = setup_channel(a.case, spec, force=a.force)
     else:
         from .vessel.setup import setup_vessel

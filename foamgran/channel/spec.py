@@ -5,12 +5,16 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 
 from ..errors import UserError
-from ..params import friction_angles, parse_cells, parse_float, parse_regularisation, require_positive
+from ..params import friction_angles, parse_cells, parse_choice, parse_float, parse_regularisation, require_positive
 
 # Coarsest grid that still has a plug core between the two wall cells and
 # resolves the Janssen length D/(2 sin phi) along the height.
 MIN_NX, MIN_NY = 4, 12
 MAX_CELLS = 2_000_000
+# The steady algorithm of granularSimpleFoam (system/fvSolution `algorithm`):
+# SIMPLE iterations, or Newton on PETSc (with a continuation in d0)
+ALGORITHMS = ("simple", "newton")
+ALGORITHM_WORDS = {"simple": "SIMPLE", "newton": "Newton"}
 
 
 @dataclass(frozen=True)
@@ -24,6 +28,7 @@ class ChannelSpec:
     outflow_velocity: float = 1e-3  # bulk velocity at the bottom [m/s]
     d0: float = 1e-5  # Mohr-Coulomb threshold rate [1/s]
     regularisation: str = "max"  # of the threshold: max (the paper's) | smooth
+    algorithm: str = "simple"  # simple | newton
     rho: float = 1132.4  # bulk density [kg/m^3]
     # Numerics (not on the CLI): SIMPLE relaxation and stopping rule
     max_iterations: int = 20000
@@ -49,6 +54,7 @@ def channel_spec_from_args(
     outflow_velocity: str | float | None = None,
     d0: str | float | None = None,
     regularisation: str | None = None,
+    algorithm: str | None = None,
     **numerics: float,
 ) -> ChannelSpec:
     """Validated spec from CLI strings (None = default); UserError names the flag."""
@@ -74,6 +80,8 @@ def channel_spec_from_args(
     return ChannelSpec(
         width=w, height=h, phi=ph, phi_wall=pw, nx=nx, ny=ny,
         outflow_velocity=v, d0=dd, regularisation=parse_regularisation("--regularisation", regularisation),
+        algorithm=parse_choice("--algorithm", algorithm, ALGORITHMS, "an algorithm",
+                               "simple (SIMPLE iterations, the default) or newton (Newton on PETSc)"),
         **numerics,
     )
 
@@ -86,4 +94,5 @@ def template_context(spec: ChannelSpec) -> dict:
     ctx["rheology"] = "MohrCoulomb"
     ctx["nu"] = 1e-3
     ctx["write_interval"] = 500
+    ctx["algorithm_word"] = ALGORITHM_WORDS[spec.algorithm]
     return ctx

@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 from .summary import summary_header, write_summary  # noqa: E402
 from .foamdata import CellData, column_average, read_latest  # noqa: E402
 from .janssen import G, janssen_pressure, janssen_saturation  # noqa: E402
-from .logs import CHANNEL_CONVERGENCE, convergence_history  # noqa: E402
+from .logs import CHANNEL_CONVERGENCE, NEWTON_CONVERGENCE, convergence_history  # noqa: E402
 from .plotting import finish_depth  # noqa: E402
 
 
@@ -36,6 +36,7 @@ def channel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
     core = np.abs(x - W / 2) <= W / 4
     sat = janssen_saturation(W, p["phi_wall"], p["rho"])
     return summary_header(meta, run, data.time) | {
+        "algorithm": p.get("algorithm", "simple"),
         "centerline": {
             "depth_m": depth.tolist(),
             "P_Pa": Pc[order].tolist(),
@@ -136,7 +137,9 @@ def post_channel(case: Path, meta: dict, run: dict, env: dict[str, str]) -> dict
     (case / "post").mkdir(exist_ok=True)
     s = channel_summary(case, meta, run, data)
     figs = channel_figures(case, s, data)
-    conv = convergence_figure(case, case / run["log"], f"Convergence, {case.name}")
+    newton = meta["parameters"].get("algorithm") == "newton"
+    conv = convergence_figure(case, case / run["log"], f"Convergence, {case.name}",
+                              NEWTON_CONVERGENCE if newton else CHANNEL_CONVERGENCE)
     s["figures"] = figs + ([conv] if conv else [])
     s["vtk"] = export_vtk(case, env, expect=("P", "U", "eta"))
     write_summary(case, s)

@@ -20,6 +20,14 @@ VESSEL_CONVERGENCE = (
 # residual after every Newton iteration
 COUPLED_CONVERGENCE = (r"^Convergence: residual = (%f%)", ("residual",))
 
+# granularSimpleFoam with `algorithm Newton` (solver_src/granularNewton): per
+# Newton step the 2-norm of the scaled residual, its max norm per equation
+# and the step's linear iterations
+NEWTON_CONVERGENCE = (
+    r"^Convergence: residual = (%f%) momentum = (%f%) continuity = (%f%) linear = (%f%)",
+    ("residual", "momentum", "continuity", "linear iterations"),
+)
+
 
 def convergence_history(log: Path, line: tuple[str, tuple[str, ...]] = CHANNEL_CONVERGENCE) -> dict[str, np.ndarray]:
     """Iteration series of linear-solver initial residuals and our change measures."""

@@ -24,6 +24,7 @@ Description
 #include "simpleControl.H"
 #include "granularRheology.H"
 #include "iterationMarkers.H"
+#include "granularNewton.H"
 
 int main(int argc, char *argv[])
 {
@@ -41,6 +42,15 @@ int main(int argc, char *argv[])
     #include "readGravitationalAcceleration.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
+
+    // system/fvSolution `algorithm Newton;`: the steady problem by Newton
+    if (granularNewton::algorithm(mesh) == "Newton")
+    {
+        return granularNewton::solveChannel
+        (
+            runTime, U, P_rgh, P, eta, phi, rheology(), rho, gh
+        );
+    }
 
     // Largest imposed boundary speed sets the divergence bound
     scalar Uref = SMALL;

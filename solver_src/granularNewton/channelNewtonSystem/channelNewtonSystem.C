@@ -1,0 +1,251 @@
+#include "channelNewtonSystem.H"
+#include "fvc.H"
+#include "fvm.H"
+#include "fvMatrices.H"
+#include "granularFrictionWallFvPatchScalarField.H"
+
+// * * * * * * * * * * * * * * * Static functions * * * * * * * * * * * * * //
+
+Foam::scalar Foam::channelNewtonSystem::boundarySpeed(const volVectorField& U)
+{
+    scalar Uref = SMALL;
+    forAll(U.boundaryField(), patchi)
+    {
+        Uref = max(Uref, gMax(mag(U.boundaryField()[patchi])()));
+    }
+    return Uref;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
+
+Foam::channelNewtonSystem::channelNewtonSystem
+(
+    volVectorField& U,
+    volScalarField& P_rgh,
+    volScalarField& P,
+    volScalarField& eta,
+    surfaceScalarField& phi,
+    granularRheology& rheology,
+    const dimensionedScalar& rho,
+    const volScalarField& gh,
+    const dictionary& newtonDict
+)
+:
+    mesh_(U.mesh()),
+    U_(U),
+    P_rgh_(P_rgh),
+    P_(P),
+    eta_(eta),
+    phi_(phi),
+    rheology_(rheology),
+    rho_(rho),
+    gh_(gh),
+    cmpts_(),
+    groupNames_({"momentum", "continuity"}),
+    Uref_(boundarySpeed(U)),
+    Pref_(max(rho.value()*gMax(gh.primitiveField()), SMALL)),
+    Lmin_(GREAT),
+    etaMax_("etaMax", dimDynamicViscosity, Zero),
+    momentumScale_(),
+    continuityScale_(),
+    h2by4_
+    (
+        IOobject
+        (
+            "h2by4", mesh_.time().timeName(), mesh_,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        ),
+        mesh_,
+        dimensionedScalar(dimArea, Zero)
+    )
+{
+    const Vector<label>& solD = mesh_.solutionD();
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (solD[d] == 1)
+        {
+            cmpts_.append(d);
+        }
+    }
+
+    // Smallest extent across the solved directions, largest along them
+    const vector span(mesh_.bounds().span());
+    scalar Lmax = 0;
+    for (const label d : cmpts_)
+    {
+        Lmin_ = min(Lmin_, span[d]);
+        Lmax = max(Lmax, span[d]);
+    }
+
+    const dictionary stabDict(newtonDict.subOrEmptyDict("stabilisation"));
+    etaMax_.value() =
+        stabDict.getOrDefault<scalar>("etaMax", Pref_*Lmin_/Uref_);
+    if (!(etaMax_.value() > 0))
+    {
+        FatalIOErrorInFunction(stabDict)
+            << "Newton.stabilisation.etaMax must be > 0"
+            << exit(FatalIOError, 2);
+    }
+
+    // Row scales: a cell's weight; U_ref through half its surface
+    momentumScale_ = (Pref_/Lmax)*mesh_.V();
+    continuityScale_ =
+        0.5*Uref_*fvc::surfaceSum(mesh_.magSf())().primitiveField();
+
+    h2by4_.primitiveFieldRef() = 0.25/sqr(mesh_.deltaCoeffs().primitiveField());
+    forAll(h2by4_.boundaryField(), patchi)
+    {
+        fvsPatchScalarField& hp = h2by4_.boundaryFieldRef()[patchi];
+        if (hp.patch().coupled())
+        {
+            hp = 0.25/sqr(mesh_.deltaCoeffs().boundaryField()[patchi]);
+        }
+        else
+        {
+            hp = 0;
+        }
+    }
+
+    Info<< "Newton channel: U_ref = " << Uref_ << " m/s, P_ref = " << Pref_
+        << " Pa, stabilisation etaMax = " << etaMax_.value() << " Pa s"
+        << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+void Foam::channelNewtonSystem::getState(scalarField& x) const
+{
+    const label nv = nVar();
+    const label nU = cmpts_.size();
+    x.setSize(nv*mesh_.nCells());
+    forAll(U_, c)
+    {
+        for (label i = 0; i < nU; ++i)
+        {
+            x[nv*c + i] = U_[c][cmpts_[i]]/Uref_;
+        }
+        x[nv*c + nU] = P_rgh_[c]/Pref_;
+    }
+}
+
+
+void Foam::channelNewtonSystem::setState(const scalarField& x)
+{
+    const label nv = nVar();
+    const label nU = cmpts_.size();
+    vectorField& Ui = U_.primitiveFieldRef();
+    scalarField& Pi = P_rgh_.primitiveFieldRef();
+    forAll(Ui, c)
+    {
+        for (label i = 0; i < nU; ++i)
+        {
+            Ui[c][cmpts_[i]] = Uref_*x[nv*c + i];
+        }
+        Pi[c] = Pref_*x[nv*c + nU];
+    }
+    U_.correctBoundaryConditions();
+    P_rgh_.correctBoundaryConditions();
+    updateDerived();
+}
+
+
+void Foam::channelNewtonSystem::updateDerived()
+{
+    P_ = P_rgh_ + rho_*gh_;
+    eta_ = rheology_.eta();
+    eta_.correctBoundaryConditions();
+}
+
+
+Foam::tmp<Foam::surfaceScalarField>
+Foam::channelNewtonSystem::massFlux() const
+{
+    const volVectorField gradP(fvc::grad(P_rgh_));
+    const surfaceScalarField etaf(fvc::interpolate(eta_));
+    const dimensionedScalar etaSmall("etaSmall", eta_.dimensions(), VSMALL);
+    const surfaceScalarField D
+    (
+        h2by4_*(1.0/max(etaf, etaSmall) + 1.0/etaMax_)
+    );
+    return
+        fvc::flux(U_)
+      - D*
+        (
+            fvc::snGrad(P_rgh_)*mesh_.magSf()
+          - (fvc::interpolate(gradP) & mesh_.Sf())
+        );
+}
+
+
+void Foam::channelNewtonSystem::residual(scalarField& F)
+{
+    const label nv = nVar();
+    const label nU = cmpts_.size();
+    F.setSize(nv*mesh_.nCells());
+
+    // Momentum: UEqn.H's operators with phi = U_f.S_f (inertia is
+    // negligible at these speeds; the convective flux needs no pressure
+    // stabilisation)
+    const surfaceScalarField rhoPhi("rhoPhi", rho_*fvc::flux(U_));
+    fvVectorMatrix UEqn
+    (
+        fvm::div(rhoPhi, U_)
+      - fvm::Sp(fvc::div(rhoPhi), U_)
+      - fvm::laplacian(eta_, U_)
+      - fvc::div(eta_*dev2(T(fvc::grad(U_))))
+    );
+    // b - A U is the negative of the operator applied to U
+    const vectorField Ru
+    (
+        mesh_.V()*fvc::grad(P_rgh_)().primitiveField() - UEqn.residual()
+    );
+
+    // Continuity: net stabilised outflow of each cell
+    const scalarField Rc
+    (
+        fvc::div(massFlux())().primitiveField()*mesh_.V()
+    );
+
+    forAll(Ru, c)
+    {
+        for (label i = 0; i < nU; ++i)
+        {
+            F[nv*c + i] = Ru[c][cmpts_[i]]/momentumScale_[c];
+        }
+        F[nv*c + nU] = Rc[c]/continuityScale_[c];
+    }
+}
+
+
+void Foam::channelNewtonSystem::prepareWrite()
+{
+    phi_ = massFlux();
+}
+
+
+void Foam::channelNewtonSystem::setThresholdFloor(const scalar d0)
+{
+    rheology_.setThresholdFloor(d0);
+    forAll(eta_.boundaryField(), patchi)
+    {
+        if
+        (
+            isA<granularFrictionWallFvPatchScalarField>
+            (
+                eta_.boundaryField()[patchi]
+            )
+        )
+        {
+            refCast<granularFrictionWallFvPatchScalarField>
+            (
+                eta_.boundaryFieldRef()[patchi]
+            ).setThresholdFloor(d0);
+        }
+    }
+    updateDerived();
+}
+
+
+// ************************************************************************* //

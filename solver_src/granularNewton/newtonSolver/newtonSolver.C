@@ -1,0 +1,679 @@
+// PETSc before any OpenFOAM header: after fvCFD.H's `using namespace Foam`
+// PETSc's use of pow is ambiguous
+#include <petscsnes.h>
+
+#include "newtonSolver.H"
+#include "globalIndex.H"
+#include "volFields.H"
+#include "processorPolyPatch.H"
+#include "PstreamBuffers.H"
+#include "HashSet.H"
+#include "Map.H"
+
+#include <sstream>
+
+// * * * * * * * * * * * * * * * PETSc state  * * * * * * * * * * * * * * * //
+
+struct Foam::newtonSolver::petscData
+{
+    Vec x = nullptr;
+    Vec r = nullptr;
+    Mat J = nullptr;
+    MatFDColoring fdc = nullptr;
+    SNES snes = nullptr;
+    PetscInt nLocal = 0;
+    //- The options the user gave in the dictionary (names without '-')
+    wordList userOptions;
+};
+
+
+namespace
+{
+
+// A PETSc call that failed is a bug or an unusable installation: fatal
+#define newtonCheck(call)                                                     \
+    do                                                                        \
+    {                                                                         \
+        PetscErrorCode ierr_ = (call);                                        \
+        if (ierr_)                                                            \
+        {                                                                     \
+            FatalErrorInFunction                                              \
+                << "PETSc call " #call " failed with error " << int(ierr_)    \
+                << Foam::exit(Foam::FatalError);                              \
+        }                                                                     \
+    } while (false)
+
+PetscErrorCode snesFunction(SNES, Vec x, Vec F, void* ctx)
+{
+    Foam::newtonSolver& s = *static_cast<Foam::newtonSolver*>(ctx);
+    const PetscScalar* xa;
+    PetscScalar* Fa;
+    PetscCall(VecGetArrayRead(x, &xa));
+    PetscCall(VecGetArray(F, &Fa));
+    s.formFunction(xa, Fa);
+    PetscCall(VecRestoreArray(F, &Fa));
+    PetscCall(VecRestoreArrayRead(x, &xa));
+    return 0;
+}
+
+PetscErrorCode snesMonitor(SNES, PetscInt it, PetscReal fnorm, void* ctx)
+{
+    static_cast<Foam::newtonSolver*>(ctx)->monitor(it, fnorm);
+    return 0;
+}
+
+PetscErrorCode snesConverged
+(
+    SNES snes,
+    PetscInt it,
+    PetscReal,
+    PetscReal,
+    PetscReal fnorm,
+    SNESConvergedReason* reason,
+    void* ctx
+)
+{
+    Foam::newtonSolver& s = *static_cast<Foam::newtonSolver*>(ctx);
+    *reason = SNES_CONVERGED_ITERATING;
+    if (PetscIsInfOrNanReal(fnorm))
+    {
+        *reason = SNES_DIVERGED_FNORM_NAN;
+        return 0;
+    }
+    Vec F;
+    PetscCall(SNESGetFunction(snes, &F, nullptr, nullptr));
+    PetscInt n;
+    PetscCall(VecGetLocalSize(F, &n));
+    const PetscScalar* Fa;
+    PetscCall(VecGetArrayRead(F, &Fa));
+    const bool ok = s.convergedAt(Fa, n);
+    PetscCall(VecRestoreArrayRead(F, &Fa));
+    PetscInt maxIt;
+    PetscCall(SNESGetTolerances(snes, nullptr, nullptr, nullptr, &maxIt, nullptr));
+    if (ok)
+    {
+        *reason = SNES_CONVERGED_FNORM_ABS;
+    }
+    else if (it >= maxIt)
+    {
+        *reason = SNES_DIVERGED_MAX_IT;
+    }
+    return 0;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * Static functions  * * * * * * * * * * * * * //
+
+void Foam::newtonSolver::initialise()
+{
+    PetscBool done;
+    newtonCheck(PetscInitialized(&done));
+    if (!done)
+    {
+        // In a parallel run OpenFOAM has started MPI and PETSc uses it
+        newtonCheck(PetscInitializeNoArguments());
+    }
+}
+
+
+void Foam::newtonSolver::finalise()
+{
+    PetscBool done;
+    newtonCheck(PetscInitialized(&done));
+    PetscBool finalised;
+    newtonCheck(PetscFinalized(&finalised));
+    if (done && !finalised)
+    {
+        newtonCheck(PetscFinalize());
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
+
+Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
+:
+    system_(system),
+    dict_(dict),
+    tolerances_(system.groupNames().size(), 1e-8),
+    maxIter_(dict.getOrDefault<label>("maxIter", 25)),
+    petsc_(new petscData),
+    monitor_(),
+    optionsChecked_(false),
+    nEvaluations_(0),
+    lastLinearIts_(0)
+{
+    initialise();
+
+    const dictionary tolDict(dict.subOrEmptyDict("tolerance"));
+    forAll(tolerances_, g)
+    {
+        tolerances_[g] =
+            tolDict.getOrDefault<scalar>(system.groupNames()[g], 1e-8);
+        if (!(tolerances_[g] > 0))
+        {
+            FatalIOErrorInFunction(tolDict)
+                << "Newton tolerance " << system.groupNames()[g]
+                << " must be > 0" << exit(FatalIOError, 2);
+        }
+    }
+    if (maxIter_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Newton maxIter must be >= 1" << exit(FatalIOError, 2);
+    }
+
+    // The user's PETSc options, before any object reads the database
+    const dictionary petscDict(dict.subOrEmptyDict("petsc"));
+    std::ostringstream opts;
+    for (const entry& e : petscDict)
+    {
+        if (e.isDict())
+        {
+            FatalIOErrorInFunction(petscDict)
+                << "Newton.petsc: " << e.keyword() << " must be an option"
+                << " and its value (e.g. ksp_type gmres;), not a dictionary"
+                << exit(FatalIOError, 2);
+        }
+        petsc_->userOptions.append(e.keyword());
+        opts << " -" << e.keyword().c_str();
+        ITstream& is = e.stream();
+        for (const token& t : is)
+        {
+            if (t.isWord())
+            {
+                opts << ' ' << t.wordToken().c_str();
+            }
+            else if (t.isString())
+            {
+                opts << ' ' << t.stringToken().c_str();
+            }
+            else if (t.isNumber())
+            {
+                opts << ' ' << t.number();
+            }
+        }
+    }
+    if (!petsc_->userOptions.empty())
+    {
+        Info<< "Newton: PETSc options" << opts.str().c_str() << endl;
+        newtonCheck(PetscOptionsInsertString(nullptr, opts.str().c_str()));
+    }
+
+    buildPattern();
+
+    petscData& p = *petsc_;
+
+    // Coloured finite differences on the pattern
+    MatColoring mc;
+    ISColoring iscoloring;
+    newtonCheck(MatColoringCreate(p.J, &mc));
+    newtonCheck(MatColoringSetType(mc, MATCOLORINGGREEDY));
+    newtonCheck(MatColoringSetDistance(mc, 2));
+    newtonCheck(MatColoringSetFromOptions(mc));
+    newtonCheck(MatColoringApply(mc, &iscoloring));
+    newtonCheck(MatColoringDestroy(&mc));
+    PetscInt nColours;
+    newtonCheck(ISColoringGetColors(iscoloring, nullptr, &nColours, nullptr));
+
+    newtonCheck(MatFDColoringCreate(p.J, iscoloring, &p.fdc));
+    newtonCheck
+    (
+        MatFDColoringSetFunction
+        (
+            p.fdc,
+            // (void (*)(void) matches every function type)
+            reinterpret_cast<PetscErrorCode(*)(void)>
+            (
+                reinterpret_cast<void(*)(void)>(snesFunction)
+            ),
+            this
+        )
+    );
+    // Unknowns are scaled to order one: a step of 1.5e-8 of max(|x|, 1e-4)
+    newtonCheck(MatFDColoringSetParameters(p.fdc, PETSC_DEFAULT, 1e-4));
+    newtonCheck(MatFDColoringSetFromOptions(p.fdc));
+    newtonCheck(MatFDColoringSetUp(p.J, iscoloring, p.fdc));
+    newtonCheck(ISColoringDestroy(&iscoloring));
+
+    PetscInt nGlobal;
+    newtonCheck(VecGetSize(p.x, &nGlobal));
+    Info<< "Newton: " << label(nGlobal) << " unknowns ("
+        << system_.nVar() << " per cell), Jacobian by finite differences"
+        << " in " << label(nColours) << " colours" << endl;
+
+    // SNES: Newton with line search; MUMPS LU unless the user says else
+    newtonCheck(SNESCreate(PETSC_COMM_WORLD, &p.snes));
+    newtonCheck(SNESSetType(p.snes, SNESNEWTONLS));
+    newtonCheck(SNESSetFunction(p.snes, p.r, snesFunction, this));
+    newtonCheck
+    (
+        SNESSetJacobian
+        (
+            p.snes, p.J, p.J, SNESComputeJacobianDefaultColor, p.fdc
+        )
+    );
+    KSP ksp;
+    PC pc;
+    newtonCheck(SNESGetKSP(p.snes, &ksp));
+    newtonCheck(KSPSetType(ksp, KSPPREONLY));
+    newtonCheck(KSPGetPC(ksp, &pc));
+    newtonCheck(PCSetType(pc, PCLU));
+    newtonCheck(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+    newtonCheck(SNESSetTolerances(p.snes, 0, 0, 0, maxIter_, 1000000000));
+    newtonCheck
+    (
+        SNESSetConvergenceTest(p.snes, snesConverged, this, nullptr)
+    );
+    newtonCheck(SNESMonitorSet(p.snes, snesMonitor, this, nullptr));
+    newtonCheck(SNESSetFromOptions(p.snes));
+}
+
+
+Foam::newtonSolver::~newtonSolver()
+{
+    petscData& p = *petsc_;
+    if (p.snes) SNESDestroy(&p.snes);
+    if (p.fdc) MatFDColoringDestroy(&p.fdc);
+    if (p.J) MatDestroy(&p.J);
+    if (p.x) VecDestroy(&p.x);
+    if (p.r) VecDestroy(&p.r);
+}
+
+
+// * * * * * * * * * * * * * * * * Sparsity * * * * * * * * * * * * * * * * //
+
+void Foam::newtonSolver::buildPattern()
+{
+    const fvMesh& mesh = system_.mesh();
+    const label nCells = mesh.nCells();
+    const label nVar = system_.nVar();
+
+    if (system_.stencilLayers() != 2)
+    {
+        FatalErrorInFunction
+            << "only a two-layer stencil is implemented"
+            << exit(FatalError);
+    }
+
+    const globalIndex cells(nCells);
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+
+    // Face neighbours of each cell (and the cell), global numbers
+    List<DynamicList<label>> ring1(nCells);
+    forAll(ring1, c)
+    {
+        ring1[c].append(cells.toGlobal(c));
+    }
+    forAll(nei, f)
+    {
+        ring1[own[f]].append(cells.toGlobal(nei[f]));
+        ring1[nei[f]].append(cells.toGlobal(own[f]));
+    }
+
+    // Across coupled patches: the neighbour cell's global number through a
+    // field of global numbers (exact in double below 2^53)
+    volScalarField gid
+    (
+        IOobject
+        (
+            "newtonGlobalCell", mesh.time().timeName(), mesh,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        ),
+        mesh,
+        dimensionedScalar(dimless, Zero)
+    );
+    forAll(gid, c)
+    {
+        gid[c] = cells.toGlobal(c);
+    }
+    gid.correctBoundaryConditions();
+
+    const fvPatchList& patches = mesh.boundary();
+    List<labelList> nbrCells(patches.size());
+    forAll(patches, patchi)
+    {
+        if (!patches[patchi].coupled())
+        {
+            continue;
+        }
+        const scalarField nbrGid
+        (
+            gid.boundaryField()[patchi].patchNeighbourField()
+        );
+        const labelUList& fc = patches[patchi].faceCells();
+        nbrCells[patchi].setSize(fc.size());
+        forAll(fc, i)
+        {
+            const label g = label(nbrGid[i] + 0.5);
+            nbrCells[patchi][i] = g;
+            ring1[fc[i]].append(g);
+        }
+    }
+    forAll(ring1, c)
+    {
+        // unique
+        labelHashSet s(ring1[c]);
+        ring1[c] = s.sortedToc();
+    }
+
+    // The first ring of cells on other ranks, sent across processor patches
+    Map<labelList> remoteRing1;
+    if (Pstream::parRun())
+    {
+        PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+        forAll(patches, patchi)
+        {
+            const polyPatch& pp = patches[patchi].patch();
+            if (isA<processorPolyPatch>(pp))
+            {
+                const labelUList& fc = patches[patchi].faceCells();
+                List<labelList> send(fc.size());
+                forAll(fc, i)
+                {
+                    send[i] = ring1[fc[i]];
+                }
+                UOPstream toNbr
+                (
+                    refCast<const processorPolyPatch>(pp).neighbProcNo(),
+                    pBufs
+                );
+                toNbr << send;
+            }
+        }
+        pBufs.finishedSends();
+        forAll(patches, patchi)
+        {
+            const polyPatch& pp = patches[patchi].patch();
+            if (isA<processorPolyPatch>(pp))
+            {
+                UIPstream fromNbr
+                (
+                    refCast<const processorPolyPatch>(pp).neighbProcNo(),
+                    pBufs
+                );
+                List<labelList> recv(fromNbr);
+                forAll(recv, i)
+                {
+                    remoteRing1.set(nbrCells[patchi][i], recv[i]);
+                }
+            }
+        }
+    }
+
+    // Second ring: the first rings of the first ring
+    const label start = cells.localStart();
+    List<labelList> ring2(nCells);
+    forAll(ring2, c)
+    {
+        labelHashSet s;
+        for (const label g : ring1[c])
+        {
+            if (cells.isLocal(g))
+            {
+                s.insert(ring1[g - start]);
+            }
+            else
+            {
+                const auto iter = remoteRing1.cfind(g);
+                if (iter.found())
+                {
+                    s.insert(*iter);
+                }
+                else
+                {
+                    // a coupled neighbour that is not across a processor
+                    // patch and not local cannot happen
+                    FatalErrorInFunction
+                        << "cell " << g << " of another rank is not across"
+                        << " a processor patch" << exit(FatalError);
+                }
+            }
+        }
+        ring2[c] = s.sortedToc();
+    }
+
+    // Preallocate and set the pattern (explicit zeros)
+    petscData& p = *petsc_;
+    p.nLocal = nVar*nCells;
+    const PetscInt rowStart = nVar*start;
+    const PetscInt rowEnd = rowStart + p.nLocal;
+    std::vector<PetscInt> dnnz(p.nLocal, 0), onnz(p.nLocal, 0);
+    forAll(ring2, c)
+    {
+        label nd = 0, no = 0;
+        for (const label g : ring2[c])
+        {
+            (cells.isLocal(g) ? nd : no) += nVar;
+        }
+        for (label k = 0; k < nVar; ++k)
+        {
+            dnnz[nVar*c + k] = nd;
+            onnz[nVar*c + k] = no;
+        }
+    }
+    newtonCheck(MatCreate(PETSC_COMM_WORLD, &p.J));
+    newtonCheck
+    (
+        MatSetSizes(p.J, p.nLocal, p.nLocal, PETSC_DETERMINE, PETSC_DETERMINE)
+    );
+    newtonCheck(MatSetType(p.J, MATAIJ));
+    newtonCheck(MatSeqAIJSetPreallocation(p.J, 0, dnnz.data()));
+    newtonCheck(MatMPIAIJSetPreallocation(p.J, 0, dnnz.data(), 0, onnz.data()));
+    newtonCheck(MatSetOption(p.J, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+
+    std::vector<PetscInt> rows(nVar), cols;
+    std::vector<PetscScalar> zeros;
+    forAll(ring2, c)
+    {
+        cols.clear();
+        for (const label g : ring2[c])
+        {
+            for (label k = 0; k < nVar; ++k)
+            {
+                cols.push_back(nVar*g + k);
+            }
+        }
+        zeros.assign(nVar*cols.size(), 0.0);
+        for (label k = 0; k < nVar; ++k)
+        {
+            rows[k] = nVar*(start + c) + k;
+        }
+        newtonCheck
+        (
+            MatSetValues
+            (
+                p.J, nVar, rows.data(), PetscInt(cols.size()), cols.data(),
+                zeros.data(), INSERT_VALUES
+            )
+        );
+    }
+    newtonCheck(MatAssemblyBegin(p.J, MAT_FINAL_ASSEMBLY));
+    newtonCheck(MatAssemblyEnd(p.J, MAT_FINAL_ASSEMBLY));
+    newtonCheck(MatCreateVecs(p.J, &p.x, &p.r));
+    (void)rowEnd;
+}
+
+
+// * * * * * * * * * * * * * * * * Callbacks * * * * * * * * * * * * * * * //
+
+void Foam::newtonSolver::formFunction(const double* x, double* F)
+{
+    const label n = petsc_->nLocal;
+    scalarField xs(n), Fs(n);
+    for (label i = 0; i < n; ++i)
+    {
+        xs[i] = x[i];
+    }
+    system_.setState(xs);
+    system_.residual(Fs);
+    for (label i = 0; i < n; ++i)
+    {
+        F[i] = Fs[i];
+    }
+    ++nEvaluations_;
+}
+
+
+Foam::scalarList Foam::newtonSolver::groupNorms(const scalarField& F) const
+{
+    const label nVar = system_.nVar();
+    scalarList norms(system_.groupNames().size(), Zero);
+    forAll(F, i)
+    {
+        const label g = system_.group(i % nVar);
+        norms[g] = max(norms[g], mag(F[i]));
+    }
+    forAll(norms, g)
+    {
+        reduce(norms[g], maxOp<scalar>());
+    }
+    return norms;
+}
+
+
+bool Foam::newtonSolver::converged(const scalarList& norms) const
+{
+    forAll(norms, g)
+    {
+        if (!(norms[g] < tolerances_[g]))
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
+bool Foam::newtonSolver::convergedAt(const double* F, label n)
+{
+    scalarField Fs(n);
+    for (label i = 0; i < n; ++i)
+    {
+        Fs[i] = F[i];
+    }
+    return converged(groupNorms(Fs));
+}
+
+
+void Foam::newtonSolver::monitor(label it, scalar fnorm)
+{
+    petscData& p = *petsc_;
+    Vec F;
+    newtonCheck(SNESGetFunction(p.snes, &F, nullptr, nullptr));
+    const PetscScalar* Fa;
+    newtonCheck(VecGetArrayRead(F, &Fa));
+    scalarField Fs(p.nLocal);
+    forAll(Fs, i)
+    {
+        Fs[i] = Fa[i];
+    }
+    newtonCheck(VecRestoreArrayRead(F, &Fa));
+
+    PetscInt lits;
+    newtonCheck(SNESGetLinearSolveIterations(p.snes, &lits));
+    const label stepLits = label(lits) - lastLinearIts_;
+    lastLinearIts_ = label(lits);
+
+    if (it >= 1 && !optionsChecked_)
+    {
+        checkOptionsUsed();
+    }
+    if (monitor_)
+    {
+        monitor_(label(it), fnorm, groupNorms(Fs), stepLits);
+    }
+}
+
+
+void Foam::newtonSolver::checkOptionsUsed()
+{
+    optionsChecked_ = true;
+    PetscInt n;
+    char** names;
+    char** values;
+    newtonCheck(PetscOptionsLeftGet(nullptr, &n, &names, &values));
+    wordList unused;
+    for (PetscInt i = 0; i < n; ++i)
+    {
+        const word name(names[i]);
+        if (petsc_->userOptions.found(name))
+        {
+            unused.append(name);
+        }
+    }
+    newtonCheck(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
+    if (!unused.empty())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Newton.petsc: PETSc did not use the option(s) "
+            << unused << " (unknown, or not for the chosen solver types);"
+            << " correct or remove them in system/fvSolution"
+            << exit(FatalIOError, 2);
+    }
+}
+
+
+void Foam::newtonSolver::evaluate(scalarField& F)
+{
+    scalarField x(petsc_->nLocal);
+    system_.getState(x);
+    F.setSize(x.size());
+    formFunction(x.cdata(), F.data());
+}
+
+
+// * * * * * * * * * * * * * * * * * Solve * * * * * * * * * * * * * * * * //
+
+Foam::newtonSolver::result Foam::newtonSolver::solve()
+{
+    petscData& p = *petsc_;
+
+    scalarField xs(p.nLocal);
+    system_.getState(xs);
+    PetscScalar* xa;
+    newtonCheck(VecGetArray(p.x, &xa));
+    forAll(xs, i)
+    {
+        xa[i] = xs[i];
+    }
+    newtonCheck(VecRestoreArray(p.x, &xa));
+
+    lastLinearIts_ = 0;
+    const label evals0 = nEvaluations_;
+    newtonCheck(SNESSolve(p.snes, nullptr, p.x));
+
+    // leave the system at the final iterate
+    const PetscScalar* xr;
+    newtonCheck(VecGetArrayRead(p.x, &xr));
+    forAll(xs, i)
+    {
+        xs[i] = xr[i];
+    }
+    newtonCheck(VecRestoreArrayRead(p.x, &xr));
+    system_.setState(xs);
+
+    if (!optionsChecked_)
+    {
+        checkOptionsUsed();
+    }
+
+    result res;
+    SNESConvergedReason reason;
+    PetscInt its, lits;
+    newtonCheck(SNESGetConvergedReason(p.snes, &reason));
+    newtonCheck(SNESGetIterationNumber(p.snes, &its));
+    newtonCheck(SNESGetLinearSolveIterations(p.snes, &lits));
+    res.converged = reason > 0;
+    res.iterations = its;
+    res.linearIterations = lits;
+    res.residualEvaluations = nEvaluations_ - evals0;
+    res.reason = SNESConvergedReasons[reason];
+    return res;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,141 @@
+/*---------------------------------------------------------------------------*\
+    foamgran
+
+Class
+    Foam::newtonSolver
+
+Description
+    Newton's method on PETSc's SNES for a newtonSystem.
+
+    - The unknowns of all ranks form one PETSc vector: cell c of this rank
+      is globalIndex(nCells).toGlobal(c); its nVar unknowns are contiguous.
+    - The Jacobian's sparsity is the cells within stencilLayers() face
+      neighbours, across processor (and other coupled) patches, preallocated
+      from lduAddressing; the Jacobian itself comes from coloured finite
+      differences (MatFDColoring, distance-2 colouring of that pattern).
+    - SNES newtonls (line search); by default KSP preonly + PC lu + MUMPS.
+    - Converged when the max norm of every equation group of the scaled
+      residual is below its tolerance.
+
+    Dictionary (system/fvSolution, Newton):
+    \verbatim
+        maxIter     25;               // Newton steps per solve
+        tolerance   { momentum 1e-8; continuity 1e-8; }   // per group
+        petsc                         // any PETSc option, without the '-'
+        {
+            ksp_type  gmres;
+            pc_type   asm;
+        }
+    \endverbatim
+    An option PETSc did not use (a typo, or one for another type) is a
+    fatal error, exit code 2.
+
+    The PETSc types are kept out of this header (the solver applications
+    include fvCFD.H, after which PETSc's headers no longer compile).
+\*---------------------------------------------------------------------------*/
+
+#ifndef newtonSolver_H
+#define newtonSolver_H
+
+#include "newtonSystem.H"
+#include "dictionary.H"
+#include "autoPtr.H"
+#include <functional>
+
+namespace Foam
+{
+
+class newtonSolver
+{
+public:
+
+    //- What one solve did
+    struct result
+    {
+        bool converged = false;
+        label iterations = 0;
+        label linearIterations = 0;
+        label residualEvaluations = 0;
+        //- PETSc's SNESConvergedReason as text
+        std::string reason;
+    };
+
+    //- Called once per Newton step (step 0 is the initial state): step,
+    //  the 2-norm of F, the max norm of each group, linear iterations of
+    //  the step
+    typedef std::function
+    <
+        void(label, scalar, const scalarList&, label)
+    > monitorFunction;
+
+    //- PETSc's state: defined in the .C only
+    struct petscData;
+
+private:
+
+    newtonSystem& system_;
+
+    const dictionary dict_;
+
+    //- Tolerance of each equation group
+    scalarList tolerances_;
+
+    label maxIter_;
+
+    autoPtr<petscData> petsc_;
+
+    monitorFunction monitor_;
+
+    //- The user's PETSc options have been checked for unused ones
+    bool optionsChecked_;
+
+    label nEvaluations_;
+
+    label lastLinearIts_;
+
+    void buildPattern();
+
+public:
+
+    //- Start PETSc (once per process; MPI comes from OpenFOAM in a
+    //  parallel run) and end it; call finalise before leaving main
+    static void initialise();
+    static void finalise();
+
+    newtonSolver(newtonSystem& system, const dictionary& dict);
+
+    ~newtonSolver();
+
+    void setMonitor(const monitorFunction& f)
+    {
+        monitor_ = f;
+    }
+
+    //- Newton from the system's current state; the system holds the last
+    //  iterate afterwards (converged or not)
+    result solve();
+
+    //- Max norm of each equation group of a local residual (reduced)
+    scalarList groupNorms(const scalarField& F) const;
+
+    //- Every group below its tolerance
+    bool converged(const scalarList& norms) const;
+
+    //- The residual of the system's current state, via the PETSc vector
+    //  layout (for checks)
+    void evaluate(scalarField& F);
+
+    //- Stop with exit code 2 if PETSc left any of the user's options
+    //  unused (called after the first linear solve)
+    void checkOptionsUsed();
+
+    // Callbacks from PETSc (public for the C wrappers)
+
+        void formFunction(const double* x, double* F);
+        void monitor(label it, scalar fnorm);
+        bool convergedAt(const double* F, label n);
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,214 @@
+#include "thresholdContinuation.H"
+#include "iterationMarkers.H"
+#include "clockTime.H"
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
+
+Foam::thresholdContinuation::thresholdContinuation
+(
+    Time& runTime,
+    newtonSystem& system,
+    newtonSolver& solver,
+    const dictionary& newtonDict
+)
+:
+    runTime_(runTime),
+    system_(system),
+    solver_(solver),
+    dict_(newtonDict.subOrEmptyDict("continuation")),
+    steps_(0),
+    linearIts_(0),
+    lastWritten_(runTime.value())
+{
+    // Newton steps go on from the time started from
+    steps_ = label(runTime.value() + 0.5);
+
+    solver_.setMonitor
+    (
+        [this]
+        (
+            label it, scalar fnorm, const scalarList& norms, label lits
+        )
+        {
+            if (it > 0)
+            {
+                Info<< "Time = " << steps_ + it << nl;
+            }
+            Info<< "Convergence: residual = " << fnorm;
+            forAll(norms, g)
+            {
+                Info<< ' ' << system_.groupNames()[g] << " = " << norms[g];
+            }
+            Info<< " linear = " << lits << endl;
+        }
+    );
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+void Foam::thresholdContinuation::writeStep()
+{
+    const scalar t = max(scalar(steps_), lastWritten_ + 1);
+    runTime_.setTime(t, label(t));
+    system_.prepareWrite();
+    runTime_.writeNow();
+    lastWritten_ = t;
+}
+
+
+int Foam::thresholdContinuation::run()
+{
+    const scalar target = system_.threshold();
+    const label maxSteps(dict_.getOrDefault<label>("maxSteps", 1000));
+
+    auto solveOnce = [&](const scalar d0) -> newtonSolver::result
+    {
+        if (d0 > 0)
+        {
+            Info<< nl << "Threshold continuation: d0 = " << d0 << endl;
+            system_.setThresholdFloor(d0);
+        }
+        const newtonSolver::result res = solver_.solve();
+        steps_ += res.iterations;
+        linearIts_ += res.linearIterations;
+        Info<< "Newton: " << (res.converged ? "converged" : "failed")
+            << " in " << res.iterations << " steps (" << res.reason.c_str()
+            << "), " << res.linearIterations << " linear iterations, "
+            << res.residualEvaluations << " residual evaluations; "
+            << steps_ << " Newton steps in all" << nl;
+        runTime_.printExecutionTime(Info);
+        return res;
+    };
+
+    if (!(target > 0))
+    {
+        // Plain Newton
+        const newtonSolver::result res = solveOnce(0);
+        runTime_.setTime(max(scalar(steps_), lastWritten_ + 1), steps_);
+        if (res.converged)
+        {
+            system_.prepareWrite();
+            granularIteration::converged(runTime_);
+            Info<< "Newton steps " << steps_ << ", linear iterations "
+                << linearIts_ << endl;
+            return 0;
+        }
+        Info<< nl << "DIVERGED: Newton failed (" << res.reason.c_str()
+            << ") after " << res.iterations << " steps; last written time"
+            << " kept" << endl;
+        return 3;
+    }
+
+    const word startWord
+    (
+        dict_.found("d0Start") && dict_.lookup("d0Start")[0].isWord()
+      ? dict_.get<word>("d0Start")
+      : word("value")
+    );
+    scalar d0Start = system_.viscousThreshold();
+    if (startWord == "value")
+    {
+        d0Start = dict_.getOrDefault<scalar>("d0Start", d0Start);
+    }
+    else if (startWord != "auto")
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Newton.continuation.d0Start must be auto or a rate in 1/s,"
+            << " not " << startWord << exit(FatalIOError, 2);
+    }
+    d0Start = max(d0Start, target);
+    const scalar initialStep
+    (
+        dict_.getOrDefault<scalar>("initialStep", Foam::log(10.0))
+    );
+    const scalar minStep(dict_.getOrDefault<scalar>("minStep", 0.02));
+    if (!(initialStep > 0) || !(minStep > 0))
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Newton.continuation: initialStep and minStep must be > 0"
+            << exit(FatalIOError, 2);
+    }
+
+    Info<< "Newton continuation in ln d0 from " << d0Start << " to "
+        << target << " 1/s" << endl;
+
+    const scalar lnTarget = Foam::log(target);
+    scalar lnDone = GREAT;          // ln d0 of the last converged step
+    scalar lnNext = Foam::log(d0Start);
+    scalar step = initialStep;
+    scalarField saved;              // state of the last converged step
+    label nSolves = 0;
+
+    while (true)
+    {
+        const scalar d0 = (lnNext <= lnTarget) ? target : Foam::exp(lnNext);
+        const newtonSolver::result res = solveOnce(d0);
+        ++nSolves;
+
+        if (res.converged)
+        {
+            system_.getState(saved);
+            lnDone = Foam::log(d0);
+            writeStep();
+            if (d0 == target)
+            {
+                Info<< "Newton continuation: " << nSolves << " solves, "
+                    << steps_ << " Newton steps, " << linearIts_
+                    << " linear iterations" << endl;
+                granularIteration::converged(runTime_);
+                return 0;
+            }
+            if (res.iterations <= 3)
+            {
+                step *= 2;
+            }
+            else if (res.iterations <= 6)
+            {
+                step *= 1.4;
+            }
+            else if (res.iterations > 12)
+            {
+                step *= 0.6;
+            }
+            lnNext = max(lnDone - step, lnTarget);
+        }
+        else
+        {
+            if (saved.empty())
+            {
+                Info<< nl << "DIVERGED: Newton failed at the continuation's"
+                    << " start d0 = " << d0 << " (" << res.reason.c_str()
+                    << "); nothing written" << endl;
+                return 3;
+            }
+            system_.setState(saved);
+            step *= 0.5;
+            if (step < minStep)
+            {
+                Info<< nl << "DIVERGED: Newton failed at d0 = " << d0
+                    << " (" << res.reason.c_str() << ") with the step in"
+                    << " ln d0 down to " << step << "; last converged"
+                    << " continuation step d0 = " << Foam::exp(lnDone)
+                    << " kept at time " << lastWritten_ << endl;
+                return 3;
+            }
+            lnNext = max(lnDone - step, lnTarget);
+            Info<< "Newton continuation: backing off to d0 = "
+                << Foam::exp(lnDone) << ", step in ln d0 " << step << endl;
+        }
+
+        if (steps_ >= maxSteps)
+        {
+            runTime_.setTime(lastWritten_, label(lastWritten_));
+            Info<< nl << "NOT CONVERGED: Newton step limit " << maxSteps
+                << " reached at d0 = " << Foam::exp(lnDone) << " (target "
+                << target << "); last converged continuation step kept at"
+                << " time " << lastWritten_ << nl << endl;
+            return 0;
+        }
+    }
+}
+
+
+// ************************************************************************* //

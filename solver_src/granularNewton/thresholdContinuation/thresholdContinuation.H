@@ -1,0 +1,85 @@
+/*---------------------------------------------------------------------------*\
+    foamgran
+
+Class
+    Foam::thresholdContinuation
+
+Description
+    The steady Newton run of a newtonSystem: plain Newton for a problem
+    without a threshold; for a regularised (Mohr-Coulomb) rheology a
+    continuation in its threshold rate d0, in steps of ln d0 from a
+    viscous-enough start down to the case's d0:
+      - each step is one Newton solve from the last converged state;
+      - the step in ln d0 grows after a solve of few Newton steps and
+        shrinks after one of many; a failed solve backs off to the last
+        converged state and retries with half the step;
+      - each converged step is written as a time folder, named by the
+        Newton steps taken so far, so a run that fails keeps the last
+        converged step on disk.
+
+    Logs, per Newton step, "Time = <Newton steps so far>" and
+        Convergence: residual = |F|_2 momentum = .. continuity = ..
+            linear = <iterations> (tolerances ..)
+    and per continuation step "Threshold continuation: d0 = <d0>"; ends
+    with the markers of iterationMarkers.H: CONVERGED (exit 0), NOT
+    CONVERGED (the Newton step budget; exit 0) or DIVERGED (exit 3).
+
+    Pseudo-arclength continuation is not needed for the channel (its branch
+    in d0 does not turn); the vessel will add it here.
+
+    Dictionary (system/fvSolution, Newton):
+    \verbatim
+        continuation
+        {
+            d0Start     auto;   // or a rate [1/s]; auto = the system's
+                                // viscousThreshold
+            initialStep 2.3;    // in ln d0 (one decade)
+            minStep     0.02;   // give up below this step
+            maxSteps    1000;   // Newton steps in all
+        }
+    \endverbatim
+\*---------------------------------------------------------------------------*/
+
+#ifndef thresholdContinuation_H
+#define thresholdContinuation_H
+
+#include "newtonSolver.H"
+#include "Time.H"
+
+namespace Foam
+{
+
+class thresholdContinuation
+{
+    Time& runTime_;
+    newtonSystem& system_;
+    newtonSolver& solver_;
+    const dictionary dict_;
+
+    //- Newton steps so far (all solves, failed ones too)
+    label steps_;
+    label linearIts_;
+
+    //- Time value of the last written step
+    scalar lastWritten_;
+
+    //- Write the current state as a time folder named by steps_
+    void writeStep();
+
+public:
+
+    thresholdContinuation
+    (
+        Time& runTime,
+        newtonSystem& system,
+        newtonSolver& solver,
+        const dictionary& newtonDict
+    );
+
+    //- Run to the end; the exit code (0, or 3 for DIVERGED)
+    int run();
+};
+
+} // End namespace Foam
+
+#endif

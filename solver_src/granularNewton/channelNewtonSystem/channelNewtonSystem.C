@@ -164,10 +164,11 @@ Foam::channelNewtonSystem::massFlux() const
 {
     const volVectorField gradP(fvc::grad(P_rgh_));
     const surfaceScalarField etaf(fvc::interpolate(eta_));
-    const dimensionedScalar etaSmall("etaSmall", eta_.dimensions(), VSMALL);
+    // (eta vanishes where P <= 0: the weight stays finite there too)
+    const dimensionedScalar etaMin(1e-12*etaMax_);
     const surfaceScalarField D
     (
-        h2by4_*(1.0/max(etaf, etaSmall) + 1.0/etaMax_)
+        h2by4_*(1.0/max(etaf, etaMin) + 1.0/etaMax_)
     );
     return
         fvc::flux(U_)

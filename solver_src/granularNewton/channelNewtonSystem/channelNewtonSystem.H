@@ -16,7 +16,7 @@ Description
         continuity  sum_f phi_f = 0,   phi_f = U_f.S_f
                   - D_f (snGrad(P_rgh)|S_f| - (grad P_rgh)_f.S_f)
     The pressure stabilisation is momentum interpolation with the weight
-        D_f = h_f^2/4 (1/eta_f + 1/etaMax)
+        D_f = h_f^2/4 (1/max(eta_f, 1e-12 etaMax) + 1/etaMax)
     (h_f the centre-to-centre distance): Rhie-Chow's 1/A where the
     viscosity is small, bounded below by h^2/(4 etaMax) where it is huge
     (the plug, eta = P sin(phi)/d0), where 1/A would vanish and leave the

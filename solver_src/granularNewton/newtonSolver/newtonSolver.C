@@ -9,6 +9,7 @@
 #include "PstreamBuffers.H"
 #include "HashSet.H"
 #include "Map.H"
+#include "sigFpe.H"
 
 #include <sstream>
 
@@ -138,7 +139,7 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
     system_(system),
     dict_(dict),
     tolerances_(system.groupNames().size(), 1e-8),
-    maxIter_(dict.getOrDefault<label>("maxIter", 25)),
+    maxIter_(dict.getOrDefault<label>("maxIter", 10)),
     petsc_(new petscData),
     monitor_(),
     optionsChecked_(false),
@@ -644,7 +645,18 @@ Foam::newtonSolver::result Foam::newtonSolver::solve()
 
     lastLinearIts_ = 0;
     const label evals0 = nEvaluations_;
+    // PETSc's line search and factorisations are not written for trapped
+    // floating-point exceptions: a NaN residual is a failed step there
+    const bool trapping = sigFpe::requested();
+    if (trapping)
+    {
+        sigFpe::unset();
+    }
     newtonCheck(SNESSolve(p.snes, nullptr, p.x));
+    if (trapping)
+    {
+        sigFpe::set();
+    }
 
     // leave the system at the final iterate
     const PetscScalar* xr;

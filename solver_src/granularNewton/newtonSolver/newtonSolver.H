@@ -19,7 +19,7 @@ Description
 
     Dictionary (system/fvSolution, Newton):
     \verbatim
-        maxIter     25;               // Newton steps per solve
+        maxIter     10;               // Newton steps per solve
         tolerance   { momentum 1e-8; continuity 1e-8; }   // per group
         petsc                         // any PETSc option, without the '-'
         {

@@ -120,7 +120,7 @@ int Foam::thresholdContinuation::run()
     d0Start = max(d0Start, target);
     const scalar initialStep
     (
-        dict_.getOrDefault<scalar>("initialStep", Foam::log(10.0))
+        dict_.getOrDefault<scalar>("initialStep", 1.0)
     );
     const scalar minStep(dict_.getOrDefault<scalar>("minStep", 0.02));
     if (!(initialStep > 0) || !(minStep > 0))
@@ -135,19 +135,34 @@ int Foam::thresholdContinuation::run()
 
     const scalar lnTarget = Foam::log(target);
     scalar lnDone = GREAT;          // ln d0 of the last converged step
+    scalar lnBefore = GREAT;        // and of the one before
     scalar lnNext = Foam::log(d0Start);
     scalar step = initialStep;
     scalarField saved;              // state of the last converged step
+    scalarField savedBefore;        // and of the one before
     label nSolves = 0;
 
     while (true)
     {
         const scalar d0 = (lnNext <= lnTarget) ? target : Foam::exp(lnNext);
+        if (savedBefore.size())
+        {
+            // secant predictor along the branch x(ln d0), extrapolating no
+            // further than the last step
+            const scalar s =
+                min((Foam::log(d0) - lnDone)/(lnDone - lnBefore), 1.0);
+            system_.setState(saved + s*(saved - savedBefore));
+        }
         const newtonSolver::result res = solveOnce(d0);
         ++nSolves;
 
         if (res.converged)
         {
+            if (saved.size())
+            {
+                savedBefore = saved;
+                lnBefore = lnDone;
+            }
             system_.getState(saved);
             lnDone = Foam::log(d0);
             writeStep();
@@ -159,17 +174,18 @@ int Foam::thresholdContinuation::run()
                 granularIteration::converged(runTime_);
                 return 0;
             }
+            // aim at about six Newton steps per solve
             if (res.iterations <= 3)
             {
-                step *= 2;
+                step *= 1.5;
             }
-            else if (res.iterations <= 6)
+            else if (res.iterations <= 5)
             {
-                step *= 1.4;
+                step *= 1.15;
             }
-            else if (res.iterations > 12)
+            else if (res.iterations > 7)
             {
-                step *= 0.6;
+                step *= 0.7;
             }
             lnNext = max(lnDone - step, lnTarget);
         }

@@ -33,7 +33,7 @@ Description
         {
             d0Start     auto;   // or a rate [1/s]; auto = the system's
                                 // viscousThreshold
-            initialStep 2.3;    // in ln d0 (one decade)
+            initialStep 1;      // in ln d0
             minStep     0.02;   // give up below this step
             maxSteps    1000;   // Newton steps in all
         }

@@ -197,10 +197,16 @@ void Foam::channelNewtonSystem::residual(scalarField& F)
       - fvm::laplacian(eta_, U_)
       - fvc::div(eta_*dev2(T(fvc::grad(U_))))
     );
-    // b - A U is the negative of the operator applied to U
+    // (UEqn & U) is the operator applied to U per unit volume, processor
+    // patches included (fvMatrix::residual() counts their coefficients
+    // twice in v1912: addBoundarySource with couples and the interfaces)
     const vectorField Ru
     (
-        mesh_.V()*fvc::grad(P_rgh_)().primitiveField() - UEqn.residual()
+        mesh_.V()
+       *(
+            fvc::grad(P_rgh_)().primitiveField()
+          + (UEqn & U_)().primitiveField()
+        )
     );
 
     // Continuity: net stabilised outflow of each cell

@@ -142,6 +142,18 @@ public:
         return 100*Uref_/Lmin_;
     }
 
+    //- The momentum rows' scale (a cell's weight) [N]
+    const scalarField& momentumScale() const
+    {
+        return momentumScale_;
+    }
+
+    //- The solved components of U, in the order of the state vector
+    const labelList& components() const
+    {
+        return cmpts_;
+    }
+
     scalar Uref() const
     {
         return Uref_;

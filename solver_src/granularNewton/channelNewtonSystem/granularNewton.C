@@ -1,6 +1,93 @@
 #include "granularNewton.H"
 #include "channelNewtonSystem.H"
 #include "thresholdContinuation.H"
+#include "fvc.H"
+#include "fvm.H"
+#include "fvMatrices.H"
+
+namespace
+{
+
+// `Newton { check residual; }`: the residual of the fields read, its
+// momentum rows against granularSimpleFoam's UEqn.H operators applied to
+// the same fields (with the flux phi read), written as fields
+int checkResidual
+(
+    Foam::channelNewtonSystem& system,
+    Foam::Time& runTime,
+    Foam::volVectorField& U,
+    Foam::volScalarField& P_rgh,
+    Foam::volScalarField& eta,
+    const Foam::surfaceScalarField& phi,
+    const Foam::dimensionedScalar& rho
+)
+{
+    using namespace Foam;
+    const fvMesh& mesh = U.mesh();
+    scalarField x, F;
+    system.getState(x);
+    system.setState(x);
+    system.residual(F);
+
+    // granularSimpleFoam's momentum (UEqn.H, without relaxation)
+    const surfaceScalarField rhoPhi("rhoPhi", rho*phi);
+    fvVectorMatrix UEqn
+    (
+        fvm::div(rhoPhi, U)
+      - fvm::Sp(fvc::div(rhoPhi), U)
+      - fvm::laplacian(eta, U)
+      - fvc::div(eta*dev2(T(fvc::grad(U))))
+    );
+    const vectorField simple
+    (
+        ((UEqn & U)().primitiveField() + fvc::grad(P_rgh)().primitiveField())
+       *mesh.V()/system.momentumScale()
+    );
+
+    const label nv = system.nVar();
+    const labelList& cmpts = system.components();
+    volVectorField RU
+    (
+        IOobject("NewtonResidualU", runTime.timeName(), mesh,
+                 IOobject::NO_READ, IOobject::NO_WRITE),
+        mesh, dimensionedVector(dimless, Zero)
+    );
+    volScalarField Rc
+    (
+        IOobject("NewtonResidualContinuity", runTime.timeName(), mesh,
+                 IOobject::NO_READ, IOobject::NO_WRITE),
+        mesh, dimensionedScalar(dimless, Zero)
+    );
+    scalar maxNewton = 0, maxSimple = 0, maxDiff = 0, maxCont = 0;
+    forAll(RU, c)
+    {
+        forAll(cmpts, i)
+        {
+            const scalar fN = F[nv*c + i];
+            const scalar fS = simple[c][cmpts[i]];
+            RU[c][cmpts[i]] = fN;
+            maxNewton = max(maxNewton, mag(fN));
+            maxSimple = max(maxSimple, mag(fS));
+            maxDiff = max(maxDiff, mag(fN - fS));
+        }
+        Rc[c] = F[nv*c + cmpts.size()];
+        maxCont = max(maxCont, mag(Rc[c]));
+    }
+    reduce(maxNewton, maxOp<scalar>());
+    reduce(maxSimple, maxOp<scalar>());
+    reduce(maxDiff, maxOp<scalar>());
+    reduce(maxCont, maxOp<scalar>());
+    RU.write();
+    Rc.write();
+    Info<< "Newton check residual: momentum max|F| = " << maxNewton
+        << " SIMPLE operators max|F| = " << maxSimple
+        << " max difference = " << maxDiff
+        << " continuity max|F| = " << maxCont << endl;
+    return 0;
+}
+
+} // End anonymous namespace
+
 
 Foam::word Foam::granularNewton::algorithm(const fvMesh& mesh)
 {
@@ -34,6 +121,17 @@ int Foam::granularNewton::solveChannel
         U.mesh().solutionDict().subOrEmptyDict("Newton")
     );
 
+    // check residual: the residual of the fields read (written as fields);
+    // check jacobian: one Newton step with PETSc's -snes_test_jacobian
+    // (the coloured Jacobian against a full finite-difference one)
+    const word check(newtonDict.getOrDefault<word>("check", "none"));
+    if (check != "none" && check != "residual" && check != "jacobian")
+    {
+        FatalIOErrorInFunction(newtonDict)
+            << "Newton.check must be none, residual or jacobian, not "
+            << check << exit(FatalIOError, 2);
+    }
+
     newtonSolver::initialise();
     int rc = 0;
     {
@@ -41,9 +139,26 @@ int Foam::granularNewton::solveChannel
         (
             U, P_rgh, P, eta, phi, rheology, rho, gh, newtonDict
         );
-        newtonSolver solver(system, newtonDict);
-        thresholdContinuation run(runTime, system, solver, newtonDict);
-        rc = run.run();
+        if (check == "residual")
+        {
+            rc = checkResidual(system, runTime, U, P_rgh, eta, phi, rho);
+        }
+        else if (check == "jacobian")
+        {
+            dictionary d(newtonDict);
+            d.set("maxIter", 1);
+            newtonSolver::insertOptions("-snes_test_jacobian");
+            newtonSolver solver(system, d);
+            const newtonSolver::result res = solver.solve();
+            Info<< "Newton check jacobian: done (" << res.reason.c_str()
+                << ")" << endl;
+        }
+        else
+        {
+            newtonSolver solver(system, newtonDict);
+            thresholdContinuation run(runTime, system, solver, newtonDict);
+            rc = run.run();
+        }
     }
     newtonSolver::finalise();
     return rc;

@@ -132,6 +132,12 @@ void Foam::newtonSolver::finalise()
 }
 
 
+void Foam::newtonSolver::insertOptions(const std::string& options)
+{
+    newtonCheck(PetscOptionsInsertString(nullptr, options.c_str()));
+}
+
+
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
 
 Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)

@@ -102,6 +102,9 @@ public:
     static void initialise();
     static void finalise();
 
+    //- Add options to PETSc's database (e.g. "-snes_test_jacobian")
+    static void insertOptions(const std::string& options);
+
     newtonSolver(newtonSystem& system, const dictionary& dict);
 
     ~newtonSolver();

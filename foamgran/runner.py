@@ -251,6 +251,10 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         _stop(proc)  # never leave a solver running
         raise
     it, marker, detail = seen.it, seen.marker, seen.detail
+    if rc == 2 and marker == "failed":
+        # the solvers exit 2 on bad input in the case's dictionaries (e.g. an
+        # unknown algorithm or PETSc option): the user's to fix, one line
+        raise UserError(f"{case.name}: {detail or 'bad input in the case'} (solver log {logf.name})")
     since = f", from iteration {start}" if start else ""
     if unreconstructed and marker in ("converged", "not_converged", "stopped"):
         # the solver's answer is only in processor*/: post cannot read it

@@ -37,6 +37,7 @@ def assert_one_line_error(r: subprocess.CompletedProcess, needle: str) -> None:
         (["--cells", "48-144"], "--cells"),
         (["--cells", "2x8"], "--cells"),
         (["--regularisation", "soft"], "--regularisation"),
+        (["--algorithm", "picard"], "--algorithm"),
         (["--bogus"], "unrecognized arguments"),
     ],
 )

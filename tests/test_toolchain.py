@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
 
 from foamgran import toolchain
@@ -44,3 +46,19 @@ def test_doctor_names_fixes():
     checks = toolchain.doctor()
     assert any("blockMesh" in c.name for c in checks)
     assert all(c.ok or c.fix for c in checks)
+
+
+def test_doctor_reports_petsc():
+    petsc = [c for c in toolchain.doctor() if c.name.startswith("PETSc (")]
+    assert len(petsc) == 1
+    if petsc[0].ok:
+        assert re.match(r"\d+\.\d+\.\d+ in ", petsc[0].detail)
+
+
+def test_missing_petsc_is_named(tmp_path, monkeypatch):
+    monkeypatch.setenv("FOAMGRAN_PETSC_DIR", str(tmp_path))
+    petsc = [c for c in toolchain.doctor() if c.name.startswith("PETSc")]
+    assert petsc and not any(c.ok for c in petsc)
+    assert all("petsc-dev" in c.fix for c in petsc)
+    with pytest.raises(UserError, match="PETSc"):
+        toolchain.require_petsc()

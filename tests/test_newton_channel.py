@@ -1,0 +1,170 @@
+"""granularSimpleFoam with `algorithm Newton` (solver_src/granularNewton) on coarse channels."""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytestmark = pytest.mark.solver
+
+CELLS = "12x36"
+
+
+def p_at(s: dict, depth: float) -> float:
+    cl = s["centerline"]
+    return float(np.interp(depth, cl["depth_m"], cl["P_Pa"]))
+
+
+def centre_speed(s: dict) -> float:
+    cs = s["cross_section"]
+    x, v = np.array(cs["x_m"]), np.array(cs["v_m_s"])
+    return float(v[np.argmin(np.abs(x - 0.5 * (x.min() + x.max())))])
+
+
+def set_newton_entry(case: Path, text: str) -> None:
+    """Put `text` at the top of the Newton dictionary of system/fvSolution."""
+    f = case / "system" / "fvSolution"
+    s = f.read_text()
+    f.write_text(re.sub(r"^Newton\n\{\n", "Newton\n{\n    " + text + "\n", s, count=1, flags=re.MULTILINE))
+
+
+def run_solver(case: Path, build, *args: str) -> str:
+    """The solver run by hand (no runner): its log."""
+    import subprocess
+
+    from foamgran import toolchain
+
+    r = subprocess.run([str(build.solver("granularSimpleFoam")), *args], cwd=case, env=toolchain.run_env(build),
+                       capture_output=True, text=True, timeout=600, check=False)
+    assert r.returncode == 0, r.stdout[-3000:]
+    return r.stdout
+
+
+def test_newton_channel_matches_simple(channel_runs):
+    n = channel_runs(phi="30", cells=CELLS, algorithm="newton")
+    s = channel_runs(phi="30", cells=CELLS)
+    assert n["converged"] is True and n["status"] == "converged"
+    assert n["algorithm"] == "newton" and s["algorithm"] == "simple"
+    # the same discrete momentum, continuity stabilised differently (an
+    # O(h^2) difference): P at 9 m within 0.5 % of SIMPLE's (measured 0.25 %
+    # at 12x36, 0.05 % at 24x72, 0.16 % at 48x144); at 3 m, where P still
+    # curves, 0.55 % at 12x36, 0.15 % at 24x72 and 0.03 % at 48x144, so 1 %
+    # here; the plug moves at the bulk speed
+    assert p_at(n, 9.0) == pytest.approx(p_at(s, 9.0), rel=5e-3)
+    assert p_at(n, 3.0) == pytest.approx(p_at(s, 3.0), rel=1e-2)
+    assert centre_speed(n) == pytest.approx(n["derived"]["outflow_bulk_velocity_m_s"], rel=1e-2)
+    # Newton steps, not thousands of SIMPLE iterations
+    assert n["iterations"] < 0.5 * s["iterations"]
+    log = Path(n["case_dir"]) / "log.granularSimpleFoam"
+    text = log.read_text()
+    assert re.search(r"^Convergence: residual = \S+ momentum = \S+ continuity = \S+ linear = 1$", text, re.MULTILINE)
+    assert "Threshold continuation: d0 = 1e-05" in text
+
+
+def test_newton_hydrostatic_when_frictionless(channel_runs):
+    n = channel_runs(phi="0", cells=CELLS, algorithm="newton")
+    assert n["converged"] is True
+    assert p_at(n, 9.0) == pytest.approx(1132.4 * 9.81 * 9.0, rel=1e-2)
+
+
+def test_newton_residual_is_simples_at_a_simple_solution(channel_runs, build, tmp_path):
+    """The residual's momentum rows at a converged SIMPLE field equal UEqn.H's
+    operators applied to it (SIMPLE's flux in the convection term, which is
+    the only difference), and are small there; continuity differs only by
+    the two stabilisations."""
+    s = channel_runs(phi="30", cells=CELLS)
+    case = tmp_path / "c"
+    shutil.copytree(s["case_dir"], case)
+    f = case / "system" / "fvSolution"
+    f.write_text(f.read_text().replace("algorithm       SIMPLE;", "algorithm       Newton;"))
+    set_newton_entry(case, "check residual;")
+    log = run_solver(case, build)
+    m = re.search(r"momentum max\|F\| = (\S+) SIMPLE operators max\|F\| = (\S+) max difference = (\S+)"
+                  r" continuity max\|F\| = (\S+)", log)
+    assert m, log[-2000:]
+    newton, simple, diff, cont = (float(g) for g in m.groups())
+    # rows are over the cell's weight: the SIMPLE solution balances them to
+    # its iteration tolerance, and Newton's rows are the same numbers
+    assert simple < 1e-3
+    assert diff < 1e-6
+    assert newton < 1e-3
+    assert cont < 1e-2
+    time_dirs = [p for p in case.iterdir() if p.is_dir() and re.fullmatch(r"\d+", p.name)]
+    assert (max(time_dirs, key=lambda p: int(p.name)) / "NewtonResidualU").is_file()
+
+
+@pytest.mark.parametrize("np_", [1, 2])
+def test_newton_jacobian_is_finite_differences(channel_runs, build, tmp_path, np_):
+    """The coloured Jacobian (two-ring sparsity, across the processor patch
+    on 2 ranks) against PETSc's full finite-difference one, at a SIMPLE
+    solution (sheared wall cells, plastic and viscous cells)."""
+    from foamgran import toolchain
+    from foamgran.casefiles import run_utility
+
+    s = channel_runs(phi="30", cells="4x12")
+    case = tmp_path / "c"
+    shutil.copytree(s["case_dir"], case)
+    f = case / "system" / "fvSolution"
+    f.write_text(f.read_text().replace("algorithm       SIMPLE;", "algorithm       Newton;"))
+    set_newton_entry(case, "check jacobian;")
+    if np_ > 1:
+        (case / "system" / "decomposeParDict").write_text(
+            "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+            f"numberOfSubdomains {np_};\nmethod simple;\nsimpleCoeffs {{ n (1 {np_} 1); delta 0.001; }}\n")
+        env = toolchain.run_env(build)
+        run_utility(["decomposePar", "-force", "-latestTime"], case, env, "log.decomposePar")
+        log = _mpirun(case, build, np_)
+    else:
+        log = run_solver(case, build)
+    m = re.search(r"\|\|J - Jfd\|\|_F/\|\|J\|\|_F = (\S+), \|\|J - Jfd\|\|_F = (\S+)", log)
+    assert m, log[-2000:]
+    rel = float(m.group(1).rstrip(","))
+    assert rel < 1e-10
+
+
+def _mpirun(case: Path, build, np_: int) -> str:
+    import os
+    import subprocess
+
+    from foamgran import toolchain
+
+    cmd = ["mpirun", *(["--allow-run-as-root"] if os.geteuid() == 0 else []), "--oversubscribe", "-np", str(np_),
+           str(build.solver("granularSimpleFoam")), "-parallel"]
+    r = subprocess.run(cmd, cwd=case, env=toolchain.run_env(build), capture_output=True, text=True, timeout=600,
+                       check=False)
+    assert r.returncode == 0, r.stdout[-3000:]
+    return r.stdout
+
+
+def test_newton_two_ranks_equal_serial(channel_runs, build, tmp_path):
+    from foamgran.channel.setup import setup_channel
+    from foamgran.channel.spec import channel_spec_from_args
+    from foamgran.post.dispatch import post_case
+    from foamgran.runner import run_case
+
+    serial = channel_runs(phi="30", cells=CELLS, algorithm="newton")
+    case = tmp_path / "p"
+    setup_channel(case, channel_spec_from_args(phi="30", cells=CELLS, algorithm="newton"))
+    r = run_case(case, np=2, show_progress=False)
+    assert r.converged, r.message
+    par = post_case(case)
+    a, b = np.array(serial["centerline"]["P_Pa"]), np.array(par["centerline"]["P_Pa"])
+    assert np.max(np.abs(a - b)) <= 1e-6 * np.max(np.abs(a))
+
+
+def test_unknown_petsc_option_is_one_line_error(build, tmp_path):
+    from foamgran.channel.setup import setup_channel
+    from foamgran.channel.spec import channel_spec_from_args
+    from foamgran.errors import UserError
+    from foamgran.runner import run_case
+
+    case = tmp_path / "c"
+    setup_channel(case, channel_spec_from_args(cells="4x12", algorithm="newton"))
+    f = case / "system" / "fvSolution"
+    f.write_text(f.read_text().replace("    petsc\n    {\n", "    petsc\n    {\n        ksp_tpye gmres;\n"))
+    with pytest.raises(UserError, match="ksp_tpye"):
+        run_case(case, show_progress=False)

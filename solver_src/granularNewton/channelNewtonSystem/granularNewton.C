@@ -161,6 +161,13 @@ int Foam::granularNewton::solveChannel
         }
     }
     newtonSolver::finalise();
+    if (rc != 0)
+    {
+        // argList's destructor ends with UPstream::exit(0), which would
+        // replace the code returned from main once MPI has been finalised
+        // (by PETSc in a serial run)
+        UPstream::exit(rc);
+    }
     return rc;
 }
 

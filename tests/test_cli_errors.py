@@ -7,7 +7,6 @@ import subprocess
 import sys
 
 import pytest
-
 from conftest import HAVE_OPENFOAM
 
 
@@ -49,6 +48,7 @@ def test_setup_channel_bad_input(tmp_path, flags, needle):
     assert list(tmp_path.iterdir()) == []  # no temp folder left either
 
 
+@pytest.mark.skipif(not HAVE_OPENFOAM, reason="needs OpenFOAM: setup checks for it before the case folder")
 def test_existing_case_left_untouched(tmp_path):
     case = tmp_path / "c"
     case.mkdir()
@@ -67,16 +67,29 @@ def test_openfoam_missing(tmp_path):
     assert not case.exists()
 
 
+def no_build_env(tmp_path) -> dict[str, str]:
+    """An empty build area, no OpenFOAM source and no way to fetch it: the
+    `apt-get source` the build would run fails at once, as on a machine
+    without a deb-src entry (the real one downloads 45 MB each time)."""
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    apt = bin_dir / "apt-get"
+    apt.write_text("#!/bin/sh\necho \"E: You must put some 'deb-src' URIs in your sources.list\" >&2\nexit 100\n")
+    apt.chmod(0o755)
+    return dict(os.environ, FOAMGRAN_DATA=str(tmp_path / "data"), FOAMGRAN_OPENFOAM_SRC=str(tmp_path / "nosrc"),
+                PATH=f"{bin_dir}{os.pathsep}{os.environ.get('PATH', '')}")
+
+
 @pytest.mark.skipif(not HAVE_OPENFOAM, reason="needs OpenFOAM to get past the runtime check")
 def test_built_solver_missing(tmp_path):
-    # An empty build area and no headers/wmake: nothing can be built
-    env = dict(os.environ, FOAMGRAN_DATA=str(tmp_path / "data"), FOAMGRAN_OPENFOAM_SRC=str(tmp_path / "nosrc"))
+    # An empty build area and no headers/wmake to be had: nothing can be built
     case = tmp_path / "c"
-    r = foamgran("setup", "channel", case, env=env)
-    assert_one_line_error(r, "headers/wmake")
+    r = foamgran("setup", "channel", case, env=no_build_env(tmp_path))
+    assert_one_line_error(r, "apt-get")
     assert not case.exists()
 
 
+@pytest.mark.solver  # the build fixture
 @pytest.mark.skipif(not HAVE_OPENFOAM, reason="needs a real case")
 def test_run_without_build_and_post_without_run(tmp_path, build):
     case = tmp_path / "c"
@@ -84,9 +97,8 @@ def test_run_without_build_and_post_without_run(tmp_path, build):
     assert r.returncode == 0, r.stderr
     r = foamgran("post", case)
     assert_one_line_error(r, "has not been run")
-    env = dict(os.environ, FOAMGRAN_DATA=str(tmp_path / "data"), FOAMGRAN_OPENFOAM_SRC=str(tmp_path / "nosrc"))
-    r = foamgran("run", case, env=env)
-    assert_one_line_error(r, "headers/wmake")
+    r = foamgran("run", case, env=no_build_env(tmp_path))
+    assert_one_line_error(r, "apt-get")
     assert not (case / "run.json").exists()
 
 
@@ -143,12 +155,34 @@ def test_vessel_config_field_errors(tmp_path):
     assert not case.exists()
 
 
+@pytest.mark.parametrize(
+    "content, needle",
+    [
+        (b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR\xff\xfe", "is not UTF-8"),  # a binary file
+        ("[vessel]\nheight = 12.5\n".encode("utf-16"), "is not UTF-8"),  # text, but not UTF-8
+        (b"[vessel\nheight = 12.5\n", "is not valid TOML"),
+        (b"[vessel]\nheight = = 12.5\n", "is not valid TOML"),
+        (b"[vessel]\nheight = 1\x00\n", "is not valid TOML"),  # UTF-8, but a control character
+    ],
+)
+def test_vessel_config_not_utf8_or_toml(tmp_path, content, needle):
+    bad = tmp_path / "bad.toml"
+    bad.write_bytes(content)
+    case = tmp_path / "v"
+    r = foamgran("setup", "vessel", case, "--config", bad)
+    assert_one_line_error(r, "--config")
+    assert needle in r.stderr and str(bad) in r.stderr, r.stderr
+    assert not case.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.toml"]
+
+
 def test_study_and_sweep_bad_input(tmp_path):
     assert_one_line_error(foamgran("study", "paper", tmp_path / "s", "--jobs", "0"), "--jobs")
     assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w"), "--vary")
     assert_one_line_error(foamgran("sweep", "tank", tmp_path / "w", "--vary", "phi=1"), "KIND")
     assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi"), "--vary")
-    assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=1", "--output", "bogus"), "--output")
+    assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=1", "--output", "bogus"),
+                          "--output")
     # every case's setup flags are checked before any case is written
     assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=10,abc"), "--phi")
     assert_one_line_error(foamgran("sweep", "channel", tmp_path / "w", "--vary", "phi=10",

@@ -8,7 +8,6 @@ import re
 from pathlib import Path
 
 import pytest
-
 from conftest import cli
 
 pytestmark = pytest.mark.solver
@@ -53,18 +52,17 @@ def test_divergence_stops_and_keeps_last_good_time(build, tmp_path, capsys):
     assert (case / "0" / "U").is_file()
 
 
-def test_parallel_matches_serial(build, tmp_path, capsys):
+def test_parallel_matches_serial(channel_runs, tmp_path, capsys):
     import numpy as np
 
     from foamgran.post.foamdata import read_latest
 
-    res = {}
-    for np_ in (1, 2):
-        case = tmp_path / f"np{np_}"
-        assert cli("setup", "channel", case, "--cells", "16x48", capsys=capsys)[0] == 0
-        rc, out, err = cli("run", case, "--np", str(np_), "--quiet", capsys=capsys)
-        assert rc == 0, (out, err)
-        res[np_] = read_latest(case)
+    res = {1: read_latest(Path(channel_runs(cells="16x48")["case_dir"]))}
+    case = tmp_path / "np2"
+    assert cli("setup", "channel", case, "--cells", "16x48", capsys=capsys)[0] == 0
+    rc, out, err = cli("run", case, "--np", "2", "--quiet", capsys=capsys)
+    assert rc == 0, (out, err)
+    res[2] = read_latest(case)
     assert (tmp_path / "np2" / "processor1").is_dir()
     for f in ("P",):
         a, b = res[1].fields[f], res[2].fields[f]
@@ -86,7 +84,7 @@ def _solvers_in(folder: Path) -> list[int]:
 
 
 def _written_times(folder: Path) -> list[int]:
-    from foamgran.runner import _written_times as written
+    from foamgran.run_record import written_times as written
 
     return [int(float(t)) for t in written(folder)]
 
@@ -159,8 +157,8 @@ def test_stopped_sweep_stops_its_cases_and_starts_no_more(build, tmp_path):
     assert not (out / "cases" / "channel_phi20").exists() and not (out / "cases" / "channel_phi30").exists()
 
 
-def test_parallel_run_stopped_in_decompose_or_failing_reconstruct_records_run_json(build, tmp_path, capsys,
-                                                                                    monkeypatch):
+def test_parallel_run_stopped_in_decompose_or_failing_reconstruct_records_run_json(
+        build, tmp_path, capsys, monkeypatch):
     # A stop while decomposePar runs, and a reconstructPar that fails after
     # the solver ended: either way run.json says what happened
     from foamgran import runner
@@ -207,17 +205,17 @@ def test_a_run_that_goes_on_keeps_the_earlier_stages_and_drift(tmp_path):
     # run's stages and drift reports before the restart iteration, then its
     # own; the resumed stage is not counted twice. No readable earlier
     # run.json: the run's own only.
-    from foamgran.runner import _Seen, _with_history
+    from foamgran.runner import Seen, with_history
 
     earlier = {"stages": [[0.1, 0], [0.001, 3733], [1e-05, 9000]],
                "drift": [[1000, 1000, 0.5], [4000, 1000, 0.02], [9500, 1000, 0.01]]}
     (tmp_path / "run.json").write_text(json.dumps(earlier))
-    seen = _Seen(4000, stages=[[0.001, 4000], [1e-05, 7000]], drift=[[5000, 1000, 0.03]])
-    stages, drift = _with_history(tmp_path, 4000, seen)
+    seen = Seen(4000, stages=[[0.001, 4000], [1e-05, 7000]], drift=[[5000, 1000, 0.03]])
+    stages, drift = with_history(tmp_path, 4000, seen)
     assert stages == [[0.1, 0], [0.001, 3733], [1e-05, 7000]]
     assert drift == [[1000, 1000, 0.5], [4000, 1000, 0.02], [5000, 1000, 0.03]]
-    assert _with_history(tmp_path, 0, seen) == (seen.stages, seen.drift)
+    assert with_history(tmp_path, 0, seen) == (seen.stages, seen.drift)
     (tmp_path / "run.json").write_text("{not json")
-    assert _with_history(tmp_path, 4000, seen) == (seen.stages, seen.drift)
+    assert with_history(tmp_path, 4000, seen) == (seen.stages, seen.drift)
     (tmp_path / "run.json").unlink()
-    assert _with_history(tmp_path, 4000, seen) == (seen.stages, seen.drift)
+    assert with_history(tmp_path, 4000, seen) == (seen.stages, seen.drift)

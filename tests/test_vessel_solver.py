@@ -1,7 +1,7 @@
 """Real granularTwoPhaseFoam runs of the paper's vessel on the coarse 18x41 grid.
 
 The paper's statements are checked where they follow from the model; where
-the model itself says otherwise (DESIGN section 5), the test checks the 2-D
+the model itself says otherwise (docs/design.md section 5), the test checks the 2-D
 result against the model's own slice balance, and the report's claims table
 carries the paper comparison with its status.
 """
@@ -14,32 +14,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import zoned_config
+from conftest import assert_continuity, zoned_config
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.slice_balance import slice_profile
 
 pytestmark = pytest.mark.solver
-
-
-@pytest.fixture(scope="module")
-def vessel_runs(build, tmp_path_factory):
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
-
-    root = tmp_path_factory.mktemp("vessel")
-    cache: dict[tuple, dict] = {}
-
-    def get(**flags) -> dict:
-        key = tuple(sorted(flags.items()))
-        if key not in cache:
-            case = root / ("_".join(f"{k}{v}" for k, v in key).replace(".", "p") or "default")
-            setup_vessel(case, **flags)
-            run_case(case, show_progress=False)
-            cache[key] = post_case(case) | {"case_dir": str(case)}
-        return cache[key]
-
-    return get
 
 
 def _p(s: dict, depth: float) -> float:
@@ -52,9 +31,9 @@ def _edited_case(
     """A set-up 18x41 case of `preset` whose `dictionary` has one entry edited."""
     import re
 
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
-    setup_vessel(case, preset=preset, grid="18x41", **flags)
+    setup_vessel(case, vessel_spec_from_args(preset=preset, grid="18x41", **flags))
     path = case / dictionary
     text, n = re.subn(pattern, repl, path.read_text(), flags=re.M)
     assert n == 1, pattern
@@ -65,8 +44,7 @@ def _edited_case(
 def test_case2_converges_with_mass_balance(vessel_runs):
     s = vessel_runs(preset="paper-case2", grid="18x41")
     assert s["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     # the solid leaves through the main outlet only, the liquid through outlet and screens
     assert s["ports"]["outlet"]["solid_kg_s"] == pytest.approx(s["mass_balance"]["solid"]["in_kg_s"], rel=1e-3)
 
@@ -106,18 +84,11 @@ def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_run
     # over r < 0.05 m and 0.3 m of height (4 cells instead of the default's
     # pipe-radius zone, the axis cell, on 18x41), the same liquor flow must dip
     # the axis P below inlets 1 and 2 far less.
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
-
     config = zoned_config(tmp_path / "spread.toml", 0.05, 0.3)
     point = vessel_runs(preset="paper-case2", grid="18x41")
-    case = setup_vessel(tmp_path / "spread", preset="paper-case2", grid="18x41", config=config)
-    run_case(case, show_progress=False)
-    spread = post_case(case)
+    spread = vessel_runs(preset="paper-case2", grid="18x41", config=config)
     assert spread["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(spread["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(spread)
     # Table 1: (1.27 + 0.95) m/s x 2.5e-4 m^2 of liquor, 1000 kg/m^3
     assert spread["ports"]["sources"]["liquid_kg_s"] == pytest.approx(-0.555, rel=1e-6)
 
@@ -130,34 +101,10 @@ def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_run
         assert abs(dip(spread, depth)) < 0.5 * dip(point, depth), depth
 
 
-def test_state_averaging_keeps_the_fixed_point(vessel_runs, tmp_path):
-    # SIMPLE.stateAveraging: once a stage has run `after` iterations, every
-    # `window` iterations the next iteration starts from the window's mean
-    # (case 3's limit cycles, README). It must not move the answer: case 2
-    # converges with the mean taken every 50 iterations from iteration 200,
-    # through the same test, to the plain run's state (measured: 6e-8 of max
-    # P apart; the test of convergence is a 1e-5 change per iteration).
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-
-    plain = vessel_runs(preset="paper-case2", grid="18x41")
-    case = _edited_case(tmp_path / "averaged", r"(stateAveraging\s*\{\s*window\s+)0;(\s*after\s+)0;",
-                        r"\g<1>50;\g<2>200;", preset="paper-case2")
-    run_case(case, show_progress=False)
-    s = post_case(case)
-    assert s["converged"] is True
-    log = (case / "log.granularTwoPhaseFoam").read_text()
-    resets = log.count("State averaged over 50 iterations")
-    assert resets >= 1 and s["iterations"] >= 200 + 50 * resets
-    for key in ("P_Pa", "r_s"):
-        got, ref = np.array(s["axial"][key]), np.array(plain["axial"][key])
-        assert np.max(np.abs(got - ref)) < 1e-5 * np.max(np.abs(ref)), key
-
-
 def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
     # paper-case2 mixes the last 6 iterates from iteration 100 on
-    # (SIMPLE.anderson). The same case without it must reach the same state,
-    # and the mixing must save iterations (measured on 18x41: 354 against
+    # (SIMPLE.accelerator anderson). The same case without it must reach the
+    # same state, and the mixing must save iterations (measured on 18x41: 354 against
     # 986; before the inlet-load level 360 against 982; the preset's test of
     # convergence is a 1e-6 change of P per iteration: then measured 1.1e-6
     # of max P apart).
@@ -167,7 +114,7 @@ def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
     mixed = vessel_runs(preset="paper-case2", grid="18x41")
     log = (Path(mixed["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
     assert "Anderson mixing: depth 5, once a stage has run 100 iterations" in log
-    case = _edited_case(tmp_path / "plain", r"(anderson\s*\{\s*depth\s+)5;", r"\g<1>0;", preset="paper-case2")
+    case = _edited_case(tmp_path / "plain", r"^(\s*accelerator\s+)anderson;", r"\g<1>none;", preset="paper-case2")
     run_case(case, show_progress=False)
     plain = post_case(case)
     assert plain["converged"] is True and mixed["converged"] is True
@@ -177,103 +124,14 @@ def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
         assert np.max(np.abs(got - ref)) < 1e-5 * np.max(np.abs(ref)), key
 
 
-def _newton_krylov_cases(tmp_path):
-    """paper-case2 on 18x41 without Anderson mixing, twice: as set up (the
-    plain run) and with Newton-Krylov steps, 30 GMRES vectors every 50
-    iterations from iteration 100."""
-    import re
-
-    no_mixing = (r"(anderson\s*\{\s*depth\s+)5;", r"\g<1>0;")
-    plain_case = _edited_case(tmp_path / "plain", *no_mixing, preset="paper-case2")
-    nk_case = _edited_case(tmp_path / "nk", *no_mixing, preset="paper-case2")
-    fv = nk_case / "system" / "fvSolution"
-    text = fv.read_text()
-    for key, value in (("krylov", 30), ("after", 100), ("every", 50)):
-        text, n = re.subn(rf"(newtonKrylov\s*\{{[^}}]*?{key}\s+)\S+;", rf"\g<1>{value};", text)
-        assert n == 1, key
-    fv.write_text(text)
-    return plain_case, nk_case
-
-
-def _newton_krylov_steps(case) -> tuple[list[float], list[int]]:
-    """|G(x) - x| at each step of the run's log, and the outer iterations
-    the steps had spent by then."""
-    import re
-
-    log = (case / "log.granularTwoPhaseFoam").read_text()
-    norms = [float(v) for v in re.findall(r"^Newton-Krylov: \|F\| (\S+)", log, re.M)]
-    spent = [int(v) for v in re.findall(r"(\d+) outer iterations in the steps so far", log)]
-    return norms, spent
-
-
-def test_newton_krylov_steps_reach_the_plain_fixed_point_sooner(tmp_path):
-    # SIMPLE.newtonKrylov (off in the presets): every 50 iterations from
-    # iteration 100, the Newton step of G(x) - x from 30 GMRES vectors of
-    # finite differences of the outer iteration G. On paper-case2 without
-    # Anderson mixing it must reach the plain run's state (the step keeps
-    # its fixed points) with less work: the run's iterations plus the outer
-    # iterations the steps spent (measured on 18x41: 362 + 155 = 517
-    # against 986, |G(x) - x| from 6955 to 0.24 tolerance units over its 5
-    # steps, P 6.3e-8 of max P from the plain run; before the preset's
-    # inlet-load level 315 + 124 = 439 against 982, |G(x) - x| from 7039 to
-    # 1.75 over 4 steps). Then the criterion, a small change per iteration,
-    # held sooner after the steps than the state was as close: measured
-    # against a run converged 1000x tighter, P of the stepped run was
-    # 5.1e-5 of max P off, the plain run's 5.7e-8 (the steps leave the error
-    # in the slow modes, whose change per iteration is smallest). Hence 1e-4
-    # here, not the 1e-5 of the Anderson check.
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-
-    plain_case, nk_case = _newton_krylov_cases(tmp_path)
-    for case in (plain_case, nk_case):
-        run_case(case, show_progress=False)
-    plain, nk = post_case(plain_case), post_case(nk_case)
-    assert plain["converged"] is True and nk["converged"] is True
-    norms, spent = _newton_krylov_steps(nk_case)
-    assert len(norms) >= 3 and norms[-1] < 1e-2 * norms[0]
-    assert len(spent) == len(norms)
-    assert nk["iterations"] + spent[-1] < 0.7 * plain["iterations"]
-    for key in ("P_Pa", "r_s"):
-        got, ref = np.array(nk["axial"][key]), np.array(plain["axial"][key])
-        assert np.max(np.abs(got - ref)) < 1e-4 * np.max(np.abs(ref)), key
-
-
-def test_newton_krylov_steps_in_parallel(tmp_path):
-    # The same steps with the case decomposed (--np 2): the step's inner
-    # products and norms are global reductions, so it must still converge
-    # with less work than the plain serial run, to the serial state within
-    # the parallel contract (0.1 %). Measured on 18x41 with the preset's
-    # inlet-load level: 462 + 217 = 679 outer iterations against 986 (7
-    # steps, |G(x) - x| from 6971 to 0.38), P 1.3e-7 and r_s 7.8e-8 of
-    # their max from the serial plain run (the plain run with --np 2:
-    # 4.5e-8). Before the level: 412 + 186 = 598 against 982, P 6.7e-4 and
-    # r_s 4.8e-4, the plain --np 2 run 1.7e-4: the decomposed inner solves
-    # made a slightly different map, and the steps stopped farther from
-    # its fixed point, as in serial (above).
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-
-    plain_case, nk_case = _newton_krylov_cases(tmp_path)
-    run_case(plain_case, show_progress=False)
-    assert run_case(nk_case, np=2, show_progress=False).converged
-    plain, nk = post_case(plain_case), post_case(nk_case)
-    norms, spent = _newton_krylov_steps(nk_case)
-    assert len(norms) >= 3 and norms[-1] < 1e-2 * norms[0]
-    assert nk["iterations"] + spent[-1] < 0.7 * plain["iterations"]
-    for key in ("P_Pa", "r_s"):
-        got, ref = np.array(nk["axial"][key]), np.array(plain["axial"][key])
-        assert np.max(np.abs(got - ref)) < 1e-3 * np.max(np.abs(ref)), key
-
-
 def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
     from foamgran.post.foamdata import read_latest
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     serial = vessel_runs(preset="paper-case2", grid="18x41")
     case = tmp_path / "np2"
-    setup_vessel(case, preset="paper-case2", grid="18x41")
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid="18x41"))
     r = run_case(case, np=2, show_progress=False)
     assert r.converged
     from pathlib import Path
@@ -285,7 +143,7 @@ def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
 
 def test_case3_without_plastic_cells_converges_above_the_slice_balance(vessel_runs):
     # paper-case3 with the threshold rate raised to d0 = 0.1 1/s: no cell
-    # deforms faster than d0 (benchmarks/vessel_case3_d0.txt), so the
+    # deforms faster than d0 (validation/vessel_case3_d0.txt), so the
     # Mohr-Coulomb bed acts as a P-dependent viscous one, and the iteration
     # converges from the start (the setup runs no continuation for
     # d0 >= 0.1; with d0 = 1e-5 it needs one, next test). Its wall shear
@@ -296,8 +154,7 @@ def test_case3_without_plastic_cells_converges_above_the_slice_balance(vessel_ru
     # (started at the inflow packing it needs ~34000 iterations)
     s = vessel_runs(preset="paper-case3", grid="18x41", d0="0.1", max_iterations="60000")
     assert s["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     a = s["axial"]
     depth, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
     below = depth > 0.5
@@ -310,7 +167,7 @@ def test_case3_without_plastic_cells_converges_above_the_slice_balance(vessel_ru
 
 def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     # paper-case3 as shipped (d0 = 1e-5 1/s, a mostly plastic bed): from the
-    # start it does not converge (benchmarks/vessel_case3_d0.txt); the solver
+    # start it does not converge (validation/vessel_case3_d0.txt); the solver
     # converges it at d0 = 0.1 first and then lowers d0 100-fold at each
     # convergence. Every stage must show in the log, the last one at the
     # case's d0, and the end must meet the full criteria.
@@ -319,8 +176,7 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
 
     s = vessel_runs(preset="paper-case3", grid="18x41")
     assert s["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
     stages = [float(v) for v in re.findall(r"^Threshold continuation: d0 = (\S+)", log, re.M)]
     assert stages == pytest.approx([0.1, 1e-3, 1e-5])
@@ -346,7 +202,7 @@ def test_case3_preset_converges_by_continuation_in_d0(vessel_runs):
     case = Path(s["case_dir"])
     kept = s["stages"]
     assert [k["d0_1_s"] for k in kept] == pytest.approx([0.1, 1e-3])
-    for (d0, _), (_, end), k in zip(run["stages"], run["stages"][1:], kept):
+    for (d0, _), (_, end), k in zip(run["stages"], run["stages"][1:], kept, strict=False):
         assert k["converged_at"] == end < s["iterations"]
         assert f"Continuation stage d0 = {d0:g} 1/s converged: kept in {end}" in log
         cont = (case / str(end) / "uniform" / "continuation").read_text()
@@ -383,8 +239,7 @@ def test_case3_with_harmonic_eta_interpolation_converges_in_half_the_iterations(
     assert re.search(r"^\s*etaMin\s+0.001;", (case / "constant/twoPhaseProperties").read_text(), re.M)
     assert s["converged"] is True
     assert s["parameters"]["eta_interpolation"] == "harmonic"
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     assert [k["d0_1_s"] for k in s["stages"]] == pytest.approx([0.1, 1e-3])
     assert s["iterations"] < 0.6 * plain["iterations"]
     a = s["axial"]
@@ -412,8 +267,7 @@ def test_case3_two_iteration_cycle_of_the_last_stage_is_damped(vessel_runs, tmp_
 
     s = vessel_runs(preset="paper-case3", grid="18x41", phi="20", max_iterations="60000")
     assert s["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
     damped = [float(v) for v in re.findall(r"^Cycle damping: mean cosine .* -> (\S+)$", log, re.M)]
     assert damped and damped[0] == pytest.approx(0.49)
@@ -439,53 +293,6 @@ def test_case3_two_iteration_cycle_of_the_last_stage_is_damped(vessel_runs, tmp_
     assert f"Cycle damping: resumed with momentum relaxation {damped[-1]:g}" in resumed
 
 
-def test_case3_odd_even_damping_smooths_the_column(vessel_runs, tmp_path):
-    # In the Mohr-Coulomb plug the momentum interpolation that would hold r_s P
-    # smooth is weighted by 1/A_s, which the plug viscosity makes tiny: the
-    # column's P alternates from row to row (36 % of the mean on 18x41).
-    # SIMPLE.bedStressDamping 1 puts a compact-stencil damping of r_s P in the
-    # solid flux; the column must come out smooth and the run converge.
-    from foamgran.post.dispatch import post_case
-    from foamgran.post.vessel import column_sawtooth
-    from foamgran.runner import run_case
-
-    plain = vessel_runs(preset="paper-case3", grid="18x41")
-    case = _edited_case(tmp_path / "damped", r"^(\s*bedStressDamping\s+)0;", r"\g<1>1;")
-    run_case(case, show_progress=False)
-    s = post_case(case)
-    assert s["converged"] is True
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
-    # undamped (as shipped) it is 36 % (benchmarks/vessel_case3_damping.txt)
-    damped, undamped = column_sawtooth(s["axial"]), column_sawtooth(plain["axial"])
-    assert damped < 0.1 < undamped, (damped, undamped)
-
-
-def test_case3_viscous_bed_stress_correction_shortens_the_first_stage(vessel_runs, tmp_path):
-    # The drag mobility of the bed-stress correction ignores the plug's own
-    # viscous resistance; SIMPLE's thresholdContinuation.viscous 0.1 adds the
-    # Uzawa part -0.1 eta div(r_s U_s) in the stages before the last. The
-    # d0 = 0.1 stage must then converge in fewer iterations than as shipped
-    # (18x41: 2994 against 4005; 36x82: 5460 against more than 6000,
-    # benchmarks/vessel_case3_viscous.txt, and 44300 in a hand run, README).
-    from pathlib import Path
-
-    from foamgran.runner import run_case
-
-    def first_stage(case_dir) -> int | None:
-        """Iterations of the first d0 stage; None while it is still running."""
-        stages = json.loads((Path(case_dir) / "run.json").read_text())["stages"]
-        return int(stages[1][1]) if len(stages) > 1 else None
-
-    shipped = first_stage(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"])
-    assert shipped is not None
-    cap = int(0.85 * shipped)  # the first stage must end within it
-    case = _edited_case(tmp_path / "viscous", r"^(\s*viscous\s+)-1;", r"\g<1>0.1;", max_iterations=str(cap))
-    run_case(case, show_progress=False)
-    with_viscous = first_stage(case)
-    assert with_viscous is not None and with_viscous <= cap, (with_viscous, shipped)
-
-
 @pytest.mark.parametrize("np_", [1, 2])
 def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_runs, tmp_path, np_):
     # `foamgran run` on a case that has results goes on from its last written
@@ -497,11 +304,12 @@ def test_case3_run_again_goes_on_in_the_continuation_stage_it_reached(vessel_run
     from pathlib import Path
 
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     shipped = json.loads((Path(vessel_runs(preset="paper-case3", grid="18x41")["case_dir"]) / "run.json").read_text())
     cap = int(shipped["stages"][1][1]) + 300  # 300 iterations into d0 = 1e-3
-    case = setup_vessel(tmp_path / "again", preset="paper-case3", grid="18x41", max_iterations=str(cap))
+    spec = vessel_spec_from_args(preset="paper-case3", grid="18x41", max_iterations=str(cap))
+    case = setup_vessel(tmp_path / "again", spec)
     first = run_case(case, np=np_, show_progress=False)
     assert first.status == "not_converged" and [d for d, _ in first.stages] == [0.1, 0.001]
     assert (case / str(cap) / "uniform" / "continuation").is_file()
@@ -555,12 +363,13 @@ def test_case3_level_of_P_does_not_depend_on_the_start(tmp_path, build):
 
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     profiles = []
     for start in ("0.42", "0.525"):
         case = tmp_path / f"start{start}"
-        setup_vessel(case, preset="paper-case3", grid="18x41", d0="10", phi_wall="1.5", max_iterations="40000")
+        setup_vessel(case, vessel_spec_from_args(preset="paper-case3", grid="18x41", d0="10", phi_wall="1.5",
+                                                 max_iterations="40000"))
         f = case / "0" / "alpha.solid"
         f.write_text(re.sub(r"^internalField\s+uniform\s+\S+;", f"internalField   uniform {start};",
                             f.read_text(), count=1, flags=re.M))
@@ -599,7 +408,7 @@ def test_case2_inlet_load_level_makes_the_answer_independent_of_the_start(vessel
     preset's inlet-load level (inletLoadShift.H) picks the one whose inflow
     cells carry the inflow's EOS stress. Without it a start at r_s 0.5
     instead of 0.42 converged 26 % of max P higher on 18x41
-    (benchmarks/vessel_case2_start.txt)."""
+    (validation/vessel_case2_start.txt)."""
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
 
@@ -619,31 +428,31 @@ def test_map_from_carries_the_state_onto_the_same_and_a_finer_grid(vessel_runs, 
     in fewer iterations (mapFields carries the cell fields; the face fluxes
     are formed again: 181 against 340); the 18x41 answer mapped onto 36x82
     ends at the uniform start's answer, the level being the inflow's (357
-    iterations: no faster for case 2; benchmarks/vessel_case2_start.txt)."""
+    iterations: no faster for case 2; validation/vessel_case2_start.txt)."""
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     coarse = Path(vessel_runs(preset="paper-case2", grid="18x41")["case_dir"])
-    fine = setup_vessel(tmp_path / "fine", preset="paper-case2", grid="36x82")
-    scratch = run_case(fine, show_progress=False)
-    assert scratch.converged
-    P0 = np.array(post_case(fine)["axial"]["P_Pa"])
+    scratch = vessel_runs(preset="paper-case2", grid="36x82")
+    fine = Path(scratch["case_dir"])
+    assert scratch["converged"]
+    P0 = np.array(scratch["axial"]["P_Pa"])
 
-    again = setup_vessel(tmp_path / "again", preset="paper-case2", grid="36x82", map_from=fine)
+    again = setup_vessel(tmp_path / "again", vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=fine))
     res = run_case(again, show_progress=False)
-    assert res.converged and res.iterations < 0.7 * scratch.iterations
+    assert res.converged and res.iterations < 0.7 * scratch["iterations"]
     P1 = np.array(post_case(again)["axial"]["P_Pa"])
     assert np.max(np.abs(P1 - P0)) < 1e-6 * P0.max()
 
-    mapped = setup_vessel(tmp_path / "mapped", preset="paper-case2", grid="36x82", map_from=coarse)
+    mapped = setup_vessel(tmp_path / "mapped",
+                          vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=coarse))
     meta = json.loads((mapped / "foamgran.json").read_text())["parameters"]["map_from"]
     assert meta["case"] == str(coarse.resolve()) and meta["d0"] is None
     res = run_case(mapped, show_progress=False)
     s = post_case(mapped)
     assert res.converged
-    for phase in ("solid", "liquid"):
-        assert abs(s["mass_balance"][phase]["imbalance"]) < 1e-3
+    assert_continuity(s)
     P2 = np.array(s["axial"]["P_Pa"])
     # 6.2e-8; the preset's criterion leaves 1.3e-4 of max P to a run
     # converged 100x tighter (72x164, vessel_case2_grids.txt), the bound here

@@ -10,38 +10,40 @@ far: the first stage's stays, each branch point replaces the one before. So a
 run that is stopped keeps its last converged state, and the next `foamgran run`
 goes on from it. The log (log.coupled) has the lines `foamgran post` reads from
 granularTwoPhaseFoam's: per-iteration convergence, the stages, the port flows,
-and the end marker; run.json is the OpenFOAM runs' (runner.RunResult).
+and the end marker; run.json is the OpenFOAM runs' (run_record.RunResult).
 """
 
 from __future__ import annotations
 
 import json
 import math
-import re
 import shutil
 import time
 import warnings
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
-from typing import Callable, TextIO
+from typing import TextIO
 
 import numpy as np
 
 from ..errors import UserError
-from ..runner import RUN_META, Progress, RunResult, _keep_previous, _write_run, _written_times
+from ..foamfiles import read_entry
+from ..run_record import RUN_META, Progress, RunResult, keep_previous, write_run, written_times
 from ..vessel.config import load_vessel_config, with_inlet_solid_pressure
+from ..vessel.setup import CONFIG_COPY, COUPLED_FIRST_D0, PRESETS
 from .arclength import BranchPoint, follow_branch
 from .equations import Equations
 from .foam_fields import FoamMesh, GridMatch, grid_match, read_mesh, read_state, write_time
 from .grid import vessel_grid
 from .newton import Controls, Monitor, StageResult, solve_stage
-from .report import balance_of, port_flows
+from .report import balance_of, continuity_errors, port_flows
 from .sequencing import coarser_grid, prolong_r_s
 from .start import initial_state, physics_for
 
 SOLVER = "coupled"
 LOG = f"log.{SOLVER}"
-FIRST_D0 = 0.1  # 1/s: the Mohr-Coulomb stage solved from the start
+FIRST_D0 = COUPLED_FIRST_D0  # 1/s: the Mohr-Coulomb stage solved from the start
 TOL = 1e-8  # rms of the scaled residual at which a state is converged
 FIRST_STAGE_ITERATIONS = 200  # Newton iterations the first stage may take
 # the first stage's Picard steps hand over to exact Newton below this residual
@@ -87,8 +89,6 @@ class _Log:
 def case_physics(case: Path, params: dict):
     """The vessel and the model constants of a set-up case (its own vessel.toml
     and foamgran.json parameters), at d0 = FIRST_D0 for Mohr-Coulomb."""
-    from ..vessel.setup import CONFIG_COPY, PRESETS
-
     cfg = load_vessel_config(case / CONFIG_COPY, warn=lambda m: None)
     if PRESETS[params["preset"]].eos_inlet:
         cfg = with_inlet_solid_pressure(cfg, None)
@@ -103,13 +103,13 @@ def case_physics(case: Path, params: dict):
 
 def _h_ref(case: Path) -> float:
     """The height of p_rgh's reference point (constant/twoPhaseProperties hRef)."""
-    m = re.search(r"^hRef\s+\(\s*\S+\s+(\S+)\s+\S+\s*\)", (case / "constant" / "twoPhaseProperties").read_text(), re.M)
-    return float(m.group(1)) if m else 0.0
+    h = read_entry(case / "constant" / "twoPhaseProperties", "hRef")
+    return float(h[1]) if h is not None else 0.0
 
 
 def _latest_state(case: Path) -> tuple[int, dict] | None:
     """(iteration, saved state) of the newest written time that holds one."""
-    for t in sorted(_written_times(case), key=float, reverse=True):
+    for t in sorted(written_times(case), key=float, reverse=True):
         st = read_state(case / t)
         if st is not None:
             return int(float(t)), st
@@ -160,6 +160,8 @@ class _Writer:
             if port != "sources":
                 self.log(f"Port {port}: solid {f['solid_kg_s']:.10g} liquid {f['liquid_kg_s']:.10g}")
         self.log(f"Port sources: solid 0 liquid {flows['sources']['liquid_kg_s']:.10g}")
+        cont = continuity_errors(eq, x)  # the line post/vessel.py reads, as granularTwoPhaseFoam logs it
+        self.log(f"Continuity error (sum |div| V / inflow): solid = {cont['solid']:.6g} liquid = {cont['liquid']:.6g}")
 
 
 def _convergence(log: _Log, it: int, norm: float, d0: float) -> str:
@@ -170,7 +172,7 @@ def _convergence(log: _Log, it: int, norm: float, d0: float) -> str:
 
 
 def run_coupled(case: Path, meta: dict, show_progress: bool = True):
-    """Solve the case with the coupled solver; returns and records a runner.RunResult."""
+    """Solve the case with the coupled solver; returns and records a run_record.RunResult."""
     params = meta["parameters"]
     cfg, ph = case_physics(case, params)
     target = float(params["d0"])
@@ -192,7 +194,7 @@ def run_coupled(case: Path, meta: dict, show_progress: bool = True):
     except ValueError as e:
         raise UserError(f"CASE: {e}; set the case up again with `foamgran setup vessel ... --solver coupled`") from None
     logf = case / LOG
-    _keep_previous(logf)
+    keep_previous(logf)
     t0 = time.monotonic()
     resumed = _latest_state(case)
     start = resumed[0] if resumed else 0
@@ -226,7 +228,7 @@ def run_coupled(case: Path, meta: dict, show_progress: bool = True):
             res = RunResult("interrupted", False, seen["it"], time.monotonic() - t0, SOLVER, 1, LOG,
                             f"interrupted at iteration {seen['it']}; log {LOG} and last converged state "
                             f"{_latest_name(case)} kept", stages, [], start)
-            _write_run(case, res)
+            write_run(case, res)
             raise
         if progress:
             progress.update(seen["it"], seen.get("conv", ""), force=True)
@@ -242,7 +244,7 @@ def run_coupled(case: Path, meta: dict, show_progress: bool = True):
             msg = (f"not converged after {it} iterations{since} ({seen['detail']}); last converged state "
                    f"{_latest_name(case)} kept")
     res = RunResult(status, status == "converged", it, wall, SOLVER, 1, LOG, msg, stages, [], start)
-    _write_run(case, res)
+    write_run(case, res)
     return res
 
 
@@ -283,7 +285,8 @@ def _first_stage(eq: Equations, cfg, resumed, log: _Log, writer: _Writer, progre
         writer.write(res.iterations, eq, xs, "first-stage", keep=True)
     else:
         seen["status"], seen["detail"] = "not_converged", (
-            f"the stage at d0 = {ph.d0:g} did not converge: rms residual {res.residual:.2e} after {res.iterations} iterations")
+            f"the stage at d0 = {ph.d0:g} did not converge: rms residual {res.residual:.2e} after {res.iterations} "
+            "iterations")
     return xs, ph.d0, res.iterations
 
 
@@ -310,7 +313,8 @@ def solve_first_stage(eq: Equations, cfg, wall_deg: float, cap: int, monitor: Mo
         ec = Equations(coarse, ph)
         t0 = time.monotonic()
         xc, rc = solve_first_stage(ec, cfg, wall_deg, 2 * FIRST_STAGE_ITERATIONS, None, log)
-        log(f"Grid sequencing: the stage on {coarse.nr}x{coarse.nz} {'converged' if rc.converged else 'did not converge'} "
+        outcome = "converged" if rc.converged else "did not converge"
+        log(f"Grid sequencing: the stage on {coarse.nr}x{coarse.nz} {outcome} "
             f"in {rc.iterations} iterations ({time.monotonic() - t0:.1f} s)")
         if rc.converged:
             start = x.copy()
@@ -382,7 +386,8 @@ def _branch(eq: Equations, x: np.ndarray, d0_from: float, target: float, height:
     finally:  # stopped, failed or not: the last converged branch point is on disk
         writer.flush()
     restarts = f", {br.restarts} steps again from the tangent" if br.restarts else ""
-    log(f"Branch: {len(br.points) - 1} points, {len(br.folds)} turning points, {br.factorizations} Jacobian LUs{restarts}, "
+    log(f"Branch: {len(br.points) - 1} points, {len(br.folds)} turning points, {br.factorizations} Jacobian "
+        f"LUs{restarts}, "
         f"{br.seconds:.0f} s ({br.ended})")
     if br.ended == "d0 reached":
         seen["status"] = "converged"

@@ -145,8 +145,13 @@ int Foam::granularNewton::solveChannel
         }
         else if (check == "jacobian")
         {
+            // (the full coloured Jacobian as Newton's matrix: the one
+            // the test compares)
             dictionary d(newtonDict);
             d.set("maxIter", 1);
+            d.set("matrixFree", false);
+            d.set("preconditioner", word("full"));
+            d.set("lagJacobian", 1);
             newtonSolver::insertOptions("-snes_test_jacobian");
             newtonSolver solver(system, d);
             const newtonSolver::result res = solver.solve();

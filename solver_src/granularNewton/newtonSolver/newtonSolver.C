@@ -20,6 +20,13 @@ struct Foam::newtonSolver::petscData
     Vec x = nullptr;
     Vec r = nullptr;
     Mat J = nullptr;
+    //- The compact preconditioner: J's face-neighbour entries (or null)
+    Mat P = nullptr;
+    //- Its columns (global), per local cell: those of each of its rows
+    Foam::List<Foam::labelList> compactCols;
+    PetscInt nVar = 0;
+    //- This rank's first row
+    PetscInt rowStart = 0;
     MatFDColoring fdc = nullptr;
     SNES snes = nullptr;
     PetscInt nLocal = 0;
@@ -54,6 +61,58 @@ PetscErrorCode snesFunction(SNES, Vec x, Vec F, void* ctx)
     s.formFunction(xa, Fa);
     PetscCall(VecRestoreArray(F, &Fa));
     PetscCall(VecRestoreArrayRead(x, &xa));
+    return 0;
+}
+
+// The coloured Jacobian J, its face-neighbour entries copied into the
+// compact preconditioner B; A is the matrix-free operator
+// (-snes_mf_operator) or B itself
+PetscErrorCode snesCompactJacobian(SNES snes, Vec x, Mat A, Mat B, void* ctx)
+{
+    Foam::newtonSolver::petscData& p =
+        *static_cast<Foam::newtonSolver::petscData*>(ctx);
+    PetscCall(MatFDColoringApply(p.J, p.fdc, x, snes));
+    std::vector<PetscScalar> vals;
+    forAll(p.compactCols, c)
+    {
+        const Foam::labelList& bc = p.compactCols[c];
+        vals.resize(bc.size());
+        for (PetscInt k = 0; k < p.nVar; ++k)
+        {
+            const PetscInt r = p.rowStart + p.nVar*c + k;
+            PetscInt nc;
+            const PetscInt* jc;
+            const PetscScalar* jv;
+            PetscCall(MatGetRow(p.J, r, &nc, &jc, &jv));
+            // both column lists are sorted
+            PetscInt m = 0;
+            forAll(bc, n)
+            {
+                while (m < nc && jc[m] < bc[n])
+                {
+                    ++m;
+                }
+                vals[n] = (m < nc && jc[m] == bc[n]) ? jv[m] : 0.0;
+            }
+            PetscCall(MatRestoreRow(p.J, r, &nc, &jc, &jv));
+            std::vector<PetscInt> cols(bc.begin(), bc.end());
+            PetscCall
+            (
+                MatSetValues
+                (
+                    B, 1, &r, PetscInt(cols.size()), cols.data(),
+                    vals.data(), INSERT_VALUES
+                )
+            );
+        }
+    }
+    PetscCall(MatAssemblyBegin(B, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(B, MAT_FINAL_ASSEMBLY));
+    if (A != B)
+    {
+        PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+        PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+    }
     return 0;
 }
 
@@ -145,7 +204,11 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
     system_(system),
     dict_(dict),
     tolerances_(system.groupNames().size(), 1e-8),
+    looseTolerance_(0),
     maxIter_(dict.getOrDefault<label>("maxIter", 10)),
+    matrixFree_(dict.getOrDefault<bool>("matrixFree", true)),
+    compact_(false),
+    lagJacobian_(dict.getOrDefault<label>("lagJacobian", 3)),
     petsc_(new petscData),
     monitor_(),
     optionsChecked_(false),
@@ -170,6 +233,31 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
     {
         FatalIOErrorInFunction(dict)
             << "Newton maxIter must be >= 1" << exit(FatalIOError, 2);
+    }
+    if (lagJacobian_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Newton lagJacobian must be >= 1" << exit(FatalIOError, 2);
+    }
+    const word pcName
+    (
+        dict.getOrDefault<word>
+        (
+            "preconditioner", matrixFree_ ? "compact" : "full"
+        )
+    );
+    if (pcName != "full" && pcName != "compact")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Newton preconditioner must be full or compact, not "
+            << pcName << exit(FatalIOError, 2);
+    }
+    compact_ = (pcName == "compact");
+    if (compact_ && !matrixFree_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Newton preconditioner compact needs matrixFree yes (the"
+            << " compact matrix is not the Jacobian)" << exit(FatalIOError, 2);
     }
 
     // The user's PETSc options, before any object reads the database
@@ -213,11 +301,12 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
 
     petscData& p = *petsc_;
 
-    // Coloured finite differences on the pattern
+    // Coloured finite differences on the pattern (smallest-last ordering:
+    // fewer colours than greedy's, 54 against 68 on the channel)
     MatColoring mc;
     ISColoring iscoloring;
     newtonCheck(MatColoringCreate(p.J, &mc));
-    newtonCheck(MatColoringSetType(mc, MATCOLORINGGREEDY));
+    newtonCheck(MatColoringSetType(mc, MATCOLORINGSL));
     newtonCheck(MatColoringSetDistance(mc, 2));
     newtonCheck(MatColoringSetFromOptions(mc));
     newtonCheck(MatColoringApply(mc, &iscoloring));
@@ -249,23 +338,55 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
     newtonCheck(VecGetSize(p.x, &nGlobal));
     Info<< "Newton: " << label(nGlobal) << " unknowns ("
         << system_.nVar() << " per cell), Jacobian by finite differences"
-        << " in " << label(nColours) << " colours" << endl;
+        << " in " << label(nColours) << " colours, rebuilt every "
+        << lagJacobian_ << " steps; "
+        << (
+               matrixFree_
+             ? "Newton-Krylov, preconditioned by the LU of the "
+             : "the LU of the "
+           )
+        << (compact_ ? "compact (face-neighbour) part" : "Jacobian")
+        << endl;
 
     // SNES: Newton with line search; MUMPS LU unless the user says else
     newtonCheck(SNESCreate(PETSC_COMM_WORLD, &p.snes));
     newtonCheck(SNESSetType(p.snes, SNESNEWTONLS));
     newtonCheck(SNESSetFunction(p.snes, p.r, snesFunction, this));
-    newtonCheck
-    (
-        SNESSetJacobian
+    if (compact_)
+    {
+        newtonCheck
         (
-            p.snes, p.J, p.J, SNESComputeJacobianDefaultColor, p.fdc
-        )
-    );
+            SNESSetJacobian(p.snes, p.P, p.P, snesCompactJacobian, &p)
+        );
+    }
+    else
+    {
+        newtonCheck
+        (
+            SNESSetJacobian
+            (
+                p.snes, p.J, p.J, SNESComputeJacobianDefaultColor, p.fdc
+            )
+        );
+    }
+    newtonCheck(SNESSetLagJacobian(p.snes, lagJacobian_));
     KSP ksp;
     PC pc;
     newtonCheck(SNESGetKSP(p.snes, &ksp));
-    newtonCheck(KSPSetType(ksp, KSPPREONLY));
+    if (matrixFree_)
+    {
+        // the operator by differences of F, the matrix above preconditions
+        newtonCheck(SNESSetUseMatrixFree(p.snes, PETSC_TRUE, PETSC_FALSE));
+        newtonCheck(KSPSetType(ksp, KSPGMRES));
+        newtonCheck
+        (
+            KSPSetTolerances(ksp, 1e-3, PETSC_DEFAULT, PETSC_DEFAULT, 100)
+        );
+    }
+    else
+    {
+        newtonCheck(KSPSetType(ksp, KSPPREONLY));
+    }
     newtonCheck(KSPGetPC(ksp, &pc));
     newtonCheck(PCSetType(pc, PCLU));
     newtonCheck(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
@@ -285,12 +406,86 @@ Foam::newtonSolver::~newtonSolver()
     if (p.snes) SNESDestroy(&p.snes);
     if (p.fdc) MatFDColoringDestroy(&p.fdc);
     if (p.J) MatDestroy(&p.J);
+    if (p.P) MatDestroy(&p.P);
     if (p.x) VecDestroy(&p.x);
     if (p.r) VecDestroy(&p.r);
 }
 
 
 // * * * * * * * * * * * * * * * * Sparsity * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+void createMatrix
+(
+    const Foam::List<Foam::labelList>& pattern,
+    const Foam::label nVar,
+    Mat& M
+)
+{
+    using namespace Foam;
+    // Preallocate and set the pattern (explicit zeros): row block c has
+    // the column blocks pattern[c] (global cells)
+    const globalIndex cells(pattern.size());
+    const label start = cells.localStart();
+    const PetscInt nLocal = nVar*pattern.size();
+    std::vector<PetscInt> dnnz(nLocal, 0), onnz(nLocal, 0);
+    forAll(pattern, c)
+    {
+        label nd = 0, no = 0;
+        for (const label g : pattern[c])
+        {
+            (cells.isLocal(g) ? nd : no) += nVar;
+        }
+        for (label k = 0; k < nVar; ++k)
+        {
+            dnnz[nVar*c + k] = nd;
+            onnz[nVar*c + k] = no;
+        }
+    }
+    newtonCheck(MatCreate(PETSC_COMM_WORLD, &M));
+    newtonCheck
+    (
+        MatSetSizes(M, nLocal, nLocal, PETSC_DETERMINE, PETSC_DETERMINE)
+    );
+    newtonCheck(MatSetType(M, MATAIJ));
+    newtonCheck(MatSeqAIJSetPreallocation(M, 0, dnnz.data()));
+    newtonCheck(MatMPIAIJSetPreallocation(M, 0, dnnz.data(), 0, onnz.data()));
+    newtonCheck(MatSetOption(M, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+
+    std::vector<PetscInt> rows(nVar), cols;
+    std::vector<PetscScalar> zeros;
+    forAll(pattern, c)
+    {
+        cols.clear();
+        for (const label g : pattern[c])
+        {
+            for (label k = 0; k < nVar; ++k)
+            {
+                cols.push_back(nVar*g + k);
+            }
+        }
+        zeros.assign(nVar*cols.size(), 0.0);
+        for (label k = 0; k < nVar; ++k)
+        {
+            rows[k] = nVar*(start + c) + k;
+        }
+        newtonCheck
+        (
+            MatSetValues
+            (
+                M, nVar, rows.data(), PetscInt(cols.size()), cols.data(),
+                zeros.data(), INSERT_VALUES
+            )
+        );
+    }
+    newtonCheck(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
+    newtonCheck(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
+}
+
+} // End anonymous namespace
+
 
 void Foam::newtonSolver::buildPattern()
 {
@@ -365,6 +560,11 @@ void Foam::newtonSolver::buildPattern()
         // unique
         labelHashSet s(ring1[c]);
         ring1[c] = s.sortedToc();
+    }
+    List<labelList> ring1c(nCells);
+    forAll(ring1c, c)
+    {
+        ring1c[c] = ring1[c];
     }
 
     // The first ring of cells on other ranks, sent across processor patches
@@ -443,65 +643,31 @@ void Foam::newtonSolver::buildPattern()
         ring2[c] = s.sortedToc();
     }
 
-    // Preallocate and set the pattern (explicit zeros)
     petscData& p = *petsc_;
     p.nLocal = nVar*nCells;
-    const PetscInt rowStart = nVar*start;
-    const PetscInt rowEnd = rowStart + p.nLocal;
-    std::vector<PetscInt> dnnz(p.nLocal, 0), onnz(p.nLocal, 0);
-    forAll(ring2, c)
+    p.nVar = nVar;
+    p.rowStart = nVar*start;
+    createMatrix(ring2, nVar, p.J);
+    if (compact_)
     {
-        label nd = 0, no = 0;
-        for (const label g : ring2[c])
+        createMatrix(ring1c, nVar, p.P);
+        // the compact rows' columns, per cell (ring1 is sorted)
+        p.compactCols.setSize(nCells);
+        forAll(ring1c, c)
         {
-            (cells.isLocal(g) ? nd : no) += nVar;
-        }
-        for (label k = 0; k < nVar; ++k)
-        {
-            dnnz[nVar*c + k] = nd;
-            onnz[nVar*c + k] = no;
-        }
-    }
-    newtonCheck(MatCreate(PETSC_COMM_WORLD, &p.J));
-    newtonCheck
-    (
-        MatSetSizes(p.J, p.nLocal, p.nLocal, PETSC_DETERMINE, PETSC_DETERMINE)
-    );
-    newtonCheck(MatSetType(p.J, MATAIJ));
-    newtonCheck(MatSeqAIJSetPreallocation(p.J, 0, dnnz.data()));
-    newtonCheck(MatMPIAIJSetPreallocation(p.J, 0, dnnz.data(), 0, onnz.data()));
-    newtonCheck(MatSetOption(p.J, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
-
-    std::vector<PetscInt> rows(nVar), cols;
-    std::vector<PetscScalar> zeros;
-    forAll(ring2, c)
-    {
-        cols.clear();
-        for (const label g : ring2[c])
-        {
-            for (label k = 0; k < nVar; ++k)
+            labelList& cols = p.compactCols[c];
+            cols.setSize(nVar*ring1c[c].size());
+            label n = 0;
+            for (const label g : ring1c[c])
             {
-                cols.push_back(nVar*g + k);
+                for (label k = 0; k < nVar; ++k)
+                {
+                    cols[n++] = nVar*g + k;
+                }
             }
         }
-        zeros.assign(nVar*cols.size(), 0.0);
-        for (label k = 0; k < nVar; ++k)
-        {
-            rows[k] = nVar*(start + c) + k;
-        }
-        newtonCheck
-        (
-            MatSetValues
-            (
-                p.J, nVar, rows.data(), PetscInt(cols.size()), cols.data(),
-                zeros.data(), INSERT_VALUES
-            )
-        );
     }
-    newtonCheck(MatAssemblyBegin(p.J, MAT_FINAL_ASSEMBLY));
-    newtonCheck(MatAssemblyEnd(p.J, MAT_FINAL_ASSEMBLY));
     newtonCheck(MatCreateVecs(p.J, &p.x, &p.r));
-    (void)rowEnd;
 }
 
 
@@ -546,7 +712,7 @@ bool Foam::newtonSolver::converged(const scalarList& norms) const
 {
     forAll(norms, g)
     {
-        if (!(norms[g] < tolerances_[g]))
+        if (!(norms[g] < max(tolerances_[g], looseTolerance_)))
         {
             return false;
         }

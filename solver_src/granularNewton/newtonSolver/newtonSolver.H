@@ -13,13 +13,23 @@ Description
       neighbours, across processor (and other coupled) patches, preallocated
       from lduAddressing; the Jacobian itself comes from coloured finite
       differences (MatFDColoring, distance-2 colouring of that pattern).
-    - SNES newtonls (line search); by default KSP preonly + PC lu + MUMPS.
+    - SNES newtonls (line search). Either (matrixFree no) the coloured
+      Jacobian is Newton's matrix, solved by KSP preonly + PC lu + MUMPS;
+      or (matrixFree yes, the default) Newton-Krylov: GMRES on the
+      Jacobian applied by differences of F (-snes_mf_operator),
+      preconditioned by the MUMPS LU of the coloured Jacobian, or (compact)
+      of its face-neighbour part only, whose LU has a fraction of the
+      fill; the coloured Jacobian (the preconditioner) is rebuilt every
+      lagJacobian steps of a solve.
     - Converged when the max norm of every equation group of the scaled
       residual is below its tolerance.
 
     Dictionary (system/fvSolution, Newton):
     \verbatim
         maxIter     10;               // Newton steps per solve
+        matrixFree  yes;              // Newton-Krylov (no: Newton + LU)
+        preconditioner compact;       // compact | full (matrixFree only)
+        lagJacobian 3;                // rebuild every 3 Newton steps
         tolerance   { momentum 1e-8; continuity 1e-8; }   // per group
         petsc                         // any PETSc option, without the '-'
         {
@@ -80,7 +90,21 @@ private:
     //- Tolerance of each equation group
     scalarList tolerances_;
 
+    //- A looser tolerance for every group (0 = none): the intermediate
+    //  steps of a continuation
+    scalar looseTolerance_;
+
     label maxIter_;
+
+    //- Newton-Krylov: GMRES on the matrix-free Jacobian (differences of
+    //  F), preconditioned by the LU of the coloured one
+    bool matrixFree_;
+
+    //- The preconditioner is the coloured Jacobian's face-neighbour part
+    bool compact_;
+
+    //- The coloured Jacobian is rebuilt every lagJacobian_ Newton steps
+    label lagJacobian_;
 
     autoPtr<petscData> petsc_;
 
@@ -121,8 +145,15 @@ public:
     //- Max norm of each equation group of a local residual (reduced)
     scalarList groupNorms(const scalarField& F) const;
 
-    //- Every group below its tolerance
+    //- Every group below its tolerance (or below the loose tolerance)
     bool converged(const scalarList& norms) const;
+
+    //- Accept every group below max(its tolerance, tol); 0 = the
+    //  dictionary's tolerances only
+    void setLooseTolerance(const scalar tol)
+    {
+        looseTolerance_ = tol;
+    }
 
     //- The residual of the system's current state, via the PETSc vector
     //  layout (for checks)

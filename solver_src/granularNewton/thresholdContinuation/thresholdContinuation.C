@@ -62,12 +62,12 @@ int Foam::thresholdContinuation::run()
     const scalar target = system_.threshold();
     const label maxSteps(dict_.getOrDefault<label>("maxSteps", 1000));
 
+    // (the threshold floor is set by the caller)
     auto solveOnce = [&](const scalar d0) -> newtonSolver::result
     {
         if (d0 > 0)
         {
             Info<< nl << "Threshold continuation: d0 = " << d0 << endl;
-            system_.setThresholdFloor(d0);
         }
         const newtonSolver::result res = solver_.solve();
         steps_ += res.iterations;
@@ -123,11 +123,14 @@ int Foam::thresholdContinuation::run()
         dict_.getOrDefault<scalar>("initialStep", 1.0)
     );
     const scalar minStep(dict_.getOrDefault<scalar>("minStep", 0.02));
-    if (!(initialStep > 0) || !(minStep > 0))
+    // the steps before the target need not be converged as tightly as the
+    // target: only well enough to start the next one from
+    const scalar looseTol(dict_.getOrDefault<scalar>("tolerance", 1e-3));
+    if (!(initialStep > 0) || !(minStep > 0) || looseTol < 0)
     {
         FatalIOErrorInFunction(dict_)
-            << "Newton.continuation: initialStep and minStep must be > 0"
-            << exit(FatalIOError, 2);
+            << "Newton.continuation: initialStep and minStep must be > 0,"
+            << " tolerance >= 0" << exit(FatalIOError, 2);
     }
 
     Info<< "Newton continuation in ln d0 from " << d0Start << " to "
@@ -145,14 +148,29 @@ int Foam::thresholdContinuation::run()
     while (true)
     {
         const scalar d0 = (lnNext <= lnTarget) ? target : Foam::exp(lnNext);
+        system_.setThresholdFloor(d0);
         if (savedBefore.size())
         {
             // secant predictor along the branch x(ln d0), extrapolating no
-            // further than the last step
+            // further than the last step; kept only if it lowers the
+            // residual of the last converged state (it can overshoot into
+            // P <= 0, where the stabilisation's weight blows up)
+            scalarField F;
+            solver_.evaluate(F);
+            const scalar r0 = sqrt(gSumSqr(F));
             const scalar s =
                 min((Foam::log(d0) - lnDone)/(lnDone - lnBefore), 1.0);
             system_.setState(saved + s*(saved - savedBefore));
+            solver_.evaluate(F);
+            const scalar r1 = sqrt(gSumSqr(F));
+            if (!(r1 < r0))
+            {
+                Info<< "Newton continuation: secant predictor residual "
+                    << r1 << " > " << r0 << ", not used" << endl;
+                system_.setState(saved);
+            }
         }
+        solver_.setLooseTolerance(d0 == target ? 0 : looseTol);
         const newtonSolver::result res = solveOnce(d0);
         ++nSolves;
 
@@ -174,16 +192,16 @@ int Foam::thresholdContinuation::run()
                 granularIteration::converged(runTime_);
                 return 0;
             }
-            // aim at about six Newton steps per solve
-            if (res.iterations <= 3)
+            // aim at about four Newton steps per solve
+            if (res.iterations <= 2)
             {
                 step *= 1.5;
             }
-            else if (res.iterations <= 5)
+            else if (res.iterations <= 4)
             {
                 step *= 1.15;
             }
-            else if (res.iterations > 7)
+            else if (res.iterations > 6)
             {
                 step *= 0.7;
             }

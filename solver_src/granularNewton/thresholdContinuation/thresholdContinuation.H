@@ -9,7 +9,10 @@ Description
     without a threshold; for a regularised (Mohr-Coulomb) rheology a
     continuation in its threshold rate d0, in steps of ln d0 from a
     viscous-enough start down to the case's d0:
-      - each step is one Newton solve from the last converged state;
+      - each step is one Newton solve from the last converged state, or
+        from the secant predictor through the last two when that lowers
+        the residual; the steps before the case's d0 are converged to the
+        looser continuation tolerance, the last to Newton's tolerances;
       - the step in ln d0 grows after a solve of few Newton steps and
         shrinks after one of many; a failed solve backs off to the last
         converged state and retries with half the step;
@@ -35,6 +38,8 @@ Description
                                 // viscousThreshold
             initialStep 1;      // in ln d0
             minStep     0.02;   // give up below this step
+            tolerance   1e-3;   // every group's max norm, the steps
+                                // before the case's d0
             maxSteps    1000;   // Newton steps in all
         }
     \endverbatim

@@ -158,6 +158,11 @@ PetscErrorCode snesConverged
     {
         *reason = SNES_DIVERGED_MAX_IT;
     }
+    else if (s.stalled(it, fnorm))
+    {
+        // (shown as DIVERGED_DTOL: no progress)
+        *reason = SNES_DIVERGED_DTOL;
+    }
     return 0;
 }
 
@@ -209,6 +214,9 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
     matrixFree_(dict.getOrDefault<bool>("matrixFree", true)),
     compact_(false),
     lagJacobian_(dict.getOrDefault<label>("lagJacobian", 3)),
+    stallSteps_(dict.getOrDefault<label>("stallSteps", 2)),
+    stallRatio_(dict.getOrDefault<scalar>("stallRatio", 0.5)),
+    fnorm0_(0),
     petsc_(new petscData),
     monitor_(),
     optionsChecked_(false),
@@ -234,18 +242,18 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
         FatalIOErrorInFunction(dict)
             << "Newton maxIter must be >= 1" << exit(FatalIOError, 2);
     }
+    if (stallRatio_ < 0 || stallSteps_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Newton stallRatio must be >= 0, stallSteps >= 1"
+            << exit(FatalIOError, 2);
+    }
     if (lagJacobian_ < 1)
     {
         FatalIOErrorInFunction(dict)
             << "Newton lagJacobian must be >= 1" << exit(FatalIOError, 2);
     }
-    const word pcName
-    (
-        dict.getOrDefault<word>
-        (
-            "preconditioner", matrixFree_ ? "compact" : "full"
-        )
-    );
+    const word pcName(dict.getOrDefault<word>("preconditioner", "full"));
     if (pcName != "full" && pcName != "compact")
     {
         FatalIOErrorInFunction(dict)
@@ -729,6 +737,17 @@ bool Foam::newtonSolver::convergedAt(const double* F, label n)
         Fs[i] = F[i];
     }
     return converged(groupNorms(Fs));
+}
+
+
+bool Foam::newtonSolver::stalled(const label it, const scalar fnorm)
+{
+    if (it == 0)
+    {
+        fnorm0_ = fnorm;
+        return false;
+    }
+    return it == stallSteps_ && fnorm > stallRatio_*fnorm0_;
 }
 
 

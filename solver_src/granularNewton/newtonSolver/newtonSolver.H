@@ -17,10 +17,11 @@ Description
       Jacobian is Newton's matrix, solved by KSP preonly + PC lu + MUMPS;
       or (matrixFree yes, the default) Newton-Krylov: GMRES on the
       Jacobian applied by differences of F (-snes_mf_operator),
-      preconditioned by the MUMPS LU of the coloured Jacobian, or (compact)
-      of its face-neighbour part only, whose LU has a fraction of the
-      fill; the coloured Jacobian (the preconditioner) is rebuilt every
-      lagJacobian steps of a solve.
+      preconditioned by the MUMPS LU of the coloured Jacobian (full), or
+      of its face-neighbour part only (compact: a third of the LU's cost,
+      but GMRES then needs ~100 iterations on the channel); the coloured
+      Jacobian (the preconditioner) is rebuilt every lagJacobian steps of
+      a solve.
     - Converged when the max norm of every equation group of the scaled
       residual is below its tolerance.
 
@@ -28,8 +29,10 @@ Description
     \verbatim
         maxIter     10;               // Newton steps per solve
         matrixFree  yes;              // Newton-Krylov (no: Newton + LU)
-        preconditioner compact;       // compact | full (matrixFree only)
+        preconditioner full;          // full | compact (matrixFree only)
         lagJacobian 3;                // rebuild every 3 Newton steps
+        stallSteps  2;                // fail if |F| > stallRatio |F_0|
+        stallRatio  0.5;              // after stallSteps steps (0 = never)
         tolerance   { momentum 1e-8; continuity 1e-8; }   // per group
         petsc                         // any PETSc option, without the '-'
         {
@@ -106,6 +109,13 @@ private:
     //- The coloured Jacobian is rebuilt every lagJacobian_ Newton steps
     label lagJacobian_;
 
+    //- A solve fails when after stallSteps_ steps |F| is still above
+    //  stallRatio_ times its start (0 = never): there the line search is
+    //  crawling (a step in d0 too large), and a smaller step is cheaper
+    label stallSteps_;
+    scalar stallRatio_;
+    scalar fnorm0_;
+
     autoPtr<petscData> petsc_;
 
     monitorFunction monitor_;
@@ -168,6 +178,7 @@ public:
         void formFunction(const double* x, double* F);
         void monitor(label it, scalar fnorm);
         bool convergedAt(const double* F, label n);
+        bool stalled(const label it, const scalar fnorm);
 };
 
 } // End namespace Foam

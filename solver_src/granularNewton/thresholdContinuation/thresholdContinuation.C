@@ -126,11 +126,21 @@ int Foam::thresholdContinuation::run()
     // the steps before the target need not be converged as tightly as the
     // target: only well enough to start the next one from
     const scalar looseTol(dict_.getOrDefault<scalar>("tolerance", 1e-3));
-    if (!(initialStep > 0) || !(minStep > 0) || looseTol < 0)
+    const scalar targetSteps
+    (
+        dict_.getOrDefault<scalar>("targetSteps", 4)
+    );
+    const scalar maxGrowth(dict_.getOrDefault<scalar>("maxGrowth", 1.5));
+    if
+    (
+        !(initialStep > 0) || !(minStep > 0) || looseTol < 0
+     || !(targetSteps > 0) || !(maxGrowth >= 1)
+    )
     {
         FatalIOErrorInFunction(dict_)
-            << "Newton.continuation: initialStep and minStep must be > 0,"
-            << " tolerance >= 0" << exit(FatalIOError, 2);
+            << "Newton.continuation: initialStep, minStep and targetSteps"
+            << " must be > 0, tolerance >= 0, maxGrowth >= 1"
+            << exit(FatalIOError, 2);
     }
 
     Info<< "Newton continuation in ln d0 from " << d0Start << " to "
@@ -192,19 +202,13 @@ int Foam::thresholdContinuation::run()
                 granularIteration::converged(runTime_);
                 return 0;
             }
-            // aim at about four Newton steps per solve
-            if (res.iterations <= 2)
-            {
-                step *= 1.5;
-            }
-            else if (res.iterations <= 4)
-            {
-                step *= 1.15;
-            }
-            else if (res.iterations > 6)
-            {
-                step *= 0.7;
-            }
+            // aim at targetSteps Newton steps per solve
+            step *=
+                min
+                (
+                    max(targetSteps/max(res.iterations, 1), 0.5),
+                    maxGrowth
+                );
             lnNext = max(lnDone - step, lnTarget);
         }
         else

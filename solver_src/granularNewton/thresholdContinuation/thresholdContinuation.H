@@ -13,9 +13,9 @@ Description
         from the secant predictor through the last two when that lowers
         the residual; the steps before the case's d0 are converged to the
         looser continuation tolerance, the last to Newton's tolerances;
-      - the step in ln d0 grows after a solve of few Newton steps and
-        shrinks after one of many; a failed solve backs off to the last
-        converged state and retries with half the step;
+      - the step in ln d0 is scaled by targetSteps over the Newton steps
+        the solve took (within [0.5, maxGrowth]); a failed solve backs off
+        to the last converged state and retries with half the step;
       - each converged step is written as a time folder, named by the
         Newton steps taken so far, so a run that fails keeps the last
         converged step on disk.
@@ -40,6 +40,8 @@ Description
             minStep     0.02;   // give up below this step
             tolerance   1e-3;   // every group's max norm, the steps
                                 // before the case's d0
+            targetSteps 4;      // Newton steps per solve aimed at
+            maxGrowth   1.5;    // largest growth of the step
             maxSteps    1000;   // Newton steps in all
         }
     \endverbatim

@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/channel_newton_vs_floor.py [--repeat 3]
         [--grids 24x72,48x144,96x288,192x576] [--algorithms newton,simple]
+        [--json benchmarks/channel_newton_vs_floor.json]
 
 On the same machine in one run: stock `simpleFoam` on the Newtonian version
 of the paper's channel (2 x 12 m, nu = 1e-3 m^2/s, laminar, open top at
@@ -9,7 +10,10 @@ p = 0, 1 mm/s out of the bottom, no-slip walls, residualControl 1e-6), and
 granularSimpleFoam's channel (phi = 30, the defaults) with `algorithm
 Newton` and/or `SIMPLE`. Each timing is the whole process, blockMesh
 included, the median of `--repeat` fresh runs; peak memory is the largest
-resident set of the processes (/usr/bin/time -v). The output starts with
+resident set of the processes (/usr/bin/time -v), CPU their user + system
+time. For the granular channel also the residual evaluations (Newton, all
+solves), P at 9 m depth on the centre line and the centre speed at mid
+height over the bulk velocity (`foamgran post`). The output starts with
 the date, the commit and the load.
 """
 
@@ -17,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import datetime
+import json
 import os
 import re
 import shutil
@@ -107,36 +112,58 @@ def write_floor_case(case: Path, nx: int, ny: int) -> None:
 @dataclass
 class Timed:
     wall_s: float
+    cpu_s: float
     peak_mb: float
     rc: int
 
 
 _RSS = re.compile(r"Maximum resident set size \(kbytes\): (\d+)")
+_CPU = re.compile(r"(?:User|System) time \(seconds\): ([0-9.]+)")
 
 
 def timed(cmds: list[list[str]], case: Path, env: dict[str, str], log: str) -> Timed:
     """Run the commands one after the other in `case` (output to `log`):
     wall time of all, the largest resident set, the last exit code."""
     t0 = time.monotonic()
-    peak, rc = 0, 0
+    peak, rc, cpu = 0, 0, 0.0
     with open(case / log, "w") as out:
         for cmd in cmds:
             tfile = case / f".time.{cmd[0]}"
             rc = subprocess.run(["/usr/bin/time", "-v", "-o", str(tfile), *cmd], cwd=case, env=env,
                                 stdout=out, stderr=subprocess.STDOUT, check=False).returncode
-            m = _RSS.search(tfile.read_text()) if tfile.is_file() else None
+            text = tfile.read_text() if tfile.is_file() else ""
+            m = _RSS.search(text)
             peak = max(peak, int(m.group(1)) if m else 0)
+            cpu += sum(float(x) for x in _CPU.findall(text))
             if rc != 0:
                 break
-    return Timed(time.monotonic() - t0, peak / 1024, rc)
+    return Timed(time.monotonic() - t0, cpu, peak / 1024, rc)
 
 
-def newton_counts(log: Path) -> tuple[int | None, int | None]:
-    """Newton steps and linear iterations from a Newton log's summary line."""
+def newton_counts(log: Path) -> tuple[int | None, int | None, int | None]:
+    """Newton steps, linear iterations and residual evaluations (all solves,
+    failed ones too) from a Newton log."""
     text = log.read_text(errors="replace")
     m = re.search(r"Newton continuation: \d+ solves, (\d+) Newton steps, (\d+) linear iterations", text) or \
         re.search(r"Newton steps (\d+), linear iterations (\d+)", text)
-    return (int(m.group(1)), int(m.group(2))) if m else (None, None)
+    evals = sum(int(e) for e in re.findall(r"^Newton: \w+ in \d+ steps .* (\d+) residual evaluations;", text,
+                                           re.MULTILINE))
+    return (int(m.group(1)), int(m.group(2)), evals) if m else (None, None, None)
+
+
+def answers(case: Path) -> tuple[float | None, float | None]:
+    """P at 9 m depth on the centre line [Pa], and the centre speed at mid
+    height over the bulk (outflow) velocity, from `foamgran post`."""
+    import numpy as np
+
+    from foamgran.post.dispatch import post_case
+
+    s = post_case(case)
+    cl, cs = s["centerline"], s["cross_section"]
+    p9 = float(np.interp(9.0, cl["depth_m"], cl["P_Pa"]))
+    x, v = np.array(cs["x_m"]), np.array(cs["v_m_s"])
+    centre = float(v[np.argmin(np.abs(x - 0.5 * (x.min() + x.max())))])
+    return p9, centre / s["derived"]["outflow_bulk_velocity_m_s"]
 
 
 def iterations(log: Path) -> int | None:
@@ -155,8 +182,9 @@ def run_floor(root: Path, nx: int, ny: int, env: dict[str, str]) -> dict:
     t = timed([["blockMesh"], ["simpleFoam"]], case, env, "log.run")
     text = (case / "log.run").read_text(errors="replace")
     ok = t.rc == 0 and "SIMPLE solution converged" in text
-    return {"wall_s": t.wall_s, "peak_mb": t.peak_mb, "converged": ok,
-            "iterations": iterations(case / "log.run"), "newton_steps": None, "linear_iterations": None}
+    return {"wall_s": t.wall_s, "cpu_s": t.cpu_s, "peak_mb": t.peak_mb, "converged": ok,
+            "iterations": iterations(case / "log.run"), "newton_steps": None, "linear_iterations": None,
+            "residual_evaluations": None, "P_9m_Pa": None, "plug_over_bulk": None}
 
 
 def run_channel(root: Path, grid: str, algorithm: str, env: dict[str, str]) -> dict:
@@ -166,9 +194,20 @@ def run_channel(root: Path, grid: str, algorithm: str, env: dict[str, str]) -> d
     t = timed([["blockMesh"], ["granularSimpleFoam"]], case, env, "log.run")
     log = case / "log.run"
     ok = t.rc == 0 and re.search(r"^CONVERGED in", log.read_text(errors="replace"), re.MULTILINE) is not None
-    steps, lits = newton_counts(log) if algorithm == "newton" else (None, None)
-    return {"wall_s": t.wall_s, "peak_mb": t.peak_mb, "converged": ok, "iterations": iterations(log),
-            "newton_steps": steps, "linear_iterations": lits}
+    steps, lits, evals = newton_counts(log) if algorithm == "newton" else (None, None, None)
+    p9, plug = None, None
+    if ok:
+        # what `foamgran run` would have left, for `foamgran post`
+        from foamgran.run_record import RunResult, write_run
+
+        shutil.copy(log, case / "log.granularSimpleFoam")
+        write_run(case, RunResult(status="converged", converged=True, iterations=iterations(log) or 0,
+                                  wall_time_s=t.wall_s, solver="granularSimpleFoam", np=1,
+                                  log="log.granularSimpleFoam", message="benchmark"))
+        p9, plug = answers(case)
+    return {"wall_s": t.wall_s, "cpu_s": t.cpu_s, "peak_mb": t.peak_mb, "converged": ok,
+            "iterations": iterations(log), "newton_steps": steps, "linear_iterations": lits,
+            "residual_evaluations": evals, "P_9m_Pa": p9, "plug_over_bulk": plug}
 
 
 def median_row(runs: list[dict]) -> dict:
@@ -176,9 +215,11 @@ def median_row(runs: list[dict]) -> dict:
         vals = [r[key] for r in runs if r[key] is not None]
         return statistics.median(vals) if vals else None
     return {"wall_s": med("wall_s"), "wall_min": min(r["wall_s"] for r in runs),
-            "wall_max": max(r["wall_s"] for r in runs), "peak_mb": med("peak_mb"),
+            "wall_max": max(r["wall_s"] for r in runs), "cpu_s": med("cpu_s"), "peak_mb": med("peak_mb"),
             "converged": all(r["converged"] for r in runs), "iterations": med("iterations"),
-            "newton_steps": med("newton_steps"), "linear_iterations": med("linear_iterations")}
+            "newton_steps": med("newton_steps"), "linear_iterations": med("linear_iterations"),
+            "residual_evaluations": med("residual_evaluations"), "P_9m_Pa": med("P_9m_Pa"),
+            "plug_over_bulk": med("plug_over_bulk")}
 
 
 def commit() -> str:
@@ -198,6 +239,7 @@ def main() -> int:
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--grids", default="24x72,48x144,96x288,192x576")
     ap.add_argument("--algorithms", default="newton,simple", help="of the granular channel: newton,simple")
+    ap.add_argument("--json", type=Path, help="also write the rows here as JSON")
     a = ap.parse_args()
     algorithms = [s for s in a.algorithms.split(",") if s]
     build = toolchain.require_build()
@@ -220,13 +262,19 @@ def main() -> int:
     load = os.getloadavg()
     print(f"median of {a.repeat}; whole process incl. blockMesh; load at the end "
           f"{load[0]:.1f} / {load[1]:.1f} / {load[2]:.1f}")
-    print("| grid | solver | converged | wall time (s) median [min-max] | ratio to floor | iterations "
-          "| Newton steps | linear iterations | peak memory (MB) |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| grid | solver | converged | wall time (s) median [min-max] | CPU (s) | ratio to floor | iterations "
+          "| Newton steps | linear iterations | residual evaluations | P at 9 m (Pa) | plug/bulk "
+          "| peak memory (MB) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for grid, name, r, floor in rows:
         print(f"| {grid} | {name} | {r['converged']} | {r['wall_s']:.2f} [{r['wall_min']:.2f}-{r['wall_max']:.2f}] "
-              f"| {r['wall_s'] / floor['wall_s']:.1f} | {fmt(r['iterations'])} | {fmt(r['newton_steps'])} "
-              f"| {fmt(r['linear_iterations'])} | {r['peak_mb']:.0f} |")
+              f"| {r['cpu_s']:.2f} | {r['wall_s'] / floor['wall_s']:.1f} | {fmt(r['iterations'])} "
+              f"| {fmt(r['newton_steps'])} | {fmt(r['linear_iterations'])} | {fmt(r['residual_evaluations'])} "
+              f"| {fmt(r['P_9m_Pa'], '.0f')} | {fmt(r['plug_over_bulk'], '.4f')} | {r['peak_mb']:.0f} |")
+    if a.json:
+        a.json.write_text(json.dumps({"commit": commit(), "repeat": a.repeat, "rows": [
+            {"grid": g, "solver": n, **r, "ratio_to_floor": r["wall_s"] / f["wall_s"]} for g, n, r, f in rows]},
+            indent=1) + "\n")
     return 0
 
 

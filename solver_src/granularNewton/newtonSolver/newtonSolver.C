@@ -214,9 +214,15 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
     matrixFree_(dict.getOrDefault<bool>("matrixFree", true)),
     compact_(false),
     lagJacobian_(dict.getOrDefault<label>("lagJacobian", 3)),
+    rebuildLinearIts_
+    (
+        dict.getOrDefault<label>("rebuildLinearIterations", 10)
+    ),
+    lastRebuild_(0),
     stallSteps_(dict.getOrDefault<label>("stallSteps", 2)),
     stallRatio_(dict.getOrDefault<scalar>("stallRatio", 0.5)),
     fnorm0_(0),
+    stallCheck_(true),
     petsc_(new petscData),
     monitor_(),
     optionsChecked_(false),
@@ -377,7 +383,11 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
             )
         );
     }
-    newtonCheck(SNESSetLagJacobian(p.snes, lagJacobian_));
+    // (the lag is decided step by step in monitor())
+    newtonCheck(SNESSetLagJacobian(p.snes, -2));
+    // a failed linear solve is a poor direction, not a failed solve: the
+    // line search takes what it can, and the next step rebuilds
+    newtonCheck(SNESSetMaxLinearSolveFailures(p.snes, maxIter_ + 1));
     KSP ksp;
     PC pc;
     newtonCheck(SNESGetKSP(p.snes, &ksp));
@@ -747,7 +757,7 @@ bool Foam::newtonSolver::stalled(const label it, const scalar fnorm)
         fnorm0_ = fnorm;
         return false;
     }
-    return it == stallSteps_ && fnorm > stallRatio_*fnorm0_;
+    return stallCheck_ && it == stallSteps_ && fnorm > stallRatio_*fnorm0_;
 }
 
 
@@ -773,6 +783,16 @@ void Foam::newtonSolver::monitor(label it, scalar fnorm)
     if (it >= 1 && !optionsChecked_)
     {
         checkOptionsUsed();
+    }
+    if
+    (
+        it >= 1
+     && (it - lastRebuild_ >= lagJacobian_ || stepLits > rebuildLinearIts_)
+    )
+    {
+        // the Jacobian at this iterate, for the next step
+        newtonCheck(SNESSetLagJacobian(p.snes, -2));
+        lastRebuild_ = it;
     }
     if (monitor_)
     {
@@ -836,6 +856,9 @@ Foam::newtonSolver::result Foam::newtonSolver::solve()
 
     lastLinearIts_ = 0;
     const label evals0 = nEvaluations_;
+    // a new solve (a new d0) starts from a fresh Jacobian
+    newtonCheck(SNESSetLagJacobian(p.snes, -2));
+    lastRebuild_ = 0;
     // PETSc's line search and factorisations are not written for trapped
     // floating-point exceptions: a NaN residual is a failed step there
     const bool trapping = sigFpe::requested();

@@ -31,6 +31,7 @@ Description
         matrixFree  yes;              // Newton-Krylov (no: Newton + LU)
         preconditioner full;          // full | compact (matrixFree only)
         lagJacobian 3;                // rebuild every 3 Newton steps
+        rebuildLinearIterations 10;   // and after a step of > 10 GMRES
         stallSteps  2;                // fail if |F| > stallRatio |F_0|
         stallRatio  0.5;              // after stallSteps steps (0 = never)
         tolerance   { momentum 1e-8; continuity 1e-8; }   // per group
@@ -106,8 +107,12 @@ private:
     //- The preconditioner is the coloured Jacobian's face-neighbour part
     bool compact_;
 
-    //- The coloured Jacobian is rebuilt every lagJacobian_ Newton steps
+    //- The coloured Jacobian is rebuilt at a solve's start, every
+    //  lagJacobian_ Newton steps, and after a step whose linear solve took
+    //  more than rebuildLinearIts_ iterations (a stale preconditioner)
     label lagJacobian_;
+    label rebuildLinearIts_;
+    label lastRebuild_;
 
     //- A solve fails when after stallSteps_ steps |F| is still above
     //  stallRatio_ times its start (0 = never): there the line search is
@@ -115,6 +120,7 @@ private:
     label stallSteps_;
     scalar stallRatio_;
     scalar fnorm0_;
+    bool stallCheck_;
 
     autoPtr<petscData> petsc_;
 
@@ -157,6 +163,13 @@ public:
 
     //- Every group below its tolerance (or below the loose tolerance)
     bool converged(const scalarList& norms) const;
+
+    //- Whether a stalled solve fails (a continuation's first solve,
+    //  with nothing to back off to, had better not)
+    void checkStall(const bool on)
+    {
+        stallCheck_ = on;
+    }
 
     //- Accept every group below max(its tolerance, tol); 0 = the
     //  dictionary's tolerances only

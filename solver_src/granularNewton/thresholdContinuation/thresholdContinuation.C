@@ -18,6 +18,7 @@ Foam::thresholdContinuation::thresholdContinuation
     dict_(newtonDict.subOrEmptyDict("continuation")),
     steps_(0),
     linearIts_(0),
+    evaluations_(0),
     lastWritten_(runTime.value())
 {
     // Newton steps go on from the time started from
@@ -72,6 +73,7 @@ int Foam::thresholdContinuation::run()
         const newtonSolver::result res = solver_.solve();
         steps_ += res.iterations;
         linearIts_ += res.linearIterations;
+        evaluations_ += res.residualEvaluations;
         Info<< "Newton: " << (res.converged ? "converged" : "failed")
             << " in " << res.iterations << " steps (" << res.reason.c_str()
             << "), " << res.linearIterations << " linear iterations, "
@@ -83,7 +85,8 @@ int Foam::thresholdContinuation::run()
 
     if (!(target > 0))
     {
-        // Plain Newton
+        // Plain Newton (nothing to back off to)
+        solver_.checkStall(false);
         const newtonSolver::result res = solveOnce(0);
         runTime_.setTime(max(scalar(steps_), lastWritten_ + 1), steps_);
         if (res.converged)
@@ -154,6 +157,9 @@ int Foam::thresholdContinuation::run()
     scalarField saved;              // state of the last converged step
     scalarField savedBefore;        // and of the one before
     label nSolves = 0;
+    scalarField initial;            // the fields started from
+    system_.getState(initial);
+    label startRetries = 0;
 
     while (true)
     {
@@ -181,6 +187,7 @@ int Foam::thresholdContinuation::run()
             }
         }
         solver_.setLooseTolerance(d0 == target ? 0 : looseTol);
+        solver_.checkStall(true);
         const newtonSolver::result res = solveOnce(d0);
         ++nSolves;
 
@@ -198,7 +205,8 @@ int Foam::thresholdContinuation::run()
             {
                 Info<< "Newton continuation: " << nSolves << " solves, "
                     << steps_ << " Newton steps, " << linearIts_
-                    << " linear iterations" << endl;
+                    << " linear iterations, " << evaluations_
+                    << " residual evaluations" << endl;
                 granularIteration::converged(runTime_);
                 return 0;
             }
@@ -215,6 +223,18 @@ int Foam::thresholdContinuation::run()
         {
             if (saved.empty())
             {
+                if (startRetries < 3)
+                {
+                    // not viscous enough for Newton from the initial
+                    // fields: start again ten times higher
+                    ++startRetries;
+                    system_.setState(initial);
+                    lnNext = Foam::log(d0) + Foam::log(10.0);
+                    Info<< "Newton continuation: restarting from the"
+                        << " initial fields at d0 = " << Foam::exp(lnNext)
+                        << endl;
+                    continue;
+                }
                 Info<< nl << "DIVERGED: Newton failed at the continuation's"
                     << " start d0 = " << d0 << " (" << res.reason.c_str()
                     << "); nothing written" << endl;

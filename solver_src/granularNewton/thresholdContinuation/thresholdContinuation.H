@@ -66,6 +66,7 @@ class thresholdContinuation
     //- Newton steps so far (all solves, failed ones too)
     label steps_;
     label linearIts_;
+    label evaluations_;
 
     //- Time value of the last written step
     scalar lastWritten_;

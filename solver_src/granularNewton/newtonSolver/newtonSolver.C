@@ -213,7 +213,10 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
     maxIter_(dict.getOrDefault<label>("maxIter", 10)),
     matrixFree_(dict.getOrDefault<bool>("matrixFree", true)),
     compact_(false),
-    lagJacobian_(dict.getOrDefault<label>("lagJacobian", 3)),
+    lagJacobian_
+    (
+        dict.getOrDefault<label>("lagJacobian", matrixFree_ ? 5 : 1)
+    ),
     rebuildLinearIts_
     (
         dict.getOrDefault<label>("rebuildLinearIterations", 10)

@@ -30,7 +30,7 @@ Description
         maxIter     10;               // Newton steps per solve
         matrixFree  yes;              // Newton-Krylov (no: Newton + LU)
         preconditioner full;          // full | compact (matrixFree only)
-        lagJacobian 3;                // rebuild every 3 Newton steps
+        lagJacobian 5;                // rebuild every 5 steps (1 if no mf)
         rebuildLinearIterations 10;   // and after a step of > 10 GMRES
         stallSteps  2;                // fail if |F| > stallRatio |F_0|
         stallRatio  0.5;              // after stallSteps steps (0 = never)

@@ -222,6 +222,8 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
         dict.getOrDefault<label>("rebuildLinearIterations", 10)
     ),
     lastRebuild_(0),
+    rebuildAtStart_(dict.getOrDefault<bool>("rebuildAtStart", true)),
+    jacobianBuilt_(false),
     stallSteps_(dict.getOrDefault<label>("stallSteps", 2)),
     stallRatio_(dict.getOrDefault<scalar>("stallRatio", 0.5)),
     fnorm0_(0),
@@ -859,8 +861,17 @@ Foam::newtonSolver::result Foam::newtonSolver::solve()
 
     lastLinearIts_ = 0;
     const label evals0 = nEvaluations_;
-    // a new solve (a new d0) starts from a fresh Jacobian
-    newtonCheck(SNESSetLagJacobian(p.snes, -2));
+    // a new solve (a new d0) starts from a fresh Jacobian, or (rebuildAt
+    // Start no) from the last solve's until a step's GMRES says otherwise
+    if (rebuildAtStart_ || !jacobianBuilt_)
+    {
+        newtonCheck(SNESSetLagJacobian(p.snes, -2));
+        jacobianBuilt_ = true;
+    }
+    else
+    {
+        newtonCheck(SNESSetLagJacobian(p.snes, -1));
+    }
     lastRebuild_ = 0;
     // PETSc's line search and factorisations are not written for trapped
     // floating-point exceptions: a NaN residual is a failed step there

@@ -160,6 +160,7 @@ int Foam::thresholdContinuation::run()
     scalarField initial;            // the fields started from
     system_.getState(initial);
     label startRetries = 0;
+    bool lastConverged = true;
 
     while (true)
     {
@@ -187,9 +188,13 @@ int Foam::thresholdContinuation::run()
             }
         }
         solver_.setLooseTolerance(d0 == target ? 0 : looseTol);
-        solver_.checkStall(true);
+        // the stall test cuts a crawling solve short, but a retry after a
+        // failure runs to maxIter: near a hard d0 even small steps crawl
+        // at first and then converge (192x576 at d0 ~ 3e-3)
+        solver_.checkStall(saved.empty() || lastConverged);
         const newtonSolver::result res = solveOnce(d0);
         ++nSolves;
+        lastConverged = res.converged;
 
         if (res.converged)
         {

@@ -46,6 +46,8 @@ def _parser() -> argparse.ArgumentParser:
     ch.add_argument("--outflow-velocity", metavar="M_S", help="bulk velocity at the bottom (default 0.001)")
     ch.add_argument("--d0", metavar="PER_S", help="Mohr-Coulomb threshold rate (default 1e-5)")
     ch.add_argument("--regularisation", metavar="FORM", help=REG_HELP)
+    ch.add_argument("--algorithm", metavar="NAME",
+                    help="simple (default: SIMPLE iterations) | newton (Newton on PETSc, continuation in d0)")
     ch.add_argument("--force", action="store_true", help="replace an existing case")
 
     ve = kinds.add_parser("vessel", help="paper cases 2/3: two-phase digester vessel")
@@ -110,7 +112,8 @@ def _setup_spec(a: argparse.Namespace) -> ChannelSpec | VesselSpec:
         from .channel.spec import channel_spec_from_args
 
         return channel_spec_from_args(width=a.width, height=a.height, phi=a.phi, phi_wall=a.phi_wall, cells=a.cells,
-                                      outflow_velocity=a.outflow_velocity, d0=a.d0, regularisation=a.regularisation)
+                                      outflow_velocity=a.outflow_velocity, d0=a.d0, regularisation=a.regularisation,
+                                      algorithm=a.algorithm)
     from .vessel.setup import vessel_spec_from_args
 
     return vessel_spec_from_args(a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid, config=a.config, d0=a.d0,

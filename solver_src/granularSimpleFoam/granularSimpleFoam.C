@@ -26,6 +26,7 @@ Description
 #include "granularRheology.H"
 #include "granularConvergenceControl.H"
 #include "iterationMarkers.H"
+#include "granularNewton.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -45,6 +46,15 @@ int main(int argc, char *argv[])
     #include "readGravitationalAcceleration.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
+
+    // system/fvSolution `algorithm Newton;`: the steady problem by Newton
+    if (granularNewton::algorithm(mesh) == "Newton")
+    {
+        return granularNewton::solveChannel
+        (
+            runTime, U, P_rgh, P, eta, phi, rheology(), rho, gh
+        );
+    }
 
     granularConvergenceControl convergence
     (

@@ -1,0 +1,919 @@
+// PETSc before any OpenFOAM header: after fvCFD.H's `using namespace Foam`
+// PETSc's use of pow is ambiguous
+#include <petscsnes.h>
+
+#include "newtonSolver.H"
+#include "globalIndex.H"
+#include "volFields.H"
+#include "processorPolyPatch.H"
+#include "PstreamBuffers.H"
+#include "HashSet.H"
+#include "Map.H"
+#include "sigFpe.H"
+
+#include <sstream>
+
+// * * * * * * * * * * * * * * * PETSc state  * * * * * * * * * * * * * * * //
+
+struct Foam::newtonSolver::petscData
+{
+    Vec x = nullptr;
+    Vec r = nullptr;
+    Mat J = nullptr;
+    //- The compact preconditioner: J's face-neighbour entries (or null)
+    Mat P = nullptr;
+    //- Its columns (global), per local cell: those of each of its rows
+    Foam::List<Foam::labelList> compactCols;
+    PetscInt nVar = 0;
+    //- This rank's first row
+    PetscInt rowStart = 0;
+    MatFDColoring fdc = nullptr;
+    SNES snes = nullptr;
+    PetscInt nLocal = 0;
+    //- The options the user gave in the dictionary (names without '-')
+    wordList userOptions;
+};
+
+
+namespace
+{
+
+// A PETSc call that failed is a bug or an unusable installation: fatal
+#define newtonCheck(call)                                                     \
+    do                                                                        \
+    {                                                                         \
+        PetscErrorCode ierr_ = (call);                                        \
+        if (ierr_)                                                            \
+        {                                                                     \
+            FatalErrorInFunction                                              \
+                << "PETSc call " #call " failed with error " << int(ierr_)    \
+                << Foam::exit(Foam::FatalError);                              \
+        }                                                                     \
+    } while (false)
+
+PetscErrorCode snesFunction(SNES, Vec x, Vec F, void* ctx)
+{
+    Foam::newtonSolver& s = *static_cast<Foam::newtonSolver*>(ctx);
+    const PetscScalar* xa;
+    PetscScalar* Fa;
+    PetscCall(VecGetArrayRead(x, &xa));
+    PetscCall(VecGetArray(F, &Fa));
+    s.formFunction(xa, Fa);
+    PetscCall(VecRestoreArray(F, &Fa));
+    PetscCall(VecRestoreArrayRead(x, &xa));
+    return 0;
+}
+
+// The coloured Jacobian J, its face-neighbour entries copied into the
+// compact preconditioner B; A is the matrix-free operator
+// (-snes_mf_operator) or B itself
+PetscErrorCode snesCompactJacobian(SNES snes, Vec x, Mat A, Mat B, void* ctx)
+{
+    Foam::newtonSolver::petscData& p =
+        *static_cast<Foam::newtonSolver::petscData*>(ctx);
+    PetscCall(MatFDColoringApply(p.J, p.fdc, x, snes));
+    std::vector<PetscScalar> vals;
+    forAll(p.compactCols, c)
+    {
+        const Foam::labelList& bc = p.compactCols[c];
+        vals.resize(bc.size());
+        for (PetscInt k = 0; k < p.nVar; ++k)
+        {
+            const PetscInt r = p.rowStart + p.nVar*c + k;
+            PetscInt nc;
+            const PetscInt* jc;
+            const PetscScalar* jv;
+            PetscCall(MatGetRow(p.J, r, &nc, &jc, &jv));
+            // both column lists are sorted
+            PetscInt m = 0;
+            forAll(bc, n)
+            {
+                while (m < nc && jc[m] < bc[n])
+                {
+                    ++m;
+                }
+                vals[n] = (m < nc && jc[m] == bc[n]) ? jv[m] : 0.0;
+            }
+            PetscCall(MatRestoreRow(p.J, r, &nc, &jc, &jv));
+            std::vector<PetscInt> cols(bc.begin(), bc.end());
+            PetscCall
+            (
+                MatSetValues
+                (
+                    B, 1, &r, PetscInt(cols.size()), cols.data(),
+                    vals.data(), INSERT_VALUES
+                )
+            );
+        }
+    }
+    PetscCall(MatAssemblyBegin(B, MAT_FINAL_ASSEMBLY));
+    PetscCall(MatAssemblyEnd(B, MAT_FINAL_ASSEMBLY));
+    if (A != B)
+    {
+        PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
+        PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
+    }
+    return 0;
+}
+
+PetscErrorCode snesMonitor(SNES, PetscInt it, PetscReal fnorm, void* ctx)
+{
+    static_cast<Foam::newtonSolver*>(ctx)->monitor(it, fnorm);
+    return 0;
+}
+
+PetscErrorCode snesConverged
+(
+    SNES snes,
+    PetscInt it,
+    PetscReal,
+    PetscReal,
+    PetscReal fnorm,
+    SNESConvergedReason* reason,
+    void* ctx
+)
+{
+    Foam::newtonSolver& s = *static_cast<Foam::newtonSolver*>(ctx);
+    *reason = SNES_CONVERGED_ITERATING;
+    if (PetscIsInfOrNanReal(fnorm))
+    {
+        *reason = SNES_DIVERGED_FNORM_NAN;
+        return 0;
+    }
+    Vec F;
+    PetscCall(SNESGetFunction(snes, &F, nullptr, nullptr));
+    PetscInt n;
+    PetscCall(VecGetLocalSize(F, &n));
+    const PetscScalar* Fa;
+    PetscCall(VecGetArrayRead(F, &Fa));
+    const bool ok = s.convergedAt(Fa, n);
+    PetscCall(VecRestoreArrayRead(F, &Fa));
+    PetscInt maxIt;
+    PetscCall(SNESGetTolerances(snes, nullptr, nullptr, nullptr, &maxIt, nullptr));
+    if (ok)
+    {
+        *reason = SNES_CONVERGED_FNORM_ABS;
+    }
+    else if (it >= maxIt)
+    {
+        *reason = SNES_DIVERGED_MAX_IT;
+    }
+    else if (s.stalled(it, fnorm))
+    {
+        // (shown as DIVERGED_DTOL: no progress)
+        *reason = SNES_DIVERGED_DTOL;
+    }
+    return 0;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * Static functions  * * * * * * * * * * * * * //
+
+void Foam::newtonSolver::initialise()
+{
+    PetscBool done;
+    newtonCheck(PetscInitialized(&done));
+    if (!done)
+    {
+        // In a parallel run OpenFOAM has started MPI and PETSc uses it
+        newtonCheck(PetscInitializeNoArguments());
+    }
+}
+
+
+void Foam::newtonSolver::finalise()
+{
+    PetscBool done;
+    newtonCheck(PetscInitialized(&done));
+    PetscBool finalised;
+    newtonCheck(PetscFinalized(&finalised));
+    if (done && !finalised)
+    {
+        newtonCheck(PetscFinalize());
+    }
+}
+
+
+void Foam::newtonSolver::insertOptions(const std::string& options)
+{
+    newtonCheck(PetscOptionsInsertString(nullptr, options.c_str()));
+}
+
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
+
+Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
+:
+    system_(system),
+    dict_(dict),
+    tolerances_(system.groupNames().size(), 1e-8),
+    looseTolerance_(0),
+    maxIter_(dict.getOrDefault<label>("maxIter", 10)),
+    matrixFree_(dict.getOrDefault<bool>("matrixFree", true)),
+    compact_(false),
+    lagJacobian_
+    (
+        dict.getOrDefault<label>("lagJacobian", matrixFree_ ? 5 : 1)
+    ),
+    rebuildLinearIts_
+    (
+        dict.getOrDefault<label>("rebuildLinearIterations", 10)
+    ),
+    lastRebuild_(0),
+    rebuildAtStart_(dict.getOrDefault<bool>("rebuildAtStart", true)),
+    jacobianBuilt_(false),
+    stallSteps_(dict.getOrDefault<label>("stallSteps", 2)),
+    stallRatio_(dict.getOrDefault<scalar>("stallRatio", 0.5)),
+    fnorm0_(0),
+    stallCheck_(true),
+    petsc_(new petscData),
+    monitor_(),
+    optionsChecked_(false),
+    nEvaluations_(0),
+    lastLinearIts_(0)
+{
+    initialise();
+
+    const dictionary tolDict(dict.subOrEmptyDict("tolerance"));
+    forAll(tolerances_, g)
+    {
+        tolerances_[g] =
+            tolDict.getOrDefault<scalar>(system.groupNames()[g], 1e-8);
+        if (!(tolerances_[g] > 0))
+        {
+            FatalIOErrorInFunction(tolDict)
+                << "Newton tolerance " << system.groupNames()[g]
+                << " must be > 0" << exit(FatalIOError, 2);
+        }
+    }
+    if (maxIter_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Newton maxIter must be >= 1" << exit(FatalIOError, 2);
+    }
+    if (stallRatio_ < 0 || stallSteps_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Newton stallRatio must be >= 0, stallSteps >= 1"
+            << exit(FatalIOError, 2);
+    }
+    if (lagJacobian_ < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Newton lagJacobian must be >= 1" << exit(FatalIOError, 2);
+    }
+    const word pcName(dict.getOrDefault<word>("preconditioner", "full"));
+    if (pcName != "full" && pcName != "compact")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Newton preconditioner must be full or compact, not "
+            << pcName << exit(FatalIOError, 2);
+    }
+    compact_ = (pcName == "compact");
+    if (compact_ && !matrixFree_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Newton preconditioner compact needs matrixFree yes (the"
+            << " compact matrix is not the Jacobian)" << exit(FatalIOError, 2);
+    }
+
+    // The user's PETSc options, before any object reads the database
+    const dictionary petscDict(dict.subOrEmptyDict("petsc"));
+    std::ostringstream opts;
+    for (const entry& e : petscDict)
+    {
+        if (e.isDict())
+        {
+            FatalIOErrorInFunction(petscDict)
+                << "Newton.petsc: " << e.keyword() << " must be an option"
+                << " and its value (e.g. ksp_type gmres;), not a dictionary"
+                << exit(FatalIOError, 2);
+        }
+        petsc_->userOptions.append(e.keyword());
+        opts << " -" << e.keyword().c_str();
+        ITstream& is = e.stream();
+        for (const token& t : is)
+        {
+            if (t.isWord())
+            {
+                opts << ' ' << t.wordToken().c_str();
+            }
+            else if (t.isString())
+            {
+                opts << ' ' << t.stringToken().c_str();
+            }
+            else if (t.isNumber())
+            {
+                opts << ' ' << t.number();
+            }
+        }
+    }
+    if (!petsc_->userOptions.empty())
+    {
+        Info<< "Newton: PETSc options" << opts.str().c_str() << endl;
+        newtonCheck(PetscOptionsInsertString(nullptr, opts.str().c_str()));
+    }
+
+    buildPattern();
+
+    petscData& p = *petsc_;
+
+    // Coloured finite differences on the pattern (smallest-last ordering:
+    // fewer colours than greedy's, 54 against 68 on the channel)
+    MatColoring mc;
+    ISColoring iscoloring;
+    newtonCheck(MatColoringCreate(p.J, &mc));
+    newtonCheck(MatColoringSetType(mc, MATCOLORINGSL));
+    newtonCheck(MatColoringSetDistance(mc, 2));
+    newtonCheck(MatColoringSetFromOptions(mc));
+    newtonCheck(MatColoringApply(mc, &iscoloring));
+    newtonCheck(MatColoringDestroy(&mc));
+    PetscInt nColours;
+    newtonCheck(ISColoringGetColors(iscoloring, nullptr, &nColours, nullptr));
+
+    newtonCheck(MatFDColoringCreate(p.J, iscoloring, &p.fdc));
+    newtonCheck
+    (
+        MatFDColoringSetFunction
+        (
+            p.fdc,
+            // (void (*)(void) matches every function type)
+            reinterpret_cast<PetscErrorCode(*)(void)>
+            (
+                reinterpret_cast<void(*)(void)>(snesFunction)
+            ),
+            this
+        )
+    );
+    // Unknowns are scaled to order one: a step of 1.5e-8 of max(|x|, 1e-4)
+    newtonCheck(MatFDColoringSetParameters(p.fdc, PETSC_DEFAULT, 1e-4));
+    newtonCheck(MatFDColoringSetFromOptions(p.fdc));
+    newtonCheck(MatFDColoringSetUp(p.J, iscoloring, p.fdc));
+    newtonCheck(ISColoringDestroy(&iscoloring));
+
+    PetscInt nGlobal;
+    newtonCheck(VecGetSize(p.x, &nGlobal));
+    Info<< "Newton: " << label(nGlobal) << " unknowns ("
+        << system_.nVar() << " per cell), Jacobian by finite differences"
+        << " in " << label(nColours) << " colours, rebuilt every "
+        << lagJacobian_ << " steps; "
+        << (
+               matrixFree_
+             ? "Newton-Krylov, preconditioned by the LU of the "
+             : "the LU of the "
+           )
+        << (compact_ ? "compact (face-neighbour) part" : "Jacobian")
+        << endl;
+
+    // SNES: Newton with line search; MUMPS LU unless the user says else
+    newtonCheck(SNESCreate(PETSC_COMM_WORLD, &p.snes));
+    newtonCheck(SNESSetType(p.snes, SNESNEWTONLS));
+    newtonCheck(SNESSetFunction(p.snes, p.r, snesFunction, this));
+    if (compact_)
+    {
+        newtonCheck
+        (
+            SNESSetJacobian(p.snes, p.P, p.P, snesCompactJacobian, &p)
+        );
+    }
+    else
+    {
+        newtonCheck
+        (
+            SNESSetJacobian
+            (
+                p.snes, p.J, p.J, SNESComputeJacobianDefaultColor, p.fdc
+            )
+        );
+    }
+    // (the lag is decided step by step in monitor())
+    newtonCheck(SNESSetLagJacobian(p.snes, -2));
+    // a failed linear solve is a poor direction, not a failed solve: the
+    // line search takes what it can, and the next step rebuilds
+    newtonCheck(SNESSetMaxLinearSolveFailures(p.snes, maxIter_ + 1));
+    KSP ksp;
+    PC pc;
+    newtonCheck(SNESGetKSP(p.snes, &ksp));
+    if (matrixFree_)
+    {
+        // the operator by differences of F, the matrix above preconditions
+        newtonCheck(SNESSetUseMatrixFree(p.snes, PETSC_TRUE, PETSC_FALSE));
+        newtonCheck(KSPSetType(ksp, KSPGMRES));
+        newtonCheck
+        (
+            KSPSetTolerances(ksp, 1e-3, PETSC_DEFAULT, PETSC_DEFAULT, 100)
+        );
+    }
+    else
+    {
+        newtonCheck(KSPSetType(ksp, KSPPREONLY));
+    }
+    newtonCheck(KSPGetPC(ksp, &pc));
+    newtonCheck(PCSetType(pc, PCLU));
+    newtonCheck(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+    newtonCheck(SNESSetTolerances(p.snes, 0, 0, 0, maxIter_, 1000000000));
+    newtonCheck
+    (
+        SNESSetConvergenceTest(p.snes, snesConverged, this, nullptr)
+    );
+    newtonCheck(SNESMonitorSet(p.snes, snesMonitor, this, nullptr));
+    newtonCheck(SNESSetFromOptions(p.snes));
+}
+
+
+Foam::newtonSolver::~newtonSolver()
+{
+    petscData& p = *petsc_;
+    if (p.snes) SNESDestroy(&p.snes);
+    if (p.fdc) MatFDColoringDestroy(&p.fdc);
+    if (p.J) MatDestroy(&p.J);
+    if (p.P) MatDestroy(&p.P);
+    if (p.x) VecDestroy(&p.x);
+    if (p.r) VecDestroy(&p.r);
+}
+
+
+// * * * * * * * * * * * * * * * * Sparsity * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+void createMatrix
+(
+    const Foam::List<Foam::labelList>& pattern,
+    const Foam::label nVar,
+    Mat& M
+)
+{
+    using namespace Foam;
+    // Preallocate and set the pattern (explicit zeros): row block c has
+    // the column blocks pattern[c] (global cells)
+    const globalIndex cells(pattern.size());
+    const label start = cells.localStart();
+    const PetscInt nLocal = nVar*pattern.size();
+    std::vector<PetscInt> dnnz(nLocal, 0), onnz(nLocal, 0);
+    forAll(pattern, c)
+    {
+        label nd = 0, no = 0;
+        for (const label g : pattern[c])
+        {
+            (cells.isLocal(g) ? nd : no) += nVar;
+        }
+        for (label k = 0; k < nVar; ++k)
+        {
+            dnnz[nVar*c + k] = nd;
+            onnz[nVar*c + k] = no;
+        }
+    }
+    newtonCheck(MatCreate(PETSC_COMM_WORLD, &M));
+    newtonCheck
+    (
+        MatSetSizes(M, nLocal, nLocal, PETSC_DETERMINE, PETSC_DETERMINE)
+    );
+    newtonCheck(MatSetType(M, MATAIJ));
+    newtonCheck(MatSeqAIJSetPreallocation(M, 0, dnnz.data()));
+    newtonCheck(MatMPIAIJSetPreallocation(M, 0, dnnz.data(), 0, onnz.data()));
+    newtonCheck(MatSetOption(M, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
+
+    std::vector<PetscInt> rows(nVar), cols;
+    std::vector<PetscScalar> zeros;
+    forAll(pattern, c)
+    {
+        cols.clear();
+        for (const label g : pattern[c])
+        {
+            for (label k = 0; k < nVar; ++k)
+            {
+                cols.push_back(nVar*g + k);
+            }
+        }
+        zeros.assign(nVar*cols.size(), 0.0);
+        for (label k = 0; k < nVar; ++k)
+        {
+            rows[k] = nVar*(start + c) + k;
+        }
+        newtonCheck
+        (
+            MatSetValues
+            (
+                M, nVar, rows.data(), PetscInt(cols.size()), cols.data(),
+                zeros.data(), INSERT_VALUES
+            )
+        );
+    }
+    newtonCheck(MatAssemblyBegin(M, MAT_FINAL_ASSEMBLY));
+    newtonCheck(MatAssemblyEnd(M, MAT_FINAL_ASSEMBLY));
+}
+
+} // End anonymous namespace
+
+
+void Foam::newtonSolver::buildPattern()
+{
+    const fvMesh& mesh = system_.mesh();
+    const label nCells = mesh.nCells();
+    const label nVar = system_.nVar();
+
+    if (system_.stencilLayers() != 2)
+    {
+        FatalErrorInFunction
+            << "only a two-layer stencil is implemented"
+            << exit(FatalError);
+    }
+
+    const globalIndex cells(nCells);
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+
+    // Face neighbours of each cell (and the cell), global numbers
+    List<DynamicList<label>> ring1(nCells);
+    forAll(ring1, c)
+    {
+        ring1[c].append(cells.toGlobal(c));
+    }
+    forAll(nei, f)
+    {
+        ring1[own[f]].append(cells.toGlobal(nei[f]));
+        ring1[nei[f]].append(cells.toGlobal(own[f]));
+    }
+
+    // Across coupled patches: the neighbour cell's global number through a
+    // field of global numbers (exact in double below 2^53)
+    volScalarField gid
+    (
+        IOobject
+        (
+            "newtonGlobalCell", mesh.time().timeName(), mesh,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        ),
+        mesh,
+        dimensionedScalar(dimless, Zero)
+    );
+    forAll(gid, c)
+    {
+        gid[c] = cells.toGlobal(c);
+    }
+    gid.correctBoundaryConditions();
+
+    const fvPatchList& patches = mesh.boundary();
+    List<labelList> nbrCells(patches.size());
+    forAll(patches, patchi)
+    {
+        if (!patches[patchi].coupled())
+        {
+            continue;
+        }
+        const scalarField nbrGid
+        (
+            gid.boundaryField()[patchi].patchNeighbourField()
+        );
+        const labelUList& fc = patches[patchi].faceCells();
+        nbrCells[patchi].setSize(fc.size());
+        forAll(fc, i)
+        {
+            const label g = label(nbrGid[i] + 0.5);
+            nbrCells[patchi][i] = g;
+            ring1[fc[i]].append(g);
+        }
+    }
+    forAll(ring1, c)
+    {
+        // unique
+        labelHashSet s(ring1[c]);
+        ring1[c] = s.sortedToc();
+    }
+    List<labelList> ring1c(nCells);
+    forAll(ring1c, c)
+    {
+        ring1c[c] = ring1[c];
+    }
+
+    // The first ring of cells on other ranks, sent across processor patches
+    Map<labelList> remoteRing1;
+    if (Pstream::parRun())
+    {
+        PstreamBuffers pBufs(Pstream::commsTypes::nonBlocking);
+        forAll(patches, patchi)
+        {
+            const polyPatch& pp = patches[patchi].patch();
+            if (isA<processorPolyPatch>(pp))
+            {
+                const labelUList& fc = patches[patchi].faceCells();
+                List<labelList> send(fc.size());
+                forAll(fc, i)
+                {
+                    send[i] = ring1[fc[i]];
+                }
+                UOPstream toNbr
+                (
+                    refCast<const processorPolyPatch>(pp).neighbProcNo(),
+                    pBufs
+                );
+                toNbr << send;
+            }
+        }
+        pBufs.finishedSends();
+        forAll(patches, patchi)
+        {
+            const polyPatch& pp = patches[patchi].patch();
+            if (isA<processorPolyPatch>(pp))
+            {
+                UIPstream fromNbr
+                (
+                    refCast<const processorPolyPatch>(pp).neighbProcNo(),
+                    pBufs
+                );
+                List<labelList> recv(fromNbr);
+                forAll(recv, i)
+                {
+                    remoteRing1.set(nbrCells[patchi][i], recv[i]);
+                }
+            }
+        }
+    }
+
+    // Second ring: the first rings of the first ring
+    const label start = cells.localStart();
+    List<labelList> ring2(nCells);
+    forAll(ring2, c)
+    {
+        labelHashSet s;
+        for (const label g : ring1[c])
+        {
+            if (cells.isLocal(g))
+            {
+                s.insert(ring1[g - start]);
+            }
+            else
+            {
+                const auto iter = remoteRing1.cfind(g);
+                if (iter.found())
+                {
+                    s.insert(*iter);
+                }
+                else
+                {
+                    // a coupled neighbour that is not across a processor
+                    // patch and not local cannot happen
+                    FatalErrorInFunction
+                        << "cell " << g << " of another rank is not across"
+                        << " a processor patch" << exit(FatalError);
+                }
+            }
+        }
+        ring2[c] = s.sortedToc();
+    }
+
+    petscData& p = *petsc_;
+    p.nLocal = nVar*nCells;
+    p.nVar = nVar;
+    p.rowStart = nVar*start;
+    createMatrix(ring2, nVar, p.J);
+    if (compact_)
+    {
+        createMatrix(ring1c, nVar, p.P);
+        // the compact rows' columns, per cell (ring1 is sorted)
+        p.compactCols.setSize(nCells);
+        forAll(ring1c, c)
+        {
+            labelList& cols = p.compactCols[c];
+            cols.setSize(nVar*ring1c[c].size());
+            label n = 0;
+            for (const label g : ring1c[c])
+            {
+                for (label k = 0; k < nVar; ++k)
+                {
+                    cols[n++] = nVar*g + k;
+                }
+            }
+        }
+    }
+    newtonCheck(MatCreateVecs(p.J, &p.x, &p.r));
+}
+
+
+// * * * * * * * * * * * * * * * * Callbacks * * * * * * * * * * * * * * * //
+
+void Foam::newtonSolver::formFunction(const double* x, double* F)
+{
+    const label n = petsc_->nLocal;
+    scalarField xs(n), Fs(n);
+    for (label i = 0; i < n; ++i)
+    {
+        xs[i] = x[i];
+    }
+    system_.setState(xs);
+    system_.residual(Fs);
+    for (label i = 0; i < n; ++i)
+    {
+        F[i] = Fs[i];
+    }
+    ++nEvaluations_;
+}
+
+
+Foam::scalarList Foam::newtonSolver::groupNorms(const scalarField& F) const
+{
+    const label nVar = system_.nVar();
+    scalarList norms(system_.groupNames().size(), Zero);
+    forAll(F, i)
+    {
+        const label g = system_.group(i % nVar);
+        norms[g] = max(norms[g], mag(F[i]));
+    }
+    forAll(norms, g)
+    {
+        reduce(norms[g], maxOp<scalar>());
+    }
+    return norms;
+}
+
+
+bool Foam::newtonSolver::converged(const scalarList& norms) const
+{
+    forAll(norms, g)
+    {
+        if (!(norms[g] < max(tolerances_[g], looseTolerance_)))
+        {
+            return false;
+        }
+    }
+    return true;
+}
+
+
+bool Foam::newtonSolver::convergedAt(const double* F, label n)
+{
+    scalarField Fs(n);
+    for (label i = 0; i < n; ++i)
+    {
+        Fs[i] = F[i];
+    }
+    return converged(groupNorms(Fs));
+}
+
+
+bool Foam::newtonSolver::stalled(const label it, const scalar fnorm)
+{
+    if (it == 0)
+    {
+        fnorm0_ = fnorm;
+        return false;
+    }
+    return stallCheck_ && it == stallSteps_ && fnorm > stallRatio_*fnorm0_;
+}
+
+
+void Foam::newtonSolver::monitor(label it, scalar fnorm)
+{
+    petscData& p = *petsc_;
+    Vec F;
+    newtonCheck(SNESGetFunction(p.snes, &F, nullptr, nullptr));
+    const PetscScalar* Fa;
+    newtonCheck(VecGetArrayRead(F, &Fa));
+    scalarField Fs(p.nLocal);
+    forAll(Fs, i)
+    {
+        Fs[i] = Fa[i];
+    }
+    newtonCheck(VecRestoreArrayRead(F, &Fa));
+
+    PetscInt lits;
+    newtonCheck(SNESGetLinearSolveIterations(p.snes, &lits));
+    const label stepLits = label(lits) - lastLinearIts_;
+    lastLinearIts_ = label(lits);
+
+    if (it >= 1 && !optionsChecked_)
+    {
+        checkOptionsUsed();
+    }
+    if
+    (
+        it >= 1
+     && (it - lastRebuild_ >= lagJacobian_ || stepLits > rebuildLinearIts_)
+    )
+    {
+        // the Jacobian at this iterate, for the next step
+        newtonCheck(SNESSetLagJacobian(p.snes, -2));
+        lastRebuild_ = it;
+    }
+    if (monitor_)
+    {
+        monitor_(label(it), fnorm, groupNorms(Fs), stepLits);
+    }
+}
+
+
+void Foam::newtonSolver::checkOptionsUsed()
+{
+    optionsChecked_ = true;
+    PetscInt n;
+    char** names;
+    char** values;
+    newtonCheck(PetscOptionsLeftGet(nullptr, &n, &names, &values));
+    wordList unused;
+    for (PetscInt i = 0; i < n; ++i)
+    {
+        const word name(names[i]);
+        if (petsc_->userOptions.found(name))
+        {
+            unused.append(name);
+        }
+    }
+    newtonCheck(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
+    if (!unused.empty())
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Newton.petsc: PETSc did not use the option(s) "
+            << unused << " (unknown, or not for the chosen solver types);"
+            << " correct or remove them in system/fvSolution"
+            << exit(FatalIOError, 2);
+    }
+}
+
+
+void Foam::newtonSolver::evaluate(scalarField& F)
+{
+    scalarField x(petsc_->nLocal);
+    system_.getState(x);
+    F.setSize(x.size());
+    formFunction(x.cdata(), F.data());
+}
+
+
+// * * * * * * * * * * * * * * * * * Solve * * * * * * * * * * * * * * * * //
+
+Foam::newtonSolver::result Foam::newtonSolver::solve()
+{
+    petscData& p = *petsc_;
+
+    scalarField xs(p.nLocal);
+    system_.getState(xs);
+    PetscScalar* xa;
+    newtonCheck(VecGetArray(p.x, &xa));
+    forAll(xs, i)
+    {
+        xa[i] = xs[i];
+    }
+    newtonCheck(VecRestoreArray(p.x, &xa));
+
+    lastLinearIts_ = 0;
+    const label evals0 = nEvaluations_;
+    // a new solve (a new d0) starts from a fresh Jacobian, or (rebuildAt
+    // Start no) from the last solve's until a step's GMRES says otherwise
+    if (rebuildAtStart_ || !jacobianBuilt_)
+    {
+        newtonCheck(SNESSetLagJacobian(p.snes, -2));
+        jacobianBuilt_ = true;
+    }
+    else
+    {
+        newtonCheck(SNESSetLagJacobian(p.snes, -1));
+    }
+    lastRebuild_ = 0;
+    // PETSc's line search and factorisations are not written for trapped
+    // floating-point exceptions: a NaN residual is a failed step there
+    const bool trapping = sigFpe::requested();
+    if (trapping)
+    {
+        sigFpe::unset();
+    }
+    newtonCheck(SNESSolve(p.snes, nullptr, p.x));
+    if (trapping)
+    {
+        sigFpe::set();
+    }
+
+    // leave the system at the final iterate
+    const PetscScalar* xr;
+    newtonCheck(VecGetArrayRead(p.x, &xr));
+    forAll(xs, i)
+    {
+        xs[i] = xr[i];
+    }
+    newtonCheck(VecRestoreArrayRead(p.x, &xr));
+    system_.setState(xs);
+
+    if (!optionsChecked_)
+    {
+        checkOptionsUsed();
+    }
+
+    result res;
+    SNESConvergedReason reason;
+    PetscInt its, lits;
+    newtonCheck(SNESGetConvergedReason(p.snes, &reason));
+    newtonCheck(SNESGetIterationNumber(p.snes, &its));
+    newtonCheck(SNESGetLinearSolveIterations(p.snes, &lits));
+    res.converged = reason > 0;
+    res.iterations = its;
+    res.linearIterations = lits;
+    res.residualEvaluations = nEvaluations_ - evals0;
+    res.reason = SNESConvergedReasons[reason];
+    return res;
+}
+
+
+// ************************************************************************* //

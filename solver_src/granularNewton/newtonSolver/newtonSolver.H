@@ -1,0 +1,201 @@
+/*---------------------------------------------------------------------------*\
+    foamgran
+
+Class
+    Foam::newtonSolver
+
+Description
+    Newton's method on PETSc's SNES for a newtonSystem.
+
+    - The unknowns of all ranks form one PETSc vector: cell c of this rank
+      is globalIndex(nCells).toGlobal(c); its nVar unknowns are contiguous.
+    - The Jacobian's sparsity is the cells within stencilLayers() face
+      neighbours, across processor (and other coupled) patches, preallocated
+      from lduAddressing; the Jacobian itself comes from coloured finite
+      differences (MatFDColoring, distance-2 colouring of that pattern).
+    - SNES newtonls (line search). Either (matrixFree no) the coloured
+      Jacobian is Newton's matrix, solved by KSP preonly + PC lu + MUMPS;
+      or (matrixFree yes, the default) Newton-Krylov: GMRES on the
+      Jacobian applied by differences of F (-snes_mf_operator),
+      preconditioned by the MUMPS LU of the coloured Jacobian (full), or
+      of its face-neighbour part only (compact: a third of the LU's cost,
+      but GMRES then needs ~100 iterations on the channel); the coloured
+      Jacobian (the preconditioner) is rebuilt every lagJacobian steps of
+      a solve.
+    - Converged when the max norm of every equation group of the scaled
+      residual is below its tolerance.
+
+    Dictionary (system/fvSolution, Newton):
+    \verbatim
+        maxIter     10;               // Newton steps per solve
+        matrixFree  yes;              // Newton-Krylov (no: Newton + LU)
+        preconditioner full;          // full | compact (matrixFree only)
+        lagJacobian 5;                // rebuild every 5 steps (1 if no mf)
+        rebuildLinearIterations 10;   // and after a step of > 10 GMRES
+        stallSteps  2;                // fail if |F| > stallRatio |F_0|
+        stallRatio  0.5;              // after stallSteps steps (0 = never)
+        tolerance   { momentum 1e-8; continuity 1e-8; }   // per group
+        petsc                         // any PETSc option, without the '-'
+        {
+            ksp_type  gmres;
+            pc_type   asm;
+        }
+    \endverbatim
+    An option PETSc did not use (a typo, or one for another type) is a
+    fatal error, exit code 2.
+
+    The PETSc types are kept out of this header (the solver applications
+    include fvCFD.H, after which PETSc's headers no longer compile).
+\*---------------------------------------------------------------------------*/
+
+#ifndef newtonSolver_H
+#define newtonSolver_H
+
+#include "newtonSystem.H"
+#include "dictionary.H"
+#include "autoPtr.H"
+#include <functional>
+
+namespace Foam
+{
+
+class newtonSolver
+{
+public:
+
+    //- What one solve did
+    struct result
+    {
+        bool converged = false;
+        label iterations = 0;
+        label linearIterations = 0;
+        label residualEvaluations = 0;
+        //- PETSc's SNESConvergedReason as text
+        std::string reason;
+    };
+
+    //- Called once per Newton step (step 0 is the initial state): step,
+    //  the 2-norm of F, the max norm of each group, linear iterations of
+    //  the step
+    typedef std::function
+    <
+        void(label, scalar, const scalarList&, label)
+    > monitorFunction;
+
+    //- PETSc's state: defined in the .C only
+    struct petscData;
+
+private:
+
+    newtonSystem& system_;
+
+    const dictionary dict_;
+
+    //- Tolerance of each equation group
+    scalarList tolerances_;
+
+    //- A looser tolerance for every group (0 = none): the intermediate
+    //  steps of a continuation
+    scalar looseTolerance_;
+
+    label maxIter_;
+
+    //- Newton-Krylov: GMRES on the matrix-free Jacobian (differences of
+    //  F), preconditioned by the LU of the coloured one
+    bool matrixFree_;
+
+    //- The preconditioner is the coloured Jacobian's face-neighbour part
+    bool compact_;
+
+    //- The coloured Jacobian is rebuilt at a solve's start, every
+    //  lagJacobian_ Newton steps, and after a step whose linear solve took
+    //  more than rebuildLinearIts_ iterations (a stale preconditioner)
+    label lagJacobian_;
+    label rebuildLinearIts_;
+    label lastRebuild_;
+    bool rebuildAtStart_;
+    bool jacobianBuilt_;
+
+    //- A solve fails when after stallSteps_ steps |F| is still above
+    //  stallRatio_ times its start (0 = never): there the line search is
+    //  crawling (a step in d0 too large), and a smaller step is cheaper
+    label stallSteps_;
+    scalar stallRatio_;
+    scalar fnorm0_;
+    bool stallCheck_;
+
+    autoPtr<petscData> petsc_;
+
+    monitorFunction monitor_;
+
+    //- The user's PETSc options have been checked for unused ones
+    bool optionsChecked_;
+
+    label nEvaluations_;
+
+    label lastLinearIts_;
+
+    void buildPattern();
+
+public:
+
+    //- Start PETSc (once per process; MPI comes from OpenFOAM in a
+    //  parallel run) and end it; call finalise before leaving main
+    static void initialise();
+    static void finalise();
+
+    //- Add options to PETSc's database (e.g. "-snes_test_jacobian")
+    static void insertOptions(const std::string& options);
+
+    newtonSolver(newtonSystem& system, const dictionary& dict);
+
+    ~newtonSolver();
+
+    void setMonitor(const monitorFunction& f)
+    {
+        monitor_ = f;
+    }
+
+    //- Newton from the system's current state; the system holds the last
+    //  iterate afterwards (converged or not)
+    result solve();
+
+    //- Max norm of each equation group of a local residual (reduced)
+    scalarList groupNorms(const scalarField& F) const;
+
+    //- Every group below its tolerance (or below the loose tolerance)
+    bool converged(const scalarList& norms) const;
+
+    //- Whether a stalled solve fails (a continuation's first solve,
+    //  with nothing to back off to, had better not)
+    void checkStall(const bool on)
+    {
+        stallCheck_ = on;
+    }
+
+    //- Accept every group below max(its tolerance, tol); 0 = the
+    //  dictionary's tolerances only
+    void setLooseTolerance(const scalar tol)
+    {
+        looseTolerance_ = tol;
+    }
+
+    //- The residual of the system's current state, via the PETSc vector
+    //  layout (for checks)
+    void evaluate(scalarField& F);
+
+    //- Stop with exit code 2 if PETSc left any of the user's options
+    //  unused (called after the first linear solve)
+    void checkOptionsUsed();
+
+    // Callbacks from PETSc (public for the C wrappers)
+
+        void formFunction(const double* x, double* F);
+        void monitor(label it, scalar fnorm);
+        bool convergedAt(const double* F, label n);
+        bool stalled(const label it, const scalar fnorm);
+};
+
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,277 @@
+#include "thresholdContinuation.H"
+#include "iterationMarkers.H"
+#include "clockTime.H"
+
+// * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
+
+Foam::thresholdContinuation::thresholdContinuation
+(
+    Time& runTime,
+    newtonSystem& system,
+    newtonSolver& solver,
+    const dictionary& newtonDict
+)
+:
+    runTime_(runTime),
+    system_(system),
+    solver_(solver),
+    dict_(newtonDict.subOrEmptyDict("continuation")),
+    steps_(0),
+    linearIts_(0),
+    evaluations_(0),
+    lastWritten_(runTime.value())
+{
+    // Newton steps go on from the time started from
+    steps_ = label(runTime.value() + 0.5);
+
+    solver_.setMonitor
+    (
+        [this]
+        (
+            label it, scalar fnorm, const scalarList& norms, label lits
+        )
+        {
+            if (it > 0)
+            {
+                Info<< "Time = " << steps_ + it << nl;
+            }
+            Info<< "Convergence: residual = " << fnorm;
+            forAll(norms, g)
+            {
+                Info<< ' ' << system_.groupNames()[g] << " = " << norms[g];
+            }
+            Info<< " linear = " << lits << endl;
+        }
+    );
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+void Foam::thresholdContinuation::writeStep()
+{
+    const scalar t = max(scalar(steps_), lastWritten_ + 1);
+    runTime_.setTime(t, label(t));
+    system_.prepareWrite();
+    runTime_.writeNow();
+    lastWritten_ = t;
+}
+
+
+int Foam::thresholdContinuation::run()
+{
+    const scalar target = system_.threshold();
+    const label maxSteps(dict_.getOrDefault<label>("maxSteps", 1000));
+
+    // (the threshold floor is set by the caller)
+    auto solveOnce = [&](const scalar d0) -> newtonSolver::result
+    {
+        if (d0 > 0)
+        {
+            Info<< nl << "Threshold continuation: d0 = " << d0 << endl;
+        }
+        const newtonSolver::result res = solver_.solve();
+        steps_ += res.iterations;
+        linearIts_ += res.linearIterations;
+        evaluations_ += res.residualEvaluations;
+        Info<< "Newton: " << (res.converged ? "converged" : "failed")
+            << " in " << res.iterations << " steps (" << res.reason.c_str()
+            << "), " << res.linearIterations << " linear iterations, "
+            << res.residualEvaluations << " residual evaluations; "
+            << steps_ << " Newton steps in all" << nl;
+        runTime_.printExecutionTime(Info);
+        return res;
+    };
+
+    if (!(target > 0))
+    {
+        // Plain Newton (nothing to back off to)
+        solver_.checkStall(false);
+        const newtonSolver::result res = solveOnce(0);
+        runTime_.setTime(max(scalar(steps_), lastWritten_ + 1), steps_);
+        if (res.converged)
+        {
+            system_.prepareWrite();
+            granularIteration::converged(runTime_);
+            Info<< "Newton steps " << steps_ << ", linear iterations "
+                << linearIts_ << endl;
+            return 0;
+        }
+        Info<< nl << "DIVERGED: Newton failed (" << res.reason.c_str()
+            << ") after " << res.iterations << " steps; last written time"
+            << " kept" << endl;
+        return 3;
+    }
+
+    const word startWord
+    (
+        dict_.found("d0Start") && dict_.lookup("d0Start")[0].isWord()
+      ? dict_.get<word>("d0Start")
+      : word("value")
+    );
+    scalar d0Start = system_.viscousThreshold();
+    if (startWord == "value")
+    {
+        d0Start = dict_.getOrDefault<scalar>("d0Start", d0Start);
+    }
+    else if (startWord != "auto")
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Newton.continuation.d0Start must be auto or a rate in 1/s,"
+            << " not " << startWord << exit(FatalIOError, 2);
+    }
+    d0Start = max(d0Start, target);
+    const scalar initialStep
+    (
+        dict_.getOrDefault<scalar>("initialStep", 1.0)
+    );
+    const scalar minStep(dict_.getOrDefault<scalar>("minStep", 0.02));
+    // the steps before the target need not be converged as tightly as the
+    // target: only well enough to start the next one from
+    const scalar looseTol(dict_.getOrDefault<scalar>("tolerance", 1e-3));
+    const scalar targetSteps
+    (
+        dict_.getOrDefault<scalar>("targetSteps", 4)
+    );
+    const scalar maxGrowth(dict_.getOrDefault<scalar>("maxGrowth", 1.5));
+    if
+    (
+        !(initialStep > 0) || !(minStep > 0) || looseTol < 0
+     || !(targetSteps > 0) || !(maxGrowth >= 1)
+    )
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Newton.continuation: initialStep, minStep and targetSteps"
+            << " must be > 0, tolerance >= 0, maxGrowth >= 1"
+            << exit(FatalIOError, 2);
+    }
+
+    Info<< "Newton continuation in ln d0 from " << d0Start << " to "
+        << target << " 1/s" << endl;
+
+    const scalar lnTarget = Foam::log(target);
+    scalar lnDone = GREAT;          // ln d0 of the last converged step
+    scalar lnBefore = GREAT;        // and of the one before
+    scalar lnNext = Foam::log(d0Start);
+    scalar step = initialStep;
+    scalarField saved;              // state of the last converged step
+    scalarField savedBefore;        // and of the one before
+    label nSolves = 0;
+    scalarField initial;            // the fields started from
+    system_.getState(initial);
+    label startRetries = 0;
+    bool lastConverged = true;
+
+    while (true)
+    {
+        const scalar d0 = (lnNext <= lnTarget) ? target : Foam::exp(lnNext);
+        system_.setThresholdFloor(d0);
+        if (savedBefore.size())
+        {
+            // secant predictor along the branch x(ln d0), extrapolating no
+            // further than the last step; kept only if it lowers the
+            // residual of the last converged state (it can overshoot into
+            // P <= 0, where the stabilisation's weight blows up)
+            scalarField F;
+            solver_.evaluate(F);
+            const scalar r0 = sqrt(gSumSqr(F));
+            const scalar s =
+                min((Foam::log(d0) - lnDone)/(lnDone - lnBefore), 1.0);
+            system_.setState(saved + s*(saved - savedBefore));
+            solver_.evaluate(F);
+            const scalar r1 = sqrt(gSumSqr(F));
+            if (!(r1 < r0))
+            {
+                Info<< "Newton continuation: secant predictor residual "
+                    << r1 << " > " << r0 << ", not used" << endl;
+                system_.setState(saved);
+            }
+        }
+        solver_.setLooseTolerance(d0 == target ? 0 : looseTol);
+        // the stall test cuts a crawling solve short, but a retry after a
+        // failure runs to maxIter: near a hard d0 even small steps crawl
+        // at first and then converge (192x576 at d0 ~ 3e-3)
+        solver_.checkStall(saved.empty() || lastConverged);
+        const newtonSolver::result res = solveOnce(d0);
+        ++nSolves;
+        lastConverged = res.converged;
+
+        if (res.converged)
+        {
+            if (saved.size())
+            {
+                savedBefore = saved;
+                lnBefore = lnDone;
+            }
+            system_.getState(saved);
+            lnDone = Foam::log(d0);
+            writeStep();
+            if (d0 == target)
+            {
+                Info<< "Newton continuation: " << nSolves << " solves, "
+                    << steps_ << " Newton steps, " << linearIts_
+                    << " linear iterations, " << evaluations_
+                    << " residual evaluations" << endl;
+                granularIteration::converged(runTime_);
+                return 0;
+            }
+            // aim at targetSteps Newton steps per solve
+            step *=
+                min
+                (
+                    max(targetSteps/max(res.iterations, 1), 0.5),
+                    maxGrowth
+                );
+            lnNext = max(lnDone - step, lnTarget);
+        }
+        else
+        {
+            if (saved.empty())
+            {
+                if (startRetries < 3)
+                {
+                    // not viscous enough for Newton from the initial
+                    // fields: start again ten times higher
+                    ++startRetries;
+                    system_.setState(initial);
+                    lnNext = Foam::log(d0) + Foam::log(10.0);
+                    Info<< "Newton continuation: restarting from the"
+                        << " initial fields at d0 = " << Foam::exp(lnNext)
+                        << endl;
+                    continue;
+                }
+                Info<< nl << "DIVERGED: Newton failed at the continuation's"
+                    << " start d0 = " << d0 << " (" << res.reason.c_str()
+                    << "); nothing written" << endl;
+                return 3;
+            }
+            system_.setState(saved);
+            step *= 0.5;
+            if (step < minStep)
+            {
+                Info<< nl << "DIVERGED: Newton failed at d0 = " << d0
+                    << " (" << res.reason.c_str() << ") with the step in"
+                    << " ln d0 down to " << step << "; last converged"
+                    << " continuation step d0 = " << Foam::exp(lnDone)
+                    << " kept at time " << lastWritten_ << endl;
+                return 3;
+            }
+            lnNext = max(lnDone - step, lnTarget);
+            Info<< "Newton continuation: backing off to d0 = "
+                << Foam::exp(lnDone) << ", step in ln d0 " << step << endl;
+        }
+
+        if (steps_ >= maxSteps)
+        {
+            runTime_.setTime(lastWritten_, label(lastWritten_));
+            Info<< nl << "NOT CONVERGED: Newton step limit " << maxSteps
+                << " reached at d0 = " << Foam::exp(lnDone) << " (target "
+                << target << "); last converged continuation step kept at"
+                << " time " << lastWritten_ << nl << endl;
+            return 0;
+        }
+    }
+}
+
+
+// ************************************************************************* //

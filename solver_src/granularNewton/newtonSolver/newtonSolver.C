@@ -825,11 +825,17 @@ void Foam::newtonSolver::checkOptionsUsed()
     newtonCheck(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
     if (!unused.empty())
     {
+        // bad input: exit code 2. IOerror::exit ignores the code it is
+        // given (v1912 ends with ::exit(1)), so the error is written as
+        // FatalIOError writes it and the process ends through PETSc's and
+        // MPI's own exits
         FatalIOErrorInFunction(dict_)
             << "Newton.petsc: PETSc did not use the option(s) "
             << unused << " (unknown, or not for the chosen solver types);"
-            << " correct or remove them in system/fvSolution"
-            << exit(FatalIOError, 2);
+            << " correct or remove them in system/fvSolution";
+        Perr<< nl << FatalIOError << nl << "FOAM exiting" << nl << endl;
+        finalise();
+        UPstream::exit(2);
     }
 }
 

@@ -908,6 +908,7 @@ Foam::newtonSolver::result Foam::newtonSolver::solve()
     newtonCheck(SNESGetIterationNumber(p.snes, &its));
     newtonCheck(SNESGetLinearSolveIterations(p.snes, &lits));
     res.converged = reason > 0;
+    res.stalled = (reason == SNES_DIVERGED_DTOL);
     res.iterations = its;
     res.linearIterations = lits;
     res.residualEvaluations = nEvaluations_ - evals0;

@@ -67,6 +67,8 @@ public:
     struct result
     {
         bool converged = false;
+        //- Failed by the stall test
+        bool stalled = false;
         label iterations = 0;
         label linearIterations = 0;
         label residualEvaluations = 0;

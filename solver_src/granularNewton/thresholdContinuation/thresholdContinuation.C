@@ -246,6 +246,14 @@ int Foam::thresholdContinuation::run()
                 return 3;
             }
             system_.setState(saved);
+            if (res.stalled && 0.5*step < minStep)
+            {
+                // cut short by the stall test: the same step once more,
+                // to maxIter (a failure gives up only after a full solve)
+                Info<< "Newton continuation: retrying d0 = " << d0
+                    << " without the stall test" << endl;
+                continue;
+            }
             step *= 0.5;
             if (step < minStep)
             {

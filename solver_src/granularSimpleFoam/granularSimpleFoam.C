@@ -25,6 +25,7 @@ Description
 #include "simpleControl.H"
 #include "granularRheology.H"
 #include "granularConvergenceControl.H"
+#include "granularMomentum.H"
 #include "iterationMarkers.H"
 #include "granularNewton.H"
 

@@ -3,6 +3,7 @@
 #include "fvm.H"
 #include "fvMatrices.H"
 #include "granularFrictionWallFvPatchScalarField.H"
+#include "granularMomentum.H"
 
 // * * * * * * * * * * * * * * * Static functions * * * * * * * * * * * * * //
 
@@ -190,13 +191,7 @@ void Foam::channelNewtonSystem::residual(scalarField& F)
     // negligible at these speeds; the convective flux needs no pressure
     // stabilisation)
     const surfaceScalarField rhoPhi("rhoPhi", rho_*fvc::flux(U_));
-    fvVectorMatrix UEqn
-    (
-        fvm::div(rhoPhi, U_)
-      - fvm::Sp(fvc::div(rhoPhi), U_)
-      - fvm::laplacian(eta_, U_)
-      - fvc::div(eta_*dev2(T(fvc::grad(U_))))
-    );
+    fvVectorMatrix UEqn(granularMomentum(rhoPhi, U_, eta_));
     // (UEqn & U) is the operator applied to U per unit volume, processor
     // patches included (fvMatrix::residual() counts their coefficients
     // twice in v1912: addBoundarySource with couples and the interfaces)

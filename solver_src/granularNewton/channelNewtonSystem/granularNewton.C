@@ -4,6 +4,7 @@
 #include "fvc.H"
 #include "fvm.H"
 #include "fvMatrices.H"
+#include "granularMomentum.H"
 
 namespace
 {
@@ -31,13 +32,7 @@ int checkResidual
 
     // granularSimpleFoam's momentum (UEqn.H, without relaxation)
     const surfaceScalarField rhoPhi("rhoPhi", rho*phi);
-    fvVectorMatrix UEqn
-    (
-        fvm::div(rhoPhi, U)
-      - fvm::Sp(fvc::div(rhoPhi), U)
-      - fvm::laplacian(eta, U)
-      - fvc::div(eta*dev2(T(fvc::grad(U))))
-    );
+    fvVectorMatrix UEqn(granularMomentum(rhoPhi, U, eta));
     const vectorField simple
     (
         ((UEqn & U)().primitiveField() + fvc::grad(P_rgh)().primitiveField())

@@ -145,7 +145,6 @@ int Foam::granularNewton::solveChannel
             dictionary d(newtonDict);
             d.set("maxIter", 1);
             d.set("matrixFree", false);
-            d.set("preconditioner", word("full"));
             d.set("lagJacobian", 1);
             newtonSolver::insertOptions("-snes_test_jacobian");
             newtonSolver solver(system, d);

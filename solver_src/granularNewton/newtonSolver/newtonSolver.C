@@ -20,13 +20,6 @@ struct Foam::newtonSolver::petscData
     Vec x = nullptr;
     Vec r = nullptr;
     Mat J = nullptr;
-    //- The compact preconditioner: J's face-neighbour entries (or null)
-    Mat P = nullptr;
-    //- Its columns (global), per local cell: those of each of its rows
-    Foam::List<Foam::labelList> compactCols;
-    PetscInt nVar = 0;
-    //- This rank's first row
-    PetscInt rowStart = 0;
     MatFDColoring fdc = nullptr;
     SNES snes = nullptr;
     PetscInt nLocal = 0;
@@ -61,58 +54,6 @@ PetscErrorCode snesFunction(SNES, Vec x, Vec F, void* ctx)
     s.formFunction(xa, Fa);
     PetscCall(VecRestoreArray(F, &Fa));
     PetscCall(VecRestoreArrayRead(x, &xa));
-    return 0;
-}
-
-// The coloured Jacobian J, its face-neighbour entries copied into the
-// compact preconditioner B; A is the matrix-free operator
-// (-snes_mf_operator) or B itself
-PetscErrorCode snesCompactJacobian(SNES snes, Vec x, Mat A, Mat B, void* ctx)
-{
-    Foam::newtonSolver::petscData& p =
-        *static_cast<Foam::newtonSolver::petscData*>(ctx);
-    PetscCall(MatFDColoringApply(p.J, p.fdc, x, snes));
-    std::vector<PetscScalar> vals;
-    forAll(p.compactCols, c)
-    {
-        const Foam::labelList& bc = p.compactCols[c];
-        vals.resize(bc.size());
-        for (PetscInt k = 0; k < p.nVar; ++k)
-        {
-            const PetscInt r = p.rowStart + p.nVar*c + k;
-            PetscInt nc;
-            const PetscInt* jc;
-            const PetscScalar* jv;
-            PetscCall(MatGetRow(p.J, r, &nc, &jc, &jv));
-            // both column lists are sorted
-            PetscInt m = 0;
-            forAll(bc, n)
-            {
-                while (m < nc && jc[m] < bc[n])
-                {
-                    ++m;
-                }
-                vals[n] = (m < nc && jc[m] == bc[n]) ? jv[m] : 0.0;
-            }
-            PetscCall(MatRestoreRow(p.J, r, &nc, &jc, &jv));
-            std::vector<PetscInt> cols(bc.begin(), bc.end());
-            PetscCall
-            (
-                MatSetValues
-                (
-                    B, 1, &r, PetscInt(cols.size()), cols.data(),
-                    vals.data(), INSERT_VALUES
-                )
-            );
-        }
-    }
-    PetscCall(MatAssemblyBegin(B, MAT_FINAL_ASSEMBLY));
-    PetscCall(MatAssemblyEnd(B, MAT_FINAL_ASSEMBLY));
-    if (A != B)
-    {
-        PetscCall(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY));
-        PetscCall(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY));
-    }
     return 0;
 }
 
@@ -212,7 +153,6 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
     looseTolerance_(0),
     maxIter_(dict.getOrDefault<label>("maxIter", 10)),
     matrixFree_(dict.getOrDefault<bool>("matrixFree", true)),
-    compact_(false),
     lagJacobian_
     (
         dict.getOrDefault<label>("lagJacobian", matrixFree_ ? 5 : 1)
@@ -263,20 +203,6 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
     {
         FatalIOErrorInFunction(dict)
             << "Newton lagJacobian must be >= 1" << exit(FatalIOError, 2);
-    }
-    const word pcName(dict.getOrDefault<word>("preconditioner", "full"));
-    if (pcName != "full" && pcName != "compact")
-    {
-        FatalIOErrorInFunction(dict)
-            << "Newton preconditioner must be full or compact, not "
-            << pcName << exit(FatalIOError, 2);
-    }
-    compact_ = (pcName == "compact");
-    if (compact_ && !matrixFree_)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Newton preconditioner compact needs matrixFree yes (the"
-            << " compact matrix is not the Jacobian)" << exit(FatalIOError, 2);
     }
 
     // The user's PETSc options, before any object reads the database
@@ -361,33 +287,22 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
         << lagJacobian_ << " steps; "
         << (
                matrixFree_
-             ? "Newton-Krylov, preconditioned by the LU of the "
-             : "the LU of the "
+             ? "Newton-Krylov, preconditioned by the LU of the Jacobian"
+             : "the LU of the Jacobian"
            )
-        << (compact_ ? "compact (face-neighbour) part" : "Jacobian")
         << endl;
 
     // SNES: Newton with line search; MUMPS LU unless the user says else
     newtonCheck(SNESCreate(PETSC_COMM_WORLD, &p.snes));
     newtonCheck(SNESSetType(p.snes, SNESNEWTONLS));
     newtonCheck(SNESSetFunction(p.snes, p.r, snesFunction, this));
-    if (compact_)
-    {
-        newtonCheck
+    newtonCheck
+    (
+        SNESSetJacobian
         (
-            SNESSetJacobian(p.snes, p.P, p.P, snesCompactJacobian, &p)
-        );
-    }
-    else
-    {
-        newtonCheck
-        (
-            SNESSetJacobian
-            (
-                p.snes, p.J, p.J, SNESComputeJacobianDefaultColor, p.fdc
-            )
-        );
-    }
+            p.snes, p.J, p.J, SNESComputeJacobianDefaultColor, p.fdc
+        )
+    );
     // (the lag is decided step by step in monitor())
     newtonCheck(SNESSetLagJacobian(p.snes, -2));
     // a failed linear solve is a poor direction, not a failed solve: the
@@ -429,7 +344,6 @@ Foam::newtonSolver::~newtonSolver()
     if (p.snes) SNESDestroy(&p.snes);
     if (p.fdc) MatFDColoringDestroy(&p.fdc);
     if (p.J) MatDestroy(&p.J);
-    if (p.P) MatDestroy(&p.P);
     if (p.x) VecDestroy(&p.x);
     if (p.r) VecDestroy(&p.r);
 }
@@ -584,11 +498,6 @@ void Foam::newtonSolver::buildPattern()
         labelHashSet s(ring1[c]);
         ring1[c] = s.sortedToc();
     }
-    List<labelList> ring1c(nCells);
-    forAll(ring1c, c)
-    {
-        ring1c[c] = ring1[c];
-    }
 
     // The first ring of cells on other ranks, sent across processor patches
     Map<labelList> remoteRing1;
@@ -668,28 +577,7 @@ void Foam::newtonSolver::buildPattern()
 
     petscData& p = *petsc_;
     p.nLocal = nVar*nCells;
-    p.nVar = nVar;
-    p.rowStart = nVar*start;
     createMatrix(ring2, nVar, p.J);
-    if (compact_)
-    {
-        createMatrix(ring1c, nVar, p.P);
-        // the compact rows' columns, per cell (ring1 is sorted)
-        p.compactCols.setSize(nCells);
-        forAll(ring1c, c)
-        {
-            labelList& cols = p.compactCols[c];
-            cols.setSize(nVar*ring1c[c].size());
-            label n = 0;
-            for (const label g : ring1c[c])
-            {
-                for (label k = 0; k < nVar; ++k)
-                {
-                    cols[n++] = nVar*g + k;
-                }
-            }
-        }
-    }
     newtonCheck(MatCreateVecs(p.J, &p.x, &p.r));
 }
 

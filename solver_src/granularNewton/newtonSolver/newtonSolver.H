@@ -17,11 +17,8 @@ Description
       Jacobian is Newton's matrix, solved by KSP preonly + PC lu + MUMPS;
       or (matrixFree yes, the default) Newton-Krylov: GMRES on the
       Jacobian applied by differences of F (-snes_mf_operator),
-      preconditioned by the MUMPS LU of the coloured Jacobian (full), or
-      of its face-neighbour part only (compact: a third of the LU's cost,
-      but GMRES then needs ~100 iterations on the channel); the coloured
-      Jacobian (the preconditioner) is rebuilt every lagJacobian steps of
-      a solve.
+      preconditioned by the MUMPS LU of the coloured Jacobian, which is
+      rebuilt every lagJacobian steps of a solve.
     - Converged when the max norm of every equation group of the scaled
       residual is below its tolerance.
 
@@ -29,7 +26,6 @@ Description
     \verbatim
         maxIter     10;               // Newton steps per solve
         matrixFree  yes;              // Newton-Krylov (no: Newton + LU)
-        preconditioner full;          // full | compact (matrixFree only)
         lagJacobian 5;                // rebuild every 5 steps (1 if no mf)
         rebuildLinearIterations 10;   // and after a step of > 10 GMRES
         stallSteps  2;                // fail if |F| > stallRatio |F_0|
@@ -105,9 +101,6 @@ private:
     //- Newton-Krylov: GMRES on the matrix-free Jacobian (differences of
     //  F), preconditioned by the LU of the coloured one
     bool matrixFree_;
-
-    //- The preconditioner is the coloured Jacobian's face-neighbour part
-    bool compact_;
 
     //- The coloured Jacobian is rebuilt at a solve's start, every
     //  lagJacobian_ Newton steps, and after a step whose linear solve took

@@ -48,6 +48,9 @@ def _parser() -> argparse.ArgumentParser:
     ch.add_argument("--regularisation", metavar="FORM", help=REG_HELP)
     ch.add_argument("--algorithm", metavar="NAME",
                     help="simple (default: SIMPLE iterations) | newton (Newton on PETSc, continuation in d0)")
+    ch.add_argument("--petsc", action="append", metavar="OPTION=VALUE",
+                    help="a PETSc option of the Newton solve, without its '-', e.g. ksp_type=gmres (repeatable; "
+                    "checked at setup: an option PETSc does not know or use is an error)")
     ch.add_argument("--force", action="store_true", help="replace an existing case")
 
     ve = kinds.add_parser("vessel", help="paper cases 2/3: two-phase digester vessel")
@@ -113,7 +116,7 @@ def _setup_spec(a: argparse.Namespace) -> ChannelSpec | VesselSpec:
 
         return channel_spec_from_args(width=a.width, height=a.height, phi=a.phi, phi_wall=a.phi_wall, cells=a.cells,
                                       outflow_velocity=a.outflow_velocity, d0=a.d0, regularisation=a.regularisation,
-                                      algorithm=a.algorithm)
+                                      algorithm=a.algorithm, petsc=a.petsc)
     from .vessel.setup import vessel_spec_from_args
 
     return vessel_spec_from_args(a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid, config=a.config, d0=a.d0,

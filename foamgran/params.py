@@ -77,6 +77,26 @@ def parse_wall_cell_shear(name: str, text: str | None) -> str:
     return parse_choice(name, text, WALL_CELL_SHEARS, "a wall-cell shear rate", "with-slip or without-slip")
 
 
+_PETSC_NAME = re.compile(r"[a-z][a-z0-9_]*")
+_PETSC_VALUE = re.compile(r"[A-Za-z0-9_.+-]+")
+
+
+def parse_petsc_options(name: str, items: list[str] | tuple[str, ...] | None) -> tuple[tuple[str, str], ...]:
+    """--petsc OPTION=VALUE (or OPTION alone, a flag), repeatable: PETSc options
+    without their '-', e.g. ksp_type=gmres. Only the form is checked here; the
+    solver's -checkSettings checks that PETSc knows and uses them."""
+    out: list[tuple[str, str]] = []
+    for item in items or ():
+        key, _, value = str(item).partition("=")
+        key = key.strip().lstrip("-")
+        value = value.strip()
+        if not _PETSC_NAME.fullmatch(key) or (value and not _PETSC_VALUE.fullmatch(value)):
+            raise UserError(f"{name}: '{item}' is not a PETSc option; give OPTION=VALUE without the '-', "
+                            f"e.g. {name} ksp_type=gmres")
+        out.append((key, value))
+    return tuple(out)
+
+
 def require_positive(name: str, v: float, what: str) -> None:
     if v <= 0:
         raise UserError(f"{name}: {v:g} must be > 0; give {what}")

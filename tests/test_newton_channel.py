@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
 from pathlib import Path
@@ -170,4 +171,56 @@ def test_unknown_petsc_option_is_one_line_error(build, tmp_path):
     f = case / "system" / "fvSolution"
     f.write_text(f.read_text().replace("    petsc\n    {\n", "    petsc\n    {\n        ksp_tpye gmres;\n"))
     with pytest.raises(UserError, match="ksp_tpye"):
+        run_case(case, show_progress=False)
+
+
+@pytest.mark.parametrize("option, message", [
+    ("ksp_tpye=gmres", r"did not use the option\(s\) 1\(ksp_tpye\)"),
+    ("ksp_type=gmress", "Unable to find requested KSP type gmress"),
+    ("pc_factor_mat_solver_type=mumpss", "Could not locate solver type mumpss"),
+])
+def test_bad_petsc_option_is_refused_at_setup(build, tmp_path, capsys, option, message):
+    from conftest import cli
+
+    case = tmp_path / "c"
+    rc, _, err = cli("setup", "channel", case, "--cells", "4x12", "--algorithm", "newton", "--petsc", option,
+                     capsys=capsys)
+    assert rc == 2
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("foamgran: error: --petsc: ") and "Traceback" not in err
+    assert re.search(message, lines[0])
+    # nothing written: no case, no staging folder left behind
+    assert not case.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_petsc_options_from_setup_reach_the_solve(build, tmp_path, capsys):
+    from conftest import cli
+
+    case = tmp_path / "c"
+    rc, _, _ = cli("setup", "channel", case, "--cells", "4x12", "--algorithm", "newton",
+                   "--petsc", "ksp_type=bcgs", "--petsc", "ksp_converged_reason", capsys=capsys)
+    assert rc == 0
+    assert "Settings checked: usable" in (case / "log.checkSettings").read_text()
+    assert json.loads((case / "foamgran.json").read_text())["parameters"]["petsc"] == [
+        ["ksp_type", "bcgs"], ["ksp_converged_reason", ""]]
+    assert cli("run", case, "--quiet", capsys=capsys)[0] == 0
+    log = (case / "log.granularSimpleFoam").read_text()
+    assert "PETSc options -ksp_type bcgs -ksp_converged_reason" in log
+    # ksp_converged_reason prints BCGS's verdict once per linear solve
+    n = len(re.findall(r"Linear solve converged", log))
+    steps = int(json.loads((case / "run.json").read_text())["iterations"])
+    assert n >= steps > 0
+
+
+def test_unknown_algorithm_is_one_line_error(build, tmp_path):
+    from foamgran.channel.setup import setup_channel
+    from foamgran.channel.spec import channel_spec_from_args
+    from foamgran.errors import UserError
+    from foamgran.runner import run_case
+
+    case = tmp_path / "c"
+    setup_channel(case, channel_spec_from_args(cells="4x12"))
+    f = case / "system" / "fvSolution"
+    f.write_text(f.read_text().replace("algorithm       SIMPLE;", "algorithm       Picard;"))
+    with pytest.raises(UserError, match=r"algorithm Picard is unknown; give one of 2\(Newton SIMPLE\)"):
         run_case(case, show_progress=False)

@@ -5,7 +5,15 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 
 from ..errors import UserError
-from ..params import friction_angles, parse_cells, parse_choice, parse_float, parse_regularisation, require_positive
+from ..params import (
+    friction_angles,
+    parse_cells,
+    parse_choice,
+    parse_float,
+    parse_petsc_options,
+    parse_regularisation,
+    require_positive,
+)
 
 # Coarsest grid that still has a plug core between the two wall cells and
 # resolves the Janssen length D/(2 sin phi) along the height.
@@ -29,6 +37,8 @@ class ChannelSpec:
     d0: float = 1e-5  # Mohr-Coulomb threshold rate [1/s]
     regularisation: str = "max"  # of the threshold: max (the paper's) | smooth
     algorithm: str = "simple"  # simple | newton
+    # PETSc options of the Newton algorithm, (name without '-', value or "")
+    petsc: tuple[tuple[str, str], ...] = ()
     rho: float = 1132.4  # bulk density [kg/m^3]
     # Numerics (not on the CLI): SIMPLE relaxation and stopping rule
     max_iterations: int = 20000
@@ -56,6 +66,7 @@ def channel_spec_from_args(
     d0: str | float | None = None,
     regularisation: str | None = None,
     algorithm: str | None = None,
+    petsc: list[str] | None = None,
     **numerics: float,
 ) -> ChannelSpec:
     """Validated spec from CLI strings (None = default); UserError names the flag."""
@@ -78,11 +89,16 @@ def channel_spec_from_args(
     require_positive("--outflow-velocity", v, "the bottom bulk velocity in m/s, e.g. 0.001")
     dd = base.d0 if d0 is None else parse_float("--d0", d0, "the threshold rate in 1/s, e.g. 1e-5")
     require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
+    alg = parse_choice("--algorithm", algorithm, ALGORITHMS, "an algorithm",
+                       "simple (SIMPLE iterations, the default) or newton (Newton on PETSc)")
+    opts = parse_petsc_options("--petsc", petsc)
+    if opts and alg != "newton":
+        raise UserError("--petsc: PETSc options are for the Newton algorithm; add --algorithm newton")
     return ChannelSpec(
         width=w, height=h, phi=ph, phi_wall=pw, nx=nx, ny=ny,
         outflow_velocity=v, d0=dd, regularisation=parse_regularisation("--regularisation", regularisation),
-        algorithm=parse_choice("--algorithm", algorithm, ALGORITHMS, "an algorithm",
-                               "simple (SIMPLE iterations, the default) or newton (Newton on PETSc)"),
+        algorithm=alg,
+        petsc=opts,
         **numerics,
     )
 

@@ -10,5 +10,5 @@ UEqn.relax();
 
 if (simple.momentumPredictor())
 {
-    solve(UEqn == -fvc::grad(P_rgh));
+    Foam::solve(UEqn == -fvc::grad(P_rgh));
 }

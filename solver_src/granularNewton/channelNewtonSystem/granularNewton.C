@@ -84,17 +84,34 @@ int checkResidual
 } // End anonymous namespace
 
 
-Foam::word Foam::granularNewton::algorithm(const fvMesh& mesh)
+int Foam::granularNewton::checkChannel
+(
+    Time& runTime,
+    volVectorField& U,
+    volScalarField& P_rgh,
+    volScalarField& P,
+    volScalarField& eta,
+    surfaceScalarField& phi,
+    granularRheology& rheology,
+    const dimensionedScalar& rho,
+    const volScalarField& gh
+)
 {
-    const dictionary& dict = mesh.solutionDict();
-    const word name(dict.getOrDefault<word>("algorithm", "SIMPLE"));
-    if (name != "SIMPLE" && name != "Newton")
+    const dictionary newtonDict
+    (
+        U.mesh().solutionDict().subOrEmptyDict("Newton")
+    );
+    newtonSolver::initialise();
     {
-        FatalIOErrorInFunction(dict)
-            << "algorithm " << name << " is unknown; give SIMPLE or Newton"
-            << " in system/fvSolution" << exit(FatalIOError, 2);
+        channelNewtonSystem system
+        (
+            U, P_rgh, P, eta, phi, rheology, rho, gh, newtonDict
+        );
+        newtonSolver solver(system, newtonDict);
+        solver.checkSetup();
     }
-    return name;
+    newtonSolver::finalise();
+    return 0;
 }
 
 

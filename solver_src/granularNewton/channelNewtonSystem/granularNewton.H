@@ -3,10 +3,10 @@
 
 Description
     What a solver application needs to offer the Newton algorithm: the
-    algorithm's name from system/fvSolution, and the channel's Newton run.
-    No PETSc here (the application includes fvCFD.H).
+    channel's Newton run and the check of its settings. No PETSc here (the
+    application includes fvCFD.H).
 
-        algorithm   Newton;     // SIMPLE (default) | Newton
+        algorithm   Newton;     // granularSimpleFoam's channelAlgorithm
         Newton { ... }          // see newtonSolver.H, thresholdContinuation.H,
                                 // channelNewtonSystem.H
 \*---------------------------------------------------------------------------*/
@@ -23,9 +23,22 @@ namespace Foam
 namespace granularNewton
 {
 
-//- "SIMPLE" or "Newton" from system/fvSolution's `algorithm` entry
-//  (default SIMPLE); any other word is a fatal error, exit code 2
-word algorithm(const fvMesh& mesh);
+//- Check the channel's Newton settings without solving: build the PETSc
+//  solver from the Newton dictionary, the Jacobian of the current fields
+//  and its factorisation; returns 0, or ends the process with exit code 2
+//  on bad input (an unknown PETSc option or solver name)
+int checkChannel
+(
+    Time& runTime,
+    volVectorField& U,
+    volScalarField& P_rgh,
+    volScalarField& P,
+    volScalarField& eta,
+    surfaceScalarField& phi,
+    granularRheology& rheology,
+    const dimensionedScalar& rho,
+    const volScalarField& gh
+);
 
 //- The channel's steady problem by Newton (with the continuation in d0
 //  for a regularised rheology); returns the exit code (0; 3 DIVERGED)

@@ -44,6 +44,44 @@ namespace
         }                                                                     \
     } while (false)
 
+// An error of PETSc on the user's options (an unknown type or solver
+// name) is bad input: one line, the way FatalIOError writes it, exit 2.
+// (IOerror::exit ignores the code it is given: v1912 ends with ::exit(1).)
+void badPetscInput(const Foam::dictionary& dict, const PetscErrorCode ierr)
+{
+    const char* text = nullptr;
+    char* specific = nullptr;
+    PetscErrorMessage(ierr, &text, &specific);
+    std::string msg(specific && *specific ? specific : (text ? text : ""));
+    for (char& ch : msg)
+    {
+        if (ch == '\n')
+        {
+            ch = ' ';
+        }
+    }
+    FatalIOErrorInFunction(dict)
+        << "Newton.petsc: PETSc rejected the options: " << msg.c_str()
+        << "; correct them in system/fvSolution";
+    Foam::Perr<< Foam::nl << Foam::FatalIOError << Foam::nl
+        << "FOAM exiting" << Foam::nl << Foam::endl;
+    Foam::newtonSolver::finalise();
+    Foam::UPstream::exit(2);
+}
+
+// A PETSc call that reads the user's options: its error is bad input
+#define newtonUserCheck(dict, call)                                           \
+    do                                                                        \
+    {                                                                         \
+        PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);              \
+        PetscErrorCode ierr_ = (call);                                        \
+        PetscPopErrorHandler();                                               \
+        if (ierr_)                                                            \
+        {                                                                     \
+            badPetscInput(dict, ierr_);                                       \
+        }                                                                     \
+    } while (false)
+
 PetscErrorCode snesFunction(SNES, Vec x, Vec F, void* ctx)
 {
     Foam::newtonSolver& s = *static_cast<Foam::newtonSolver*>(ctx);
@@ -334,7 +372,7 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
         SNESSetConvergenceTest(p.snes, snesConverged, this, nullptr)
     );
     newtonCheck(SNESMonitorSet(p.snes, snesMonitor, this, nullptr));
-    newtonCheck(SNESSetFromOptions(p.snes));
+    newtonUserCheck(dict_, SNESSetFromOptions(p.snes));
 }
 
 
@@ -728,6 +766,23 @@ void Foam::newtonSolver::checkOptionsUsed()
 }
 
 
+void Foam::newtonSolver::checkSetup()
+{
+    // One Newton step from the current state: PETSc reads every option on
+    // the way (the factorisation's at its set-up, the viewers' at the
+    // solve's end)
+    petscData& p = *petsc_;
+    const bool stall = stallCheck_;
+    stallCheck_ = false;
+    newtonCheck(SNESSetTolerances(p.snes, 0, 0, 0, 1, 1000000000));
+    const result res = solve();
+    newtonCheck(SNESSetTolerances(p.snes, 0, 0, 0, maxIter_, 1000000000));
+    stallCheck_ = stall;
+    Info<< "Newton: settings checked (one step: " << res.linearIterations
+        << " linear iterations, " << res.reason.c_str() << ")" << endl;
+}
+
+
 void Foam::newtonSolver::evaluate(scalarField& F)
 {
     scalarField x(petsc_->nLocal);
@@ -774,7 +829,15 @@ Foam::newtonSolver::result Foam::newtonSolver::solve()
     {
         sigFpe::unset();
     }
-    newtonCheck(SNESSolve(p.snes, nullptr, p.x));
+    if (!optionsChecked_ && !p.userOptions.empty())
+    {
+        // the first solve sets up the linear solver the options chose
+        newtonUserCheck(dict_, SNESSolve(p.snes, nullptr, p.x));
+    }
+    else
+    {
+        newtonCheck(SNESSolve(p.snes, nullptr, p.x));
+    }
     if (trapping)
     {
         sigFpe::set();

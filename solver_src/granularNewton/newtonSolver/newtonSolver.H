@@ -37,8 +37,9 @@ Description
             pc_type   asm;
         }
     \endverbatim
-    An option PETSc did not use (a typo, or one for another type) is a
-    fatal error, exit code 2.
+    An option PETSc did not use (a typo, or one for another type), or one it
+    rejects (an unknown type or solver name), is bad input: a one-line
+    error, exit code 2; checkSetup() finds either without solving.
 
     The PETSc types are kept out of this header (the solver applications
     include fvCFD.H, after which PETSc's headers no longer compile).
@@ -174,6 +175,13 @@ public:
     {
         looseTolerance_ = tol;
     }
+
+    //- Check the settings without solving: one Newton step from the
+    //  system's current state, after which PETSc has read every option;
+    //  an unused option or one PETSc rejects (an unknown solver name)
+    //  ends the process with exit code 2. The system is left at that
+    //  step's iterate: not for writing.
+    void checkSetup();
 
     //- The residual of the system's current state, via the PETSc vector
     //  layout (for checks)

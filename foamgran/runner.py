@@ -40,6 +40,9 @@ _STOPPED = re.compile(r"^STOPPED at iteration (\d+)")
 _FATAL = re.compile(r"FOAM FATAL")
 _STAGE = re.compile(r"^Threshold continuation: d0 = (\S+)")
 _DRIFT = re.compile(r"^Drift over (\d+) iterations: P (\S+)")
+# controlDict's abort function object that `foamgran run` stops the solver
+# with (by creating its file), templates/*/system/controlDict
+STOP_FUNCTION = "foamgranStop"
 
 
 def _max_iterations(case: Path) -> int:
@@ -111,14 +114,35 @@ def _watch(proc: subprocess.Popen, logf: Path, progress: Progress | None, seen: 
         progress.done()
 
 
-def _stop(proc: subprocess.Popen | None) -> None:
-    """End the solver: SIGUSR2 first (controlDict's stopAtWriteNowSignal: it
-    writes its iterate at the end of the iteration and ends), then SIGTERM,
-    then SIGKILL."""
+def _stop_file(case: Path) -> Path | None:
+    """The file whose creation stops the solver (controlDict's abort function
+    object foamgranStop, templates/*/system/controlDict), or None for a case
+    set up without it."""
+    entry = read_entry(case / "system" / "controlDict", "functions", STOP_FUNCTION, default=None)
+    if not hasattr(entry, "get") or entry.get("type") != "abort":
+        return None
+    return case / str(entry.get("file", STOP_FUNCTION)).strip('"')
+
+
+def _stop(proc: subprocess.Popen | None, stop_file: Path | None = None) -> None:
+    """End the solver: first ask it to write its iterate at the end of the
+    next iteration and end (stop_file: the abort function object; without
+    one SIGUSR2, controlDict's stopAtWriteNowSignal), then SIGTERM, then
+    SIGKILL. SIGUSR2 is not safe with mpirun: it reaches the ranks one by
+    one, and OpenFOAM v1912's handler (sigStopAtWriteNow.C -> Time::stopAt)
+    sets endTime to GREAT whenever it runs, so a rank that takes it after
+    the reduce in Time::operator++ that decides the stop, or between its own
+    share of that reduce and its check of endTime, stops an iteration later
+    than the others and then waits in a reduce for ranks that have ended:
+    the run hangs until SIGTERM. The abort function object decides on the
+    master and scatters the decision, so every rank acts on it together."""
     if proc is None or proc.poll() is not None:
         return
     for sig, grace in ((signal.SIGUSR2, 60), (signal.SIGTERM, 10)):
-        proc.send_signal(sig)
+        if sig == signal.SIGUSR2 and stop_file is not None:
+            stop_file.write_text("writeNow\n")
+        else:
+            proc.send_signal(sig)
         try:
             proc.wait(timeout=grace)
             return
@@ -169,6 +193,11 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     proc: subprocess.Popen | None = None
     seen = Seen(start)
     step = "decomposePar" if np > 1 else solver  # what a stop interrupts
+    stop_file = _stop_file(case)
+    if stop_file is not None:
+        # left by a run that was killed before its solver saw it: it would
+        # stop this one at its first iteration
+        stop_file.unlink(missing_ok=True)
     try:
         if np > 1:
             _write_decompose_dict(case, np)
@@ -190,13 +219,15 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
         unreconstructed = _reconstruct(case, env) if np > 1 else ""
     except KeyboardInterrupt:
         with signals_held():  # a second Ctrl-C or SIGTERM must not cut this short
-            _stop(proc)
+            _stop(proc, stop_file)
+            if stop_file is not None:  # (the solver removes it when it saw it)
+                stop_file.unlink(missing_ok=True)
             if progress:
                 progress.done()
             _record_interrupted(case, env, np, step, seen, solver, logf.name, time.monotonic() - t0, start, proc)
         raise
     except BaseException:
-        _stop(proc)  # never leave a solver running
+        _stop(proc, stop_file)  # never leave a solver running
         raise
     it, marker, detail = seen.it, seen.marker, seen.detail
     if rc == 2 and marker == "failed":

@@ -121,11 +121,28 @@ def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys
     run = json.loads((case / "run.json").read_text())
     assert run["status"] == "interrupted" and run["converged"] is False
     assert log.is_file() and "Time = " in log.read_text()
-    # stopped by SIGUSR2 (controlDict stopAtWriteNowSignal), it wrote the
+    # stopped through CASE/foamgran.stop (controlDict's abort function
+    # object, which every rank acts on at the same iteration: SIGUSR2 through
+    # mpirun could leave one rank iterating alone, waiting for the others until
+    # the runner's SIGTERM 60 s later), it wrote the
     # iterate it got to, whole, and (parallel) that time is reconstructed
     # into the case, where post reads it and a second run goes on from it
     assert f"STOPPED at iteration {run['iterations']}" in log.read_text()
     assert max(_written_times(case)) == max(_written_times(written)) == run["iterations"] > 20
+
+
+def test_a_stop_file_left_behind_does_not_stop_the_next_run(build, tmp_path, capsys):
+    # `foamgran run` stops the solver by creating CASE/foamgran.stop (the
+    # abort function object of controlDict); one left by a run that was
+    # killed before its solver saw it must not stop the next run at once
+    case = tmp_path / "c"
+    assert cli("setup", "channel", case, "--cells", "8x24", capsys=capsys)[0] == 0
+    _edit(case / "system" / "controlDict", r"^endTime\s+\d+;", "endTime         40;")
+    (case / "foamgran.stop").write_text("writeNow\n")
+    rc, out, _ = cli("run", case, "--quiet", capsys=capsys)
+    assert rc == 1 and "not converged after 40 iterations" in out
+    assert "USER REQUESTED ABORT" not in (case / "log.granularSimpleFoam").read_text()
+    assert not (case / "foamgran.stop").exists() and _written_times(case) == [40]
 
 
 def test_stopped_sweep_stops_its_cases_and_starts_no_more(build, tmp_path):

@@ -149,10 +149,12 @@ def _cmd_run(a: argparse.Namespace) -> int:
 
 def _cmd_post(a: argparse.Namespace) -> int:
     from .post.dispatch import post_case
+    from .post.summary import status_label
 
     s = post_case(a.case)
-    print(f"foamgran: wrote {a.case / 'post' / 'summary.json'} ({'converged' if s['converged'] else 'NOT converged'}), "
-          f"figures: {', '.join(s.get('figures', []))}")
+    state = ("converged" if s["converged"]
+             else f"{status_label(s['status'], s['iterations'], s['time'])}: NOT a converged solution")
+    print(f"foamgran: wrote {a.case / 'post' / 'summary.json'} ({state}), figures: {', '.join(s.get('figures', []))}")
     return 0
 
 

@@ -50,6 +50,26 @@ def write_dictionary(path: Path, entries: Mapping[str, Any], location: str | Non
     f.writeFile()
 
 
+def update_dictionary(path: Path, entries: Mapping[str, Any]) -> None:
+    """Set entries of an existing dictionary file, keeping the others: a
+    mapping goes into the sub-dictionary of that name (made if missing), so
+    {"Newton": {"maxIter": 4}} changes Newton's maxIter alone. PyFoam writes
+    the file again: its values stay, its comments are moved or lost."""
+    f = ParsedParameterFile(str(path))
+
+    def merge(into: Any, new: Mapping[str, Any]) -> None:
+        for k, v in new.items():
+            if isinstance(v, Mapping):
+                if k not in into or not hasattr(into[k], "get"):
+                    into[k] = DictProxy()
+                merge(into[k], v)
+            else:
+                into[k] = v
+
+    merge(f.content, entries)
+    f.writeFile()
+
+
 def read_list(path: Path) -> list:
     """The list a headed list file holds (polyMesh points, faces, owner,
     neighbour): vectors as lists of their three components."""

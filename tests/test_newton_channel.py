@@ -171,3 +171,83 @@ def test_unknown_petsc_option_is_one_line_error(build, tmp_path):
     f.write_text(f.read_text().replace("    petsc\n    {\n", "    petsc\n    {\n        ksp_tpye gmres;\n"))
     with pytest.raises(UserError, match="ksp_tpye"):
         run_case(case, show_progress=False)
+
+
+# Newton dictionary of a run that converges two continuation steps and then
+# fails for good: from d0 = 0.05 the first step's steps grow the step in
+# ln d0 by maxGrowth (targetSteps/steps > 10), 0.1 -> 1 -> 10, so the third
+# solve jumps from 0.05/e to the case's d0 (1e-5) in one, which 6 Newton
+# steps cannot do; the stall test cuts it short, it is retried once without
+# it (0.5 * 10 < minStep) and fails at maxIter, and the halved step 5 is
+# below minStep 6: DIVERGED, nothing to back off to
+DIVERGING_NEWTON = {
+    "maxIter": 6, "stallSteps": 2, "stallRatio": 0.5,
+    "continuation": {"d0Start": 0.05, "initialStep": 0.1, "minStep": 6, "tolerance": 1e-3, "targetSteps": 100,
+                     "maxGrowth": 10, "maxSteps": 1000},
+}
+
+
+def test_diverging_newton_keeps_last_converged_step_and_posts(build, tmp_path, capsys):
+    """Issue 37, "bad input": a Newton run whose continuation fails for good
+    ends DIVERGED (exit 3, run.json diverged), keeps the last converged
+    continuation step as its last time folder (named by the Newton steps so
+    far), and `foamgran post` reads that step and says it is not a solution."""
+    import json
+
+    from conftest import cli
+
+    from foamgran.foamfiles import update_dictionary
+    from foamgran.post.foamdata import read_time
+    from foamgran.run_record import written_times
+
+    case = tmp_path / "c"
+    assert cli("setup", "channel", case, "--algorithm", "newton", "--cells", CELLS, capsys=capsys)[0] == 0
+    update_dictionary(case / "system" / "fvSolution", {"Newton": DIVERGING_NEWTON})
+    rc, out, err = cli("run", case, "--quiet", capsys=capsys)
+    assert rc == 3, (out, err)
+    assert "run failed: diverged" in err
+
+    log = (case / "log.granularSimpleFoam").read_text()
+    assert len(re.findall(r"^DIVERGED:", log, re.MULTILINE)) == 1  # (PETSc reasons are DIVERGED_*)
+    last = [ln for ln in log.splitlines() if ln.strip()][-1]
+    m = re.fullmatch(r"DIVERGED: Newton failed at d0 = (\S+) \((\w+)\) with the step in ln d0 down to (\S+); "
+                     r"last converged continuation step d0 = (\S+) kept at time (\d+)", last)
+    assert m, last
+    failed_d0, kept_d0, kept_time = float(m.group(1)), float(m.group(4)), int(m.group(5))
+    assert failed_d0 == pytest.approx(1e-5) and float(m.group(3)) == 5
+    # each solve: its d0, then whether it converged and the Newton steps so far
+    solves = [(float(d0), ok == "converged", int(steps)) for d0, ok, steps in re.findall(
+        r"^Threshold continuation: d0 = (\S+)\n(?:.*\n)*?Newton: (converged|failed) in \d+ steps .*; "
+        r"(\d+) Newton steps in all$", log, re.MULTILINE)]
+    good = [s for s in solves if s[1]]
+    assert [d for d, _, _ in good] == pytest.approx([0.05, 0.05 * np.exp(-1)], rel=1e-9)
+    assert [(d, ok) for d, ok, _ in solves[len(good):]] == [(pytest.approx(1e-5), False)] * 2  # and its retry
+    assert solves[:len(good)] == good
+    assert kept_d0 == pytest.approx(good[-1][0], rel=1e-9) and kept_time == good[-1][2]
+
+    run = json.loads((case / "run.json").read_text())
+    assert run["status"] == "diverged" and run["converged"] is False
+    assert run["iterations"] == solves[-1][2] > kept_time  # every Newton step, the failed ones too
+    assert f"last good time {kept_time} kept" in run["message"]
+    # the converged steps are the time folders (purgeWrite 2: the last two),
+    # the last one the last converged step
+    assert sorted(int(t) for t in written_times(case)) == [s[2] for s in good][-2:]
+    data = read_time(case, float(kept_time))
+    for f in ("P", "U", "eta"):
+        assert np.all(np.isfinite(data.fields[f])), f
+
+    rc, out, err = cli("post", case, capsys=capsys)
+    assert rc == 0, err
+    assert f"DIVERGED at iteration {run['iterations']}, fields of the last good time {kept_time}" in out
+    assert "NOT a converged solution" in out
+    s = json.loads((case / "post" / "summary.json").read_text())
+    assert s["status"] == "diverged" and s["converged"] is False
+    assert s["time"] == kept_time and s["iterations"] == run["iterations"]
+    assert s["message"].startswith(f"DIVERGED at iteration {run['iterations']}, fields of the last good time "
+                                   f"{kept_time}: not a converged solution")
+    # the last converged step's fields: P positive down to the bottom and
+    # below the hydrostatic head there (the walls carry part of the weight)
+    bottom = p_at(s, s["centerline"]["depth_m"][-1])
+    assert 0 < bottom < s["derived"]["hydrostatic_bottom_Pa"]
+    assert min(s["centerline"]["P_Pa"]) > 0
+    assert s["derived"]["outflow_bulk_velocity_m_s"] == pytest.approx(1e-3, rel=1e-3)

@@ -14,7 +14,7 @@ from .foamdata import CellData, column_average, read_latest  # noqa: E402
 from .janssen import G, janssen_pressure, janssen_saturation  # noqa: E402
 from .logs import CHANNEL_CONVERGENCE, NEWTON_CONVERGENCE, convergence_history  # noqa: E402
 from .plotting import finish_depth  # noqa: E402
-from .summary import summary_header, write_summary  # noqa: E402
+from .summary import status_label, summary_header, write_summary  # noqa: E402
 
 
 def channel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
@@ -60,7 +60,7 @@ def channel_figures(case: Path, s: dict, data: CellData) -> list[str]:
     W, H = p["width"], p["height"]
     label = f"D = {W:g} m, H = {H:g} m, $\\phi$ = {p['phi']:g}°, $\\phi_w$ = {p['phi_wall']:g}°"
     if not s.get("converged"):
-        label += f" (NOT CONVERGED, iteration {s.get('iterations')})"
+        label += f"\n{status_label(s['status'], s['iterations'], s['time'])}"
     files = []
 
     # Fig. 2: velocity vectors

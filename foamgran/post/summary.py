@@ -11,11 +11,26 @@ from ..errors import UserError
 SUMMARY = Path("post") / "summary.json"
 
 
+def status_label(status: str, iterations: int, time: float | None) -> str:
+    """The result in a few words, for figure titles and `foamgran post`'s
+    line: a result that is not a converged solution says what it is instead
+    (a diverged run's fields are its last good time, not its last iteration)."""
+    if status == "converged":
+        return "converged"
+    word = status.replace("_", " ").upper()
+    if time is None:
+        return f"{word} at iteration {iterations}, no iteration written"
+    if status == "diverged":
+        return f"DIVERGED at iteration {iterations}, fields of the last good time {time:g}"
+    return f"{word}, iteration {iterations}" + ("" if round(time) == iterations else f", fields of time {time:g}")
+
+
 def summary_header(meta: dict, run: dict, time: float | None) -> dict:
     """kind, converged, status, iterations, wall_time_s, parameters, time,
-    drift (the solver's last drift report, or None)."""
+    drift (the solver's last drift report, or None); and message, for a run
+    that did not converge: what its fields are and the run's message."""
     drift = (run.get("drift") or [None])[-1]
-    return {
+    s = {
         "kind": meta["kind"],
         "converged": bool(run["converged"]),
         "status": run["status"],
@@ -28,6 +43,10 @@ def summary_header(meta: dict, run: dict, time: float | None) -> dict:
         "drift": None if drift is None else
         {"iteration": int(drift[0]), "window": int(drift[1]), "value": float(drift[2])},
     }
+    if not s["converged"]:
+        s["message"] = (f"{status_label(s['status'], s['iterations'], time)}: not a converged solution "
+                        f"(run: {run['message']})")
+    return s
 
 
 def write_summary(case: Path, s: dict) -> None:

@@ -21,7 +21,7 @@ from .channel import convergence_figure  # noqa: E402
 from .foamdata import CellData, read_latest, read_time  # noqa: E402
 from .logs import COUPLED_CONVERGENCE, VESSEL_CONVERGENCE  # noqa: E402
 from .plotting import finish_depth  # noqa: E402
-from .summary import summary_header, write_summary  # noqa: E402
+from .summary import status_label, summary_header, write_summary  # noqa: E402
 
 _PORT = re.compile(r"^Port (\S+): solid (\S+) liquid (\S+)")
 _SOURCES = re.compile(r"^Port sources: solid (\S+) liquid (\S+)")
@@ -225,7 +225,7 @@ def vessel_figures(case: Path, s: dict, data: CellData) -> list[str]:
         label += f"\n$\\phi$ = {par['phi']:g}°, $\\phi_w$ = {par['phi_wall']:g}°, $d_0$ = {par['d0']:g} 1/s"
     if not s.get("converged"):
         # a last iterate, not a solution: say so on every figure
-        label += f"\nNOT CONVERGED, iteration {s.get('iterations')}"
+        label += f"\n{status_label(s['status'], s['iterations'], s['time'])}"
     files = []
     c = data.centres
 

@@ -2,7 +2,9 @@
 # Idempotent set-up on Debian 12: everything foamgran needs, nothing twice.
 #  1. Debian packages: openfoam (runtime, v1912), g++/make/dpkg-dev (build),
 #     python3-venv, libmumps-seq-dev + python3-dev + libopenblas0-serial (the
-#     coupled solver's MUMPS LU), petsc-dev (the Newton solver's SNES); a deb-src entry so `apt-get source openfoam` works.
+#     coupled solver's MUMPS LU), petsc-dev (the Newton solver's SNES),
+#     chromium (the test that renders the study's report.html headless); a
+#     deb-src entry so `apt-get source openfoam` works.
 #  2. OpenFOAM's source package of the installed version (headers, wmake),
 #     unpacked under ~/.cache/foamgran/src (done by `foamgran build`).
 #  3. The virtual environment .venv with foamgran (editable) and its tests.
@@ -54,6 +56,8 @@ python3 -c 'import ensurepip, venv' >/dev/null 2>&1 || need+=(python3-venv)
 [ -d /usr/lib/x86_64-linux-gnu/openblas-serial ] || need+=(libopenblas0-serial)
 # the OpenFOAM Newton solver: PETSc 3.18 (MUMPS, hypre, SuperLU_dist) on the same OpenMPI
 [ -e /usr/lib/petsc/include/petscversion.h ] || need+=(petsc-dev)
+# headless Chromium: tests/test_report_render.py opens report.html as a browser would
+command -v chromium >/dev/null 2>&1 || need+=(chromium)
 
 # `apt-get source` needs a deb-src line for Debian's main archive
 if ! grep -RqsE '^(deb-src|Types:.*deb-src)' /etc/apt/sources.list /etc/apt/sources.list.d/; then

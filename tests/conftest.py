@@ -68,6 +68,15 @@ def build():
     return toolchain.ensure_built()
 
 
+@pytest.fixture(scope="session")
+def study(build, tmp_path_factory):
+    """(OUTDIR, exit code, study.json) of one `foamgran study paper --quick`
+    run, shared by every test file that reads the study or its report."""
+    out = tmp_path_factory.mktemp("study")
+    rc = cli("study", "paper", out, "--quick", "--jobs", "2")[0]
+    return out, rc, json.loads((out / "study.json").read_text())
+
+
 def _spec_key(kind: str, flags: dict) -> tuple[str, str]:
     """(kind, the filled-in spec as JSON): the flags' spec after the defaults
     are filled in, so that two flag sets naming the same case share one run.

@@ -12,13 +12,6 @@ from conftest import assert_continuity, cli
 pytestmark = pytest.mark.solver
 
 
-@pytest.fixture(scope="module")
-def study(build, tmp_path_factory):
-    out = tmp_path_factory.mktemp("study")
-    rc = cli("study", "paper", out, "--quick", "--jobs", "2")[0]
-    return out, rc, json.loads((out / "study.json").read_text())
-
-
 def test_study_writes_report_and_json(study):
     out, rc, s = study
     html = (out / "report.html").read_text()

@@ -13,6 +13,7 @@ from itertools import pairwise
 import numpy as np
 
 from ..post.janssen import G
+from .numfmt import sig
 
 RHO = 1132.4
 
@@ -52,12 +53,12 @@ def channel_claims(runs: dict[str, dict]) -> list[dict]:
     s0 = runs.get("channel_D2_phi0")
     if s0:
         r = s0["derived"]["profile_min_over_max"]
-        rows.append(_row("phi = 0: flat velocity profile (pure slip)", "flat", f"min/max = {r:.4f}", f"{1 - r:.2%}",
+        rows.append(_row("phi = 0: flat velocity profile (pure slip)", "flat", f"min/max = {sig(r)}", f"{1 - r:.2%}",
                          r > 0.95, "min/max across > 0.95", _basis(runs, "channel_D2_phi0")))
         cl = s0["centerline"]
         pb = cl["P_Pa"][-1]
         rows.append(_row("phi = 0: hydrostatic P, 1.3e5 Pa at 12 m", "1.3e5 Pa",
-                         f"{pb:.4g} Pa at {cl['depth_m'][-1]:.3g} m", f"{pb / 1.3e5 - 1:+.1%}",
+                         f"{sig(pb)} Pa at {sig(cl['depth_m'][-1])} m", f"{pb / 1.3e5 - 1:+.1%}",
                          abs(_interp(cl["depth_m"], cl["P_Pa"], 10.0) / (RHO * G * 10) - 1) < 0.02,
                          "P(10 m) within 2 % of rho g z", _basis(runs, "channel_D2_phi0")))
     else:
@@ -66,7 +67,7 @@ def channel_claims(runs: dict[str, dict]) -> list[dict]:
     if d1 and d3:
         p1 = _interp(d1["centerline"]["depth_m"], d1["centerline"]["P_Pa"], 9.0)
         p3 = _interp(d3["centerline"]["depth_m"], d3["centerline"]["P_Pa"], 9.0)
-        rows.append(_row("saturated P proportional to D (phi = 30)", "P(D=3)/P(D=1) = 3", f"{p3 / p1:.3f} (at 9 m)",
+        rows.append(_row("saturated P proportional to D (phi = 30)", "P(D=3)/P(D=1) = 3", f"{sig(p3 / p1)} (at 9 m)",
                          f"{p3 / p1 / 3 - 1:+.1%}", abs(p3 / p1 / 3 - 1) <= 0.10, "ratio within 3 +/- 10 %",
                          _basis(runs, "channel_D1_phi30", "channel_D3_phi30")))
     else:
@@ -105,7 +106,7 @@ def vessel_claims(runs: dict[str, dict], grid: dict | None) -> list[dict]:
         a = c2["axial"]
         top, bot = a["P_Pa"][0], a["P_Pa"][-1]
         rows.append(_row("case 2: P at mid-radius rises ~linearly from ~0 to 1.8e4 Pa", "0 -> 1.8e4 Pa",
-                         f"{top:.3g} -> {bot:.3g} Pa", f"{bot / 1.8e4 - 1:+.0%} at the bottom",
+                         f"{sig(top)} -> {sig(bot)} Pa", f"{bot / 1.8e4 - 1:+.0%} at the bottom",
                          abs(bot / 1.8e4 - 1) < 0.5, "bottom value within 50 % (order of magnitude)",
                          _basis(runs, "vessel_case2")))
         r1, r2 = _inlet_drop(c2, 3.0), _inlet_drop(c2, 5.0)
@@ -124,11 +125,11 @@ def vessel_claims(runs: dict[str, dict], grid: dict | None) -> list[dict]:
         a = c3["axial"]
         top, bot, mean = a["P_Pa"][0], a["P_Pa"][-1], float(np.mean(a["P_Pa"]))
         rows.append(_row("case 3: P nearly constant, 5e3 Pa top to 5.6e3 Pa bottom (~5.3e3 mean)", "5.3e3 Pa mean",
-                         f"{top:.3g} -> {bot:.3g} Pa, mean {mean:.3g}", f"{mean / 5.3e3 - 1:+.0%} (mean)",
+                         f"{sig(top)} -> {sig(bot)} Pa, mean {sig(mean)}", f"{mean / 5.3e3 - 1:+.0%} (mean)",
                          abs(mean / 5.3e3 - 1) < 0.2, "mean within 20 %", _basis(runs, "vessel_case3")))
         if c2:
             rows.append(_row("case 3 P far below case 2's", "5.6e3 vs 1.8e4 at the bottom",
-                             f"{bot:.3g} vs {c2['axial']['P_Pa'][-1]:.3g} Pa",
+                             f"{sig(bot)} vs {sig(c2['axial']['P_Pa'][-1])} Pa",
                              "-", bot < 0.5 * c2["axial"]["P_Pa"][-1], "case 3 bottom < half of case 2's",
                              _basis(runs, "vessel_case3", "vessel_case2")))
         r1, r2 = _inlet_drop(c3, 3.0), _inlet_drop(c3, 5.0)

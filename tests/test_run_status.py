@@ -89,15 +89,17 @@ def _written_times(folder: Path) -> list[int]:
     return [int(float(t)) for t in written(folder)]
 
 
-@pytest.mark.parametrize("signame,np_", [("SIGINT", 1), ("SIGTERM", 1), ("SIGTERM", 2)])
-def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys, signame, np_):
+@pytest.mark.parametrize("signame,np_,algorithm", [("SIGINT", 1, "simple"), ("SIGTERM", 1, "simple"),
+                                                    ("SIGTERM", 2, "simple"), ("SIGINT", 1, "newton"),
+                                                    ("SIGTERM", 2, "newton")])
+def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys, signame, np_, algorithm):
     import signal
     import subprocess
     import sys
     import time
 
     case = tmp_path / "c"
-    assert cli("setup", "channel", case, "--cells", "48x144", capsys=capsys)[0] == 0
+    assert cli("setup", "channel", case, "--cells", "48x144", "--algorithm", algorithm, capsys=capsys)[0] == 0
     _edit(case / "system" / "controlDict", r"^writeInterval\s+\d+;", "writeInterval   20;")
     # A user's Ctrl-C reaches a process whose SIGINT is at its default; a
     # suite started in the background (`cmd &` without job control) passes
@@ -128,7 +130,13 @@ def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys
     # iterate it got to, whole, and (parallel) that time is reconstructed
     # into the case, where post reads it and a second run goes on from it
     assert f"STOPPED at iteration {run['iterations']}" in log.read_text()
-    assert max(_written_times(case)) == max(_written_times(written)) == run["iterations"] > 20
+    # (Newton looks for the stop after every Newton step; SIMPLE has written
+    # its first time, 20, before the signal)
+    first = 20 if algorithm == "simple" else 0
+    assert max(_written_times(case)) == max(_written_times(written)) == run["iterations"] > first
+    if algorithm == "newton":
+        # the continuation steps converged before the stop are kept below it
+        assert len(_written_times(case)) >= 2
 
 
 def test_a_stop_file_left_behind_does_not_stop_the_next_run(build, tmp_path, capsys):

@@ -45,6 +45,16 @@ inline void notConverged(Time& runTime)
     runTime.writeNow();
 }
 
+//- A stop request (foamgran run's stop file through the abort function
+//  object, or the stop signal) ended the run between iterations: write the
+//  last iterate and say so
+inline void stopped(Time& runTime)
+{
+    Info<< nl << "STOPPED at iteration " << runTime.timeName()
+        << " on request; last iterate written" << nl << endl;
+    runTime.writeNow();
+}
+
 } // End namespace granularIteration
 } // End namespace Foam
 

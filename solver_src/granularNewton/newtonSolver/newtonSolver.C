@@ -142,6 +142,11 @@ PetscErrorCode snesConverged
         // (shown as DIVERGED_DTOL: no progress)
         *reason = SNES_DIVERGED_DTOL;
     }
+    if (!ok && s.stopRequested())
+    {
+        // (result::stopped tells it from the step limit)
+        *reason = SNES_DIVERGED_MAX_IT;
+    }
     return 0;
 }
 
@@ -208,6 +213,8 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
     stallCheck_(true),
     petsc_(new petscData),
     monitor_(),
+    stopCheck_(),
+    stopped_(false),
     optionsChecked_(false),
     nEvaluations_(0),
     lastLinearIts_(0)
@@ -681,6 +688,16 @@ bool Foam::newtonSolver::convergedAt(const double* F, label n)
 }
 
 
+bool Foam::newtonSolver::stopRequested()
+{
+    if (!stopped_ && stopCheck_)
+    {
+        stopped_ = stopCheck_();
+    }
+    return stopped_;
+}
+
+
 bool Foam::newtonSolver::stalled(const label it, const scalar fnorm)
 {
     if (it == 0)
@@ -866,10 +883,11 @@ Foam::newtonSolver::result Foam::newtonSolver::solve()
     newtonCheck(SNESGetLinearSolveIterations(p.snes, &lits));
     res.converged = reason > 0;
     res.stalled = (reason == SNES_DIVERGED_DTOL);
+    res.stopped = stopped_ && !res.converged;
     res.iterations = its;
     res.linearIterations = lits;
     res.residualEvaluations = nEvaluations_ - evals0;
-    res.reason = SNESConvergedReasons[reason];
+    res.reason = res.stopped ? "STOPPED_ON_REQUEST" : SNESConvergedReasons[reason];
     return res;
 }
 

@@ -66,6 +66,8 @@ public:
         bool converged = false;
         //- Failed by the stall test
         bool stalled = false;
+        //- Ended by a stop request (see setStopCheck)
+        bool stopped = false;
         label iterations = 0;
         label linearIterations = 0;
         label residualEvaluations = 0;
@@ -80,6 +82,9 @@ public:
     <
         void(label, scalar, const scalarList&, label)
     > monitorFunction;
+
+    //- Asked after every Newton step: whether the run is to stop now
+    typedef std::function<bool()> stopFunction;
 
     //- PETSc's state: defined in the .C only
     struct petscData;
@@ -124,6 +129,9 @@ private:
 
     monitorFunction monitor_;
 
+    stopFunction stopCheck_;
+    bool stopped_;
+
     //- The user's PETSc options have been checked for unused ones
     bool optionsChecked_;
 
@@ -150,6 +158,13 @@ public:
     void setMonitor(const monitorFunction& f)
     {
         monitor_ = f;
+    }
+
+    //- A solve ends, not converged and with result::stopped, at the first
+    //  Newton step after which f() is true (the same on every rank)
+    void setStopCheck(const stopFunction& f)
+    {
+        stopCheck_ = f;
     }
 
     //- Newton from the system's current state; the system holds the last
@@ -197,6 +212,7 @@ public:
         void monitor(label it, scalar fnorm);
         bool convergedAt(const double* F, label n);
         bool stalled(const label it, const scalar fnorm);
+        bool stopRequested();
 };
 
 } // End namespace Foam

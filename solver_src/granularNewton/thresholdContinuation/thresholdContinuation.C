@@ -24,6 +24,7 @@ Foam::thresholdContinuation::thresholdContinuation
     // Newton steps go on from the time started from
     steps_ = label(runTime.value() + 0.5);
 
+    solver_.setStopCheck([this]() { return stopRequested(); });
     solver_.setMonitor
     (
         [this]
@@ -58,6 +59,32 @@ void Foam::thresholdContinuation::writeStep()
 }
 
 
+bool Foam::thresholdContinuation::stopRequested()
+{
+    runTime_.functionObjects().execute();
+    const Time::stopAtControls at = runTime_.stopAt();
+    const bool stop =
+        at == Time::saWriteNow || at == Time::saNoWriteNow
+     || at == Time::saNextWrite;
+    return returnReduce(stop, orOp<bool>());
+}
+
+
+int Foam::thresholdContinuation::stop()
+{
+    runTime_.setTime
+    (
+        max(scalar(steps_), lastWritten_ + 1),
+        label(max(scalar(steps_), lastWritten_ + 1))
+    );
+    system_.prepareWrite();
+    granularIteration::stopped(runTime_);
+    // (the abort function object removes its stop file)
+    runTime_.functionObjects().end();
+    return 0;
+}
+
+
 int Foam::thresholdContinuation::run()
 {
     const scalar target = system_.threshold();
@@ -88,6 +115,10 @@ int Foam::thresholdContinuation::run()
         // Plain Newton (nothing to back off to)
         solver_.checkStall(false);
         const newtonSolver::result res = solveOnce(0);
+        if (res.stopped)
+        {
+            return stop();
+        }
         runTime_.setTime(max(scalar(steps_), lastWritten_ + 1), steps_);
         if (res.converged)
         {
@@ -194,6 +225,10 @@ int Foam::thresholdContinuation::run()
         solver_.checkStall(saved.empty() || lastConverged);
         const newtonSolver::result res = solveOnce(d0);
         ++nSolves;
+        if (res.stopped)
+        {
+            return stop();
+        }
         lastConverged = res.converged;
 
         if (res.converged)

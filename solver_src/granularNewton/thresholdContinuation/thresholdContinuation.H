@@ -25,7 +25,9 @@ Description
             linear = <iterations> (tolerances ..)
     and per continuation step "Threshold continuation: d0 = <d0>"; ends
     with the markers of iterationMarkers.H: CONVERGED (exit 0), NOT
-    CONVERGED (the Newton step budget; exit 0) or DIVERGED (exit 3).
+    CONVERGED (the Newton step budget; exit 0), DIVERGED (exit 3) or
+    STOPPED (a stop request, looked for after every Newton step: the last
+    iterate is written as the time of the Newton steps so far; exit 0).
 
     Pseudo-arclength continuation is not needed for the channel (its branch
     in d0 does not turn); the vessel will add it here.
@@ -73,6 +75,14 @@ class thresholdContinuation
 
     //- Write the current state as a time folder named by steps_
     void writeStep();
+
+    //- A stop request: controlDict's abort function object (foamgran
+    //  run's stop file; the master looks, every rank is told) or the stop
+    //  signal (stopAtWriteNowSignal), either of which sets Time's stopAt
+    bool stopRequested();
+
+    //- End a run stopped on request: write the last iterate; exit code 0
+    int stop();
 
 public:
 

@@ -84,37 +84,6 @@ int checkResidual
 } // End anonymous namespace
 
 
-int Foam::granularNewton::checkChannel
-(
-    Time& runTime,
-    volVectorField& U,
-    volScalarField& P_rgh,
-    volScalarField& P,
-    volScalarField& eta,
-    surfaceScalarField& phi,
-    granularRheology& rheology,
-    const dimensionedScalar& rho,
-    const volScalarField& gh
-)
-{
-    const dictionary newtonDict
-    (
-        U.mesh().solutionDict().subOrEmptyDict("Newton")
-    );
-    newtonSolver::initialise();
-    {
-        channelNewtonSystem system
-        (
-            U, P_rgh, P, eta, phi, rheology, rho, gh, newtonDict
-        );
-        newtonSolver solver(system, newtonDict);
-        solver.checkSetup();
-    }
-    newtonSolver::finalise();
-    return 0;
-}
-
-
 int Foam::granularNewton::solveChannel
 (
     Time& runTime,
@@ -125,7 +94,8 @@ int Foam::granularNewton::solveChannel
     surfaceScalarField& phi,
     granularRheology& rheology,
     const dimensionedScalar& rho,
-    const volScalarField& gh
+    const volScalarField& gh,
+    const bool checkSettings
 )
 {
     const dictionary newtonDict
@@ -135,9 +105,20 @@ int Foam::granularNewton::solveChannel
 
     // check residual: the residual of the fields read (written as fields);
     // check jacobian: one Newton step with PETSc's -snes_test_jacobian
-    // (the coloured Jacobian against a full finite-difference one)
-    const word check(newtonDict.getOrDefault<word>("check", "none"));
-    if (check != "none" && check != "residual" && check != "jacobian")
+    // (the coloured Jacobian against a full finite-difference one);
+    // checkSettings: the PETSc solver built and one step taken, nothing
+    // written (an unused or rejected PETSc option ends it with exit 2)
+    const word check
+    (
+        checkSettings
+      ? word("settings")
+      : newtonDict.getOrDefault<word>("check", "none")
+    );
+    if
+    (
+        !checkSettings
+     && check != "none" && check != "residual" && check != "jacobian"
+    )
     {
         FatalIOErrorInFunction(newtonDict)
             << "Newton.check must be none, residual or jacobian, not "
@@ -151,7 +132,12 @@ int Foam::granularNewton::solveChannel
         (
             U, P_rgh, P, eta, phi, rheology, rho, gh, newtonDict
         );
-        if (check == "residual")
+        if (check == "settings")
+        {
+            newtonSolver solver(system, newtonDict);
+            solver.checkSetup();
+        }
+        else if (check == "residual")
         {
             rc = checkResidual(system, runTime, U, P_rgh, eta, phi, rho);
         }

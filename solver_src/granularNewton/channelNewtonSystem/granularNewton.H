@@ -23,25 +23,12 @@ namespace Foam
 namespace granularNewton
 {
 
-//- Check the channel's Newton settings without solving: build the PETSc
-//  solver from the Newton dictionary, the Jacobian of the current fields
-//  and its factorisation; returns 0, or ends the process with exit code 2
-//  on bad input (an unknown PETSc option or solver name)
-int checkChannel
-(
-    Time& runTime,
-    volVectorField& U,
-    volScalarField& P_rgh,
-    volScalarField& P,
-    volScalarField& eta,
-    surfaceScalarField& phi,
-    granularRheology& rheology,
-    const dimensionedScalar& rho,
-    const volScalarField& gh
-);
-
 //- The channel's steady problem by Newton (with the continuation in d0
-//  for a regularised rheology); returns the exit code (0; 3 DIVERGED)
+//  for a regularised rheology); returns the exit code (0; 3 DIVERGED).
+//  checkSettings: only build the PETSc solver from the Newton dictionary
+//  and take one step from the current fields, writing nothing; returns 0,
+//  or ends the process with exit code 2 on bad input (a PETSc option
+//  unused or rejected, e.g. an unknown solver name)
 int solveChannel
 (
     Time& runTime,
@@ -52,7 +39,8 @@ int solveChannel
     surfaceScalarField& phi,
     granularRheology& rheology,
     const dimensionedScalar& rho,
-    const volScalarField& gh
+    const volScalarField& gh,
+    const bool checkSettings = false
 );
 
 } // End namespace granularNewton

@@ -18,22 +18,13 @@ Foam::channelAlgorithms::Newton::Newton(const channelFields& fields)
 {}
 
 
-int Foam::channelAlgorithms::Newton::check()
-{
-    const channelFields& f = fields_;
-    return granularNewton::checkChannel
-    (
-        f.runTime, f.U, f.P_rgh, f.P, f.eta, f.phi, f.rheology, f.rho, f.gh
-    );
-}
-
-
-int Foam::channelAlgorithms::Newton::solve()
+int Foam::channelAlgorithms::Newton::run(const bool checkSettings)
 {
     const channelFields& f = fields_;
     return granularNewton::solveChannel
     (
-        f.runTime, f.U, f.P_rgh, f.P, f.eta, f.phi, f.rheology, f.rho, f.gh
+        f.runTime, f.U, f.P_rgh, f.P, f.eta, f.phi, f.rheology, f.rho, f.gh,
+        checkSettings
     );
 }
 

@@ -34,6 +34,9 @@ class Newton
 :
     public channelAlgorithm
 {
+    //- granularNewton's channel run, or only the check of its settings
+    int run(const bool checkSettings);
+
 public:
 
     TypeName("Newton");
@@ -42,9 +45,15 @@ public:
 
     virtual ~Newton() = default;
 
-    virtual int check();
+    virtual int check()
+    {
+        return run(true);
+    }
 
-    virtual int solve();
+    virtual int solve()
+    {
+        return run(false);
+    }
 };
 
 } // End namespace channelAlgorithms

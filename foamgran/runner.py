@@ -243,7 +243,7 @@ def run_case(case: Path, np: int = 1, show_progress: bool = True) -> RunResult:
     elif marker == "not_converged":
         status, msg = "not_converged", f"not converged after {it} iterations{since}; last iteration written"
     elif marker == "stopped":
-        status, msg = "interrupted", f"stopped by a signal at iteration {it}; last iterate written"
+        status, msg = "interrupted", f"stopped on request at iteration {it}; last iterate written"
     elif marker == "diverged" or rc == 3:
         status, msg = "diverged", (f"diverged ({detail}); log {logf.name} and last good time "
                                    f"{latest_time(case)} kept{unreconstructed}")

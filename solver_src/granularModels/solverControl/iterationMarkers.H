@@ -25,17 +25,18 @@ inline void converged(Time& runTime)
     runTime.printExecutionTime(Info);
 }
 
-//- The iteration cap was reached first, or a stop signal ended the loop
-//  early (controlDict OptimisationSwitches stopAtWriteNowSignal): write the
-//  last iterate and say which
+//- The iteration cap was reached first, or a stop request ended the loop
+//  early (foamgran run's stop file through controlDict's abort function
+//  object, or OptimisationSwitches stopAtWriteNowSignal): write the last
+//  iterate and say which
 inline void notConverged(Time& runTime)
 {
-    // (a stop signal sets endTime to the current time: compare with the cap)
+    // (a stop request sets endTime to the current time: compare with the cap)
     const scalar cap(runTime.controlDict().get<scalar>("endTime"));
     if (runTime.value() < cap - 0.5*runTime.deltaTValue())
     {
         Info<< nl << "STOPPED at iteration " << runTime.timeName()
-            << " by a signal; last iterate written" << nl << endl;
+            << " on request; last iterate written" << nl << endl;
     }
     else
     {

@@ -137,6 +137,21 @@ def test_interrupted_run_keeps_log_and_last_written_time(build, tmp_path, capsys
     if algorithm == "newton":
         # the continuation steps converged before the stop are kept below it
         assert len(_written_times(case)) >= 2
+    if algorithm == "newton" and np_ == 1:
+        # a second run goes on from the stopped iterate (a new continuation
+        # from it) to the answer: P at 9 m within 0.5 % of the slab law
+        import numpy as np
+
+        from foamgran.post.janssen import janssen_pressure
+
+        stopped_at = run["iterations"]
+        assert cli("run", case, "--quiet", capsys=capsys)[0] == 0
+        assert cli("post", case, capsys=capsys)[0] == 0
+        s = json.loads((case / "post" / "summary.json").read_text())
+        assert s["converged"] is True and s["iterations"] > stopped_at
+        cl = s["centerline"]
+        p9 = float(np.interp(9.0, cl["depth_m"], cl["P_Pa"]))
+        assert p9 == pytest.approx(float(janssen_pressure(np.array([9.0]), 2.0, 30.0, 1132.4)[0]), rel=5e-3)
 
 
 def test_a_stop_file_left_behind_does_not_stop_the_next_run(build, tmp_path, capsys):

@@ -10,6 +10,8 @@ Description
 #define granularIterationMarkers_H
 
 #include "Time.H"
+#include "error.H"
+#include "UPstream.H"
 
 namespace Foam
 {
@@ -25,6 +27,16 @@ inline void converged(Time& runTime)
     runTime.printExecutionTime(Info);
 }
 
+//- A stop request (foamgran run's stop file through the abort function
+//  object, or the stop signal) ended the run between iterations: write the
+//  last iterate and say so
+inline void stopped(Time& runTime)
+{
+    Info<< nl << "STOPPED at iteration " << runTime.timeName()
+        << " on request; last iterate written" << nl << endl;
+    runTime.writeNow();
+}
+
 //- The iteration cap was reached first, or a stop request ended the loop
 //  early (foamgran run's stop file through controlDict's abort function
 //  object, or OptimisationSwitches stopAtWriteNowSignal): write the last
@@ -35,25 +47,22 @@ inline void notConverged(Time& runTime)
     const scalar cap(runTime.controlDict().get<scalar>("endTime"));
     if (runTime.value() < cap - 0.5*runTime.deltaTValue())
     {
-        Info<< nl << "STOPPED at iteration " << runTime.timeName()
-            << " on request; last iterate written" << nl << endl;
+        stopped(runTime);
+        return;
     }
-    else
-    {
-        Info<< nl << "NOT CONVERGED: iteration limit "
-            << runTime.timeName() << " reached" << nl << endl;
-    }
+    Info<< nl << "NOT CONVERGED: iteration limit "
+        << runTime.timeName() << " reached" << nl << endl;
     runTime.writeNow();
 }
 
-//- A stop request (foamgran run's stop file through the abort function
-//  object, or the stop signal) ended the run between iterations: write the
-//  last iterate and say so
-inline void stopped(Time& runTime)
+//- Bad input in the case's dictionaries, the message already in
+//  FatalIOError: write it as FatalIOError writes it and end with exit
+//  code 2 (IOerror::exit ignores the code it is given: v1912 ends with
+//  ::exit(1)). A solver that started PETSc finalises it first.
+inline void exitBadInput()
 {
-    Info<< nl << "STOPPED at iteration " << runTime.timeName()
-        << " on request; last iterate written" << nl << endl;
-    runTime.writeNow();
+    Perr<< nl << FatalIOError << nl << "FOAM exiting" << nl << endl;
+    UPstream::exit(2);
 }
 
 } // End namespace granularIteration

@@ -10,6 +10,7 @@
 #include "HashSet.H"
 #include "Map.H"
 #include "sigFpe.H"
+#include "iterationMarkers.H"
 
 #include <sstream>
 
@@ -45,8 +46,7 @@ namespace
     } while (false)
 
 // An error of PETSc on the user's options (an unknown type or solver
-// name) is bad input: one line, the way FatalIOError writes it, exit 2.
-// (IOerror::exit ignores the code it is given: v1912 ends with ::exit(1).)
+// name) is bad input: one line, exit code 2
 void badPetscInput(const Foam::dictionary& dict, const PetscErrorCode ierr)
 {
     const char* text = nullptr;
@@ -63,10 +63,8 @@ void badPetscInput(const Foam::dictionary& dict, const PetscErrorCode ierr)
     FatalIOErrorInFunction(dict)
         << "Newton.petsc: PETSc rejected the options: " << msg.c_str()
         << "; correct them in system/fvSolution";
-    Foam::Perr<< Foam::nl << Foam::FatalIOError << Foam::nl
-        << "FOAM exiting" << Foam::nl << Foam::endl;
     Foam::newtonSolver::finalise();
-    Foam::UPstream::exit(2);
+    Foam::granularIteration::exitBadInput();
 }
 
 // A PETSc call that reads the user's options: its error is bad input
@@ -205,8 +203,6 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
         dict.getOrDefault<label>("rebuildLinearIterations", 10)
     ),
     lastRebuild_(0),
-    rebuildAtStart_(dict.getOrDefault<bool>("rebuildAtStart", true)),
-    jacobianBuilt_(false),
     stallSteps_(dict.getOrDefault<label>("stallSteps", 2)),
     stallRatio_(dict.getOrDefault<scalar>("stallRatio", 0.5)),
     fnorm0_(0),
@@ -768,17 +764,13 @@ void Foam::newtonSolver::checkOptionsUsed()
     newtonCheck(PetscOptionsLeftRestore(nullptr, &n, &names, &values));
     if (!unused.empty())
     {
-        // bad input: exit code 2. IOerror::exit ignores the code it is
-        // given (v1912 ends with ::exit(1)), so the error is written as
-        // FatalIOError writes it and the process ends through PETSc's and
-        // MPI's own exits
+        // bad input: exit code 2
         FatalIOErrorInFunction(dict_)
             << "Newton.petsc: PETSc did not use the option(s) "
             << unused << " (unknown, or not for the chosen solver types);"
             << " correct or remove them in system/fvSolution";
-        Perr<< nl << FatalIOError << nl << "FOAM exiting" << nl << endl;
         finalise();
-        UPstream::exit(2);
+        granularIteration::exitBadInput();
     }
 }
 
@@ -789,12 +781,9 @@ void Foam::newtonSolver::checkSetup()
     // the way (the factorisation's at its set-up, the viewers' at the
     // solve's end)
     petscData& p = *petsc_;
-    const bool stall = stallCheck_;
-    stallCheck_ = false;
     newtonCheck(SNESSetTolerances(p.snes, 0, 0, 0, 1, 1000000000));
     const result res = solve();
     newtonCheck(SNESSetTolerances(p.snes, 0, 0, 0, maxIter_, 1000000000));
-    stallCheck_ = stall;
     Info<< "Newton: settings checked (one step: " << res.linearIterations
         << " linear iterations, " << res.reason.c_str() << ")" << endl;
 }
@@ -827,17 +816,8 @@ Foam::newtonSolver::result Foam::newtonSolver::solve()
 
     lastLinearIts_ = 0;
     const label evals0 = nEvaluations_;
-    // a new solve (a new d0) starts from a fresh Jacobian, or (rebuildAt
-    // Start no) from the last solve's until a step's GMRES says otherwise
-    if (rebuildAtStart_ || !jacobianBuilt_)
-    {
-        newtonCheck(SNESSetLagJacobian(p.snes, -2));
-        jacobianBuilt_ = true;
-    }
-    else
-    {
-        newtonCheck(SNESSetLagJacobian(p.snes, -1));
-    }
+    // a new solve (a new d0) starts from a fresh Jacobian
+    newtonCheck(SNESSetLagJacobian(p.snes, -2));
     lastRebuild_ = 0;
     // PETSc's line search and factorisations are not written for trapped
     // floating-point exceptions: a NaN residual is a failed step there

@@ -114,8 +114,6 @@ private:
     label lagJacobian_;
     label rebuildLinearIts_;
     label lastRebuild_;
-    bool rebuildAtStart_;
-    bool jacobianBuilt_;
 
     //- A solve fails when after stallSteps_ steps |F| is still above
     //  stallRatio_ times its start (0 = never): there the line search is

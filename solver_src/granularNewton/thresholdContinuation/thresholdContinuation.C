@@ -51,7 +51,7 @@ Foam::thresholdContinuation::thresholdContinuation
 
 void Foam::thresholdContinuation::writeStep()
 {
-    const scalar t = max(scalar(steps_), lastWritten_ + 1);
+    const scalar t = stepTime();
     runTime_.setTime(t, label(t));
     system_.prepareWrite();
     runTime_.writeNow();
@@ -72,11 +72,8 @@ bool Foam::thresholdContinuation::stopRequested()
 
 int Foam::thresholdContinuation::stop()
 {
-    runTime_.setTime
-    (
-        max(scalar(steps_), lastWritten_ + 1),
-        label(max(scalar(steps_), lastWritten_ + 1))
-    );
+    const scalar t = stepTime();
+    runTime_.setTime(t, label(t));
     system_.prepareWrite();
     granularIteration::stopped(runTime_);
     // (the abort function object removes its stop file)
@@ -119,7 +116,7 @@ int Foam::thresholdContinuation::run()
         {
             return stop();
         }
-        runTime_.setTime(max(scalar(steps_), lastWritten_ + 1), steps_);
+        runTime_.setTime(stepTime(), steps_);
         if (res.converged)
         {
             system_.prepareWrite();

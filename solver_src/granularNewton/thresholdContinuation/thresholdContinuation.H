@@ -73,6 +73,13 @@ class thresholdContinuation
     //- Time value of the last written step
     scalar lastWritten_;
 
+    //- The time a step is written at: the Newton steps so far, after the
+    //  last written time
+    scalar stepTime() const
+    {
+        return max(scalar(steps_), lastWritten_ + 1);
+    }
+
     //- Write the current state as a time folder named by steps_
     void writeStep();
 

@@ -1,4 +1,5 @@
 #include "channelAlgorithm.H"
+#include "iterationMarkers.H"
 
 namespace Foam
 {
@@ -18,13 +19,11 @@ Foam::autoPtr<Foam::channelAlgorithm> Foam::channelAlgorithm::New
     auto cstrIter = fieldsConstructorTablePtr_->cfind(name);
     if (!cstrIter.found())
     {
-        // bad input: exit code 2 (v1912's IOerror::exit always ends with 1)
         FatalIOErrorInFunction(dict)
             << "algorithm " << name << " is unknown; give one of "
             << fieldsConstructorTablePtr_->sortedToc()
             << " in system/fvSolution";
-        Perr<< nl << FatalIOError << nl << "FOAM exiting" << nl << endl;
-        UPstream::exit(2);
+        granularIteration::exitBadInput();
     }
 
     Info<< "Steady algorithm: " << name << nl << endl;

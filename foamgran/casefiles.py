@@ -44,11 +44,15 @@ def check_destination(case: Path, force: bool) -> None:
         raise UserError(f"CASE: parent folder {parent} does not exist; create it first")
 
 
+def run_logged(cmd: list[str], cwd: Path, env: dict[str, str], log_name: str) -> int:
+    """Run an OpenFOAM program in cwd, its output to cwd/log_name; its exit code."""
+    with open(cwd / log_name, "w") as log:
+        return subprocess.run(cmd, cwd=cwd, env=env, stdout=log, stderr=subprocess.STDOUT).returncode
+
+
 def run_utility(cmd: list[str], cwd: Path, env: dict[str, str], log_name: str) -> None:
     """Run an OpenFOAM utility, logging to cwd/log_name; UserError on failure."""
-    with open(cwd / log_name, "w") as log:
-        r = subprocess.run(cmd, cwd=cwd, env=env, stdout=log, stderr=subprocess.STDOUT)
-    if r.returncode != 0:
+    if run_logged(cmd, cwd, env, log_name) != 0:
         tail = (cwd / log_name).read_text(errors="replace").strip().splitlines()[-3:]
         raise UserError(f"{cmd[0]} failed: {' '.join(t.strip() for t in tail)[:300]}; log in {cwd / log_name}")
 

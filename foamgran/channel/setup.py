@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import subprocess
 from pathlib import Path
 
 from .. import toolchain
-from ..casefiles import create_case, render_tree, run_utility
+from ..casefiles import create_case, render_tree, run_logged, run_utility
 from ..errors import UserError
 from ..paths import TEMPLATES_DIR
 from .spec import ChannelSpec, template_context
@@ -36,15 +35,14 @@ def check_settings(case: Path, env: dict[str, str]) -> None:
     log.checkSettings. An option PETSc does not know or use, or an unknown
     solver name, is a UserError naming --petsc."""
     log = case / "log.checkSettings"
-    with open(log, "w") as f:
-        r = subprocess.run([SOLVER, "-checkSettings"], cwd=case, env=env, stdout=f, stderr=subprocess.STDOUT)
-    if r.returncode == 0:
+    rc = run_logged([SOLVER, "-checkSettings"], case, env, log.name)
+    if rc == 0:
         return
     lines = [ln.strip() for ln in log.read_text(errors="replace").splitlines()]
     fatal = next((i for i, ln in enumerate(lines) if "FOAM FATAL" in ln), None)
     detail = next((ln for ln in lines[fatal + 1:] if ln), "") if fatal is not None else ""
-    if r.returncode == 2 and detail.startswith("Newton.petsc: "):
+    if rc == 2 and detail.startswith("Newton.petsc: "):
         what = detail.removeprefix("Newton.petsc: ").split("; correct")[0]
         raise UserError(f"--petsc: {what}; correct or remove that --petsc option")
-    raise UserError(f"{SOLVER} -checkSettings failed (exit {r.returncode}): {detail or 'see its log'}; "
+    raise UserError(f"{SOLVER} -checkSettings failed (exit {rc}): {detail or 'see its log'}; "
                     f"log in {log}")

@@ -76,6 +76,9 @@ def _parser() -> argparse.ArgumentParser:
                     "case 3's first stage converges with Picard steps on 45x103 and, with fixed source zones, on "
                     "72x164; docs/notebook/2026-12-19-wall-cell-shear-coupled-first-stage.md)")
     ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
+    ve.add_argument("--algorithm", metavar="NAME",
+                    help="granularTwoPhaseFoam's algorithm: simple (default: the SIMPLE outer iteration) | newton "
+                    "(Newton on PETSc: case 2 on every grid; case 3's d0 continuation stops near 0.045 1/s)")
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
     ve.add_argument("--map-from", metavar="CASE", type=Path,
                     help="start from the fields of this vessel case (latest time, or CASE/TIME) on any grid")
@@ -122,7 +125,7 @@ def _setup_spec(a: argparse.Namespace) -> ChannelSpec | VesselSpec:
     return vessel_spec_from_args(a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid, config=a.config, d0=a.d0,
                                  max_iterations=a.max_iterations, regularisation=a.regularisation, map_from=a.map_from,
                                  eta_interpolation=a.eta_interpolation, solver=a.solver,
-                                 wall_cell_shear=a.wall_cell_shear)
+                                 wall_cell_shear=a.wall_cell_shear, algorithm=a.algorithm)
 
 
 def _cmd_setup(a: argparse.Namespace) -> int:

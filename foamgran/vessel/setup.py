@@ -43,9 +43,15 @@ from .solver_values import solver_template_values
 SOLVER = "granularTwoPhaseFoam"
 # --solver: OpenFOAM's solver (default) or foamgran.coupled's Newton solver, on the same case files
 SOLVERS = (SOLVER, "coupled")
+# granularTwoPhaseFoam's steady algorithm (system/fvSolution `algorithm`): the SIMPLE outer
+# iteration, or Newton on PETSc (granularNewton's vesselNewtonSystem)
+ALGORITHMS = ("simple", "newton")
+ALGORITHM_WORDS = {"simple": "SIMPLE", "newton": "Newton"}
 # Why each number below is what it is: docs/notebook/2026-12-23-vessel-setup-constants.md
 COUPLED_MAX_ITERATIONS = 5000  # Newton iterations, all stages: ~20x what 18x41 case 3 takes (~230)
 COUPLED_CONVERGED_GRID = (36, 82)  # finest coupled case 3 converged without source zones; finer: a note
+# smallest d0 the Newton algorithm's continuation has converged at on case 3 (18x41, 2026-12-24)
+NEWTON_MC_REACHED_D0 = 0.045  # 1/s
 COUPLED_FIRST_D0 = 0.1  # 1/s: coupled case 3's first stage; a smaller d0 follows by arclength (folds)
 DEFAULT_GRID = (36, 82)
 NU_S = 1e-3  # case 2 solid kinematic viscosity [m^2/s] (paper)
@@ -131,6 +137,7 @@ class VesselSpec:
     eta_interpolation: str = "linear"  # of r_s eta to the faces in the solid Laplacian: linear | harmonic
     solver: str = SOLVER  # granularTwoPhaseFoam | coupled (SOLVERS)
     wall_cell_shear: str = WALL_CELL_SHEARS[0]  # coupled: with-slip | without-slip (params.WALL_CELL_SHEARS)
+    algorithm: str = "simple"  # granularTwoPhaseFoam: simple | newton (ALGORITHMS)
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -163,6 +170,7 @@ def vessel_spec_from_args(
     eta_interpolation: str | None = None,
     solver: str | None = None,
     wall_cell_shear: str | None = None,
+    algorithm: str | None = None,
 ) -> VesselSpec:
     """Validated spec from CLI values (None = default); UserError names the flag or field.
     The coupled solver's defaults differ: the smooth regularisation (its arclength
@@ -189,6 +197,10 @@ def vessel_spec_from_args(
     eta_int = parse_eta_interpolation("--eta-interpolation",
                                       "harmonic" if mc_coupled and eta_interpolation is None else eta_interpolation)
     shear = parse_wall_cell_shear("--wall-cell-shear", wall_cell_shear)
+    alg = parse_choice("--algorithm", algorithm, ALGORITHMS, "an algorithm", " or ".join(ALGORITHMS))
+    if coupled and alg != "simple":
+        raise UserError("--algorithm: the coupled solver has its own Newton method; drop --algorithm or use "
+                        "--solver granularTwoPhaseFoam")
     if coupled:
         _check_coupled(p.rheology, dd, reg, map_from)
     elif wall_cell_shear is not None:
@@ -207,12 +219,13 @@ def vessel_spec_from_args(
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports
     start = mapped_start(map_from, cfg.to_dict()) if map_from is not None else None
     note = (coupled_grid_note(p.rheology, nr, nz, _zoned(cfg)) if coupled
+            else newton_note(p.rheology, dd) if alg == "newton"
             else fine_grid_note(p.rheology, dd, nr, nz, cap))
     for w in warnings + ([note] if note else []):
         print(w, file=sys.stderr)
     return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start,
                       eta_int,
-                      slv, shear)
+                      slv, shear, alg)
 
 
 def _zoned(cfg: VesselConfig) -> bool:
@@ -258,12 +271,23 @@ def fine_grid_note(rheology: str, d0: float, nr: int, nz: int, cap: int) -> str 
             f"--solver coupled reaches d0 = 1e-5 up to 72x164 (docs/results.md, \"Vessel case 3 speed\")")
 
 
+def newton_note(rheology: str, d0: float) -> str | None:
+    """One line for a Mohr-Coulomb vessel on the Newton algorithm, whose d0
+    continuation has not reached the paper's d0 (None for a viscous one)."""
+    if rheology != "MohrCoulomb" or d0 >= NEWTON_MC_REACHED_D0:
+        return None
+    return (f"note: the Newton algorithm's d0 continuation of a Mohr-Coulomb vessel has not got below "
+            f"d0 = {NEWTON_MC_REACHED_D0:g} 1/s (18x41: DIVERGED there, the last converged step kept); for "
+            f"d0 = {d0:g} expect that, or use --solver coupled (docs/results.md, \"Vessel on Newton\")")
+
+
 def template_context(spec: VesselSpec) -> dict[str, Any]:
     """jinja2 variables for the whole of templates/vessel (without the build paths)."""
     ctx = vessel_mesh_context(spec.config, spec.nr, spec.nz)
     physics = {"rheology": spec.rheology, "phi": spec.phi, "phi_wall": spec.phi_wall, "nu_s": spec.nu_s, "d0": spec.d0,
                "regularisation": spec.regularisation, "max_iterations": spec.max_iterations,
-               "eta_interpolation": spec.eta_interpolation, "solver": spec.solver}
+               "eta_interpolation": spec.eta_interpolation, "solver": spec.solver,
+               "algorithm_word": ALGORITHM_WORDS[spec.algorithm]}
     if spec.eta_interpolation == "harmonic":
         # the harmonic mean divides by eta, which is 0 in loose cells: a floor of
         # the liquor's viscosity (the loose chips are at least as viscous as it)

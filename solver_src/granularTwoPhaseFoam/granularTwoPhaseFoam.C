@@ -37,6 +37,7 @@ Description
 #include "outerAccelerator.H"
 #include "outerDamping.H"
 #include "iterationMarkers.H"
+#include "vesselNewton.H"
 
 #include <functional>
 
@@ -61,6 +62,36 @@ int main(int argc, char *argv[])
     #include "createSources.H"
     #include "createBedStressLevel.H"
     #include "createVelocityScale.H"
+
+    // algorithm Newton (system/fvSolution): the steady problem by Newton
+    // on PETSc (granularNewton's vesselNewtonSystem) instead of the loop
+    const word algorithm
+    (
+        mesh.solutionDict().getOrDefault<word>("algorithm", "SIMPLE")
+    );
+    if (algorithm == "Newton")
+    {
+        const vesselFields fields
+        {
+            runTime, alphaS, alphaF, Us, Uf, phiS, phiF, p_rgh, p, P, Pi,
+            eta, K, rheology(), eos(), drag(), rhoS, rhoF, muF, etaMin, g, gh,
+            sF, UIn, solidTranspose, solidVolumeStress, dischargePatches,
+            liquidPorts, alphaFixedPatch, inletLoad, Uref
+        };
+        const int rc = granularNewton::solveVessel(fields);
+        // (a failed run has ended the process with its exit code)
+        #include "faceFractions.H"
+        #include "massBalance.H"
+        #include "balanceReport.H"
+        Info<< "End\n" << endl;
+        return rc;
+    }
+    else if (algorithm != "SIMPLE")
+    {
+        FatalIOErrorInFunction(mesh.solutionDict())
+            << "algorithm " << algorithm << " is unknown; give SIMPLE or"
+            << " Newton" << exit(FatalIOError, 2);
+    }
     #include "createOuterControls.H"
     #include "startContinuation.H"
 

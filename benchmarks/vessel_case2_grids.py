@@ -1,7 +1,7 @@
 """paper-case2 (viscous vessel) on the grid study's grids: speed, and the grid convergence.
 
     .venv/bin/python benchmarks/vessel_case2_grids.py [--repeat 3] [--grids 18x41,36x82,54x123,72x164]
-        [--json benchmarks/vessel_case2_grids.json] > benchmarks/vessel_case2_grids.txt
+        [--algorithms simple,newton] [--json benchmarks/vessel_case2_grids.json] > benchmarks/vessel_case2_grids.txt
 
 Produces docs/results.md#vessel-case-2-grids ("Vessel case 2 grids"): the
 iterations and median wall time per grid (README.md, table "The paper
@@ -10,6 +10,10 @@ time on 72x164) and the change of the inlet-outlet pore-pressure difference
 per refinement, with and without the liquor's hydrostatic head (the table's
 row "grid study"), with Roache's GCI. Its JSON gives
 validation/vessel_source_loosening.py the case-2 column on 72x164.
+
+With `--algorithms simple,newton` both of granularTwoPhaseFoam's algorithms
+run side by side on each grid (Newton: iterations are Newton steps), and the
+Newton rows give the mid-radius P (1-11 m mean) against SIMPLE's.
 
 Each run is a fresh case (`setup --force`) of the preset; the wall time is
 the solver's, measured by `foamgran run` (mesh generation excluded), serial.
@@ -28,6 +32,8 @@ import sys
 import tempfile
 from pathlib import Path
 
+import numpy as np
+
 from foamgran.bench import DEPTHS, mid_radius_P, time_cell, timed_runs, write_json
 from foamgran.post.dispatch import post_case
 from foamgran.provenance import header_line, load_now, provenance
@@ -35,43 +41,62 @@ from foamgran.study.report import grid_study
 from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
 
+def mid_radius_mean(axial: dict, top: float = 1.0, bottom: float = 11.0) -> float:
+    """The mid-radius P averaged over the rows between top and bottom m deep."""
+    z, P = np.array(axial["depth_m"]), np.array(axial["P_Pa"])
+    return float(P[(z > top) & (z < bottom)].mean())
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--grids", default="18x41,36x82,54x123,72x164")
+    ap.add_argument("--algorithms", default="simple", help="granularTwoPhaseFoam's algorithms, e.g. simple,newton")
     ap.add_argument("--json", type=Path, help="also write the rows and the grid study here")
     a = ap.parse_args()
+    algorithms = a.algorithms.split(",")
     prov = provenance()
     print(header_line(prov), flush=True)
     rows, summaries, grid_cases = [], {}, []
     with tempfile.TemporaryDirectory(prefix="foamgran-case2-") as tmp:
         for grid in a.grids.split(","):
             nr, nz = (int(v) for v in grid.split("x"))
-            case = Path(tmp) / f"c{grid}"
-            spec = vessel_spec_from_args(preset="paper-case2", grid=grid)
-            stats, results = timed_runs(lambda case=case, spec=spec: setup_vessel(case, spec, force=True), a.repeat,
-                                        grid)
-            s = post_case(case)
-            summaries[grid] = s
             grid_cases.append((grid, (nr, nz)))
-            ax = s["axial"]
-            rows.append({
-                "grid": grid, "cells": nr * nz, "status": sorted({r.status for r in results})} | stats | {
-                "imbalance": {ph: s["mass_balance"][ph]["imbalance"] for ph in ("solid", "liquid")},
-                "dp_Pa": ax["p_Pa"][0] - ax["p_Pa"][-1],
-                "P_mid_Pa": mid_radius_P(ax),
-            })
-    grid = grid_study(summaries, grid_cases)
+            for alg in algorithms:
+                case = Path(tmp) / f"c{grid}_{alg}"
+                spec = vessel_spec_from_args(preset="paper-case2", grid=grid, algorithm=alg)
+                stats, results = timed_runs(lambda case=case, spec=spec: setup_vessel(case, spec, force=True),
+                                            a.repeat, f"{grid} {alg}")
+                s = post_case(case)
+                summaries.setdefault(alg, {})[grid] = s
+                ax = s["axial"]
+                rows.append({
+                    "grid": grid, "algorithm": alg, "cells": nr * nz,
+                    "status": sorted({r.status for r in results})} | stats | {
+                    "imbalance": {ph: s["mass_balance"][ph]["imbalance"] for ph in ("solid", "liquid")},
+                    "continuity": {ph: s["mass_balance"][ph]["continuity"] for ph in ("solid", "liquid")},
+                    "dp_Pa": ax["p_Pa"][0] - ax["p_Pa"][-1],
+                    "P_mid_Pa": mid_radius_P(ax),
+                    "P_mid_mean_1_11_Pa": mid_radius_mean(ax),
+                })
+    grid = grid_study(summaries[algorithms[0]], grid_cases)
     print(f"\npaper-case2 (viscous), serial; median of {a.repeat} runs (at the end: {load_now()})")
-    print("| grid | cells | end | iterations | wall time (s) median [min-max] | ms/iteration | "
-          "imbalance solid / liquid | p inlet - outlet (Pa) | "
-          + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " |")
-    print("|---" * (8 + len(DEPTHS)) + "|")
+    print("| grid | algorithm | cells | end | iterations | wall time (s) median [min-max] | ms/iteration | "
+          "imbalance solid / liquid | continuity solid / liquid | p inlet - outlet (Pa) | "
+          + " | ".join(f"P({d:g} m) Pa" for d in DEPTHS) + " | mid-radius P 1-11 m (Pa) |")
+    print("|---" * (11 + len(DEPTHS)) + "|")
+    ref = {r["grid"]: r["P_mid_mean_1_11_Pa"] for r in rows if r["algorithm"] == algorithms[0]}
     for r in rows:
-        print(f"| {r['grid']} | {r['cells']} | {'/'.join(r['status'])} | {r['iterations']} | "
+        vs = (f" ({r['P_mid_mean_1_11_Pa'] / ref[r['grid']] - 1:+.2%} vs {algorithms[0]})"
+              if r["algorithm"] != algorithms[0] else "")
+        print(f"| {r['grid']} | {r['algorithm']} | {r['cells']} | {'/'.join(r['status'])} | {r['iterations']} | "
               f"{time_cell(r)} | "
               f"{r['ms_per_iteration']:.1f} | {r['imbalance']['solid']:.1e} / {r['imbalance']['liquid']:.1e} | "
-              f"{r['dp_Pa']:.0f} | " + " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"]) + " |")
+              f"{r['continuity']['solid']:.1e} / {r['continuity']['liquid']:.1e} | "
+              f"{r['dp_Pa']:.0f} | " + " | ".join(f"{p:.0f}" for p in r["P_mid_Pa"])
+              + f" | {r['P_mid_mean_1_11_Pa']:.0f}{vs} |")
+    if len(algorithms) > 1:
+        print(f"\nThe grid study below is {algorithms[0]}'s.")
     if grid:
         g = grid["grids"]
 

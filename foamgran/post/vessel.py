@@ -19,7 +19,7 @@ import numpy as np  # noqa: E402
 
 from .channel import convergence_figure  # noqa: E402
 from .foamdata import CellData, read_latest, read_time  # noqa: E402
-from .logs import COUPLED_CONVERGENCE, VESSEL_CONVERGENCE  # noqa: E402
+from .logs import COUPLED_CONVERGENCE, NEWTON_CONVERGENCE, VESSEL_CONVERGENCE  # noqa: E402
 from .plotting import finish_depth  # noqa: E402
 from .summary import status_label, summary_header, write_summary  # noqa: E402
 
@@ -315,7 +315,9 @@ def post_vessel(case: Path, meta: dict, run: dict, env: dict[str, str]) -> dict:
     s = vessel_summary(case, meta, run, data)
     s["liquor_path"] = liquor_path(case, env)
     figs = vessel_figures(case, s, data)
-    pattern = COUPLED_CONVERGENCE if meta["solver"] == "coupled" else VESSEL_CONVERGENCE
+    pattern = (COUPLED_CONVERGENCE if meta["solver"] == "coupled"
+               else NEWTON_CONVERGENCE if meta["parameters"].get("algorithm") == "newton"
+               else VESSEL_CONVERGENCE)
     conv = convergence_figure(case, case / run["log"], f"Convergence, {case.name}", pattern)
     s["figures"] = figs + ([conv] if conv else [])
     s["vtk"] = export_vtk(case, env, expect=("P", "p", "alpha.solid", "U.solid", "U.liquid"))

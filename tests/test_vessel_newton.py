@@ -1,0 +1,65 @@
+"""granularTwoPhaseFoam with `algorithm Newton` (granularNewton's vesselNewtonSystem) on the coarse vessel."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import assert_continuity
+
+pytestmark = pytest.mark.solver
+
+GRID = "18x41"
+
+
+def mid_radius_mean(s: dict, top: float = 1.0, bottom: float = 11.0) -> float:
+    a = s["axial"]
+    z, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
+    return float(P[(z > top) & (z < bottom)].mean())
+
+
+def test_case2_newton_converges_near_simple(vessel_runs):
+    """Case 2 by plain Newton from the uniform start: converged with both phases'
+    continuity closed, in a few Newton steps, and near the SIMPLE solution of the
+    same grid. The two differ in the pressure stabilisation (Rhie-Chow 1/A with
+    the drag eliminated, against the bounded per-phase weights of the Newton
+    residual) and converge to one answer: the mid-radius P (1-11 m) differs by
+    -1.62 % on 18x41, -0.62 % on 36x82 and -0.25 % on 72x164 (docs/results.md,
+    "Vessel on Newton")."""
+    newton = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
+    simple = vessel_runs(preset="paper-case2", grid=GRID)
+    assert newton["converged"], newton["status"]
+    assert newton["parameters"]["algorithm"] == "newton"
+    assert newton["iterations"] <= 30  # Newton steps (21 measured)
+    assert_continuity(newton, 1e-5)
+    rel = mid_radius_mean(newton) / mid_radius_mean(simple) - 1
+    assert -0.02 < rel < -0.01, rel
+    # the solid fed is the solid discharged, and every liquid port carries its flow
+    assert abs(newton["mass_balance"]["solid"]["imbalance"]) < 1e-9
+    assert abs(newton["mass_balance"]["liquid"]["imbalance"]) < 1e-6
+
+
+def test_case2_newton_two_ranks_equal_serial(vessel_runs, build, tmp_path):
+    from foamgran.post.dispatch import post_case
+    from foamgran.runner import run_case
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
+
+    serial = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
+    case = tmp_path / "p"
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid=GRID, algorithm="newton"))
+    r = run_case(case, np=2, show_progress=False)
+    assert r.converged, r.message
+    par = post_case(case)
+    a, b = np.array(serial["axial"]["P_Pa"]), np.array(par["axial"]["P_Pa"])
+    assert np.max(np.abs(a - b)) <= 1e-4 * np.max(np.abs(a))
+
+
+def test_case3_newton_stops_diverged_keeping_last_step(vessel_runs):
+    """Case 3 (Mohr-Coulomb) on Newton today: the d0 continuation converges from
+    d0 = 4.4 down to 0.045 1/s and then fails (where the coupled solver's branch
+    folds, docs/notebook/2026-12-18-steady-branch-arclength.md). The run ends
+    DIVERGED with the last converged step on disk, and post labels it so."""
+    s = vessel_runs(preset="paper-case3", grid=GRID, algorithm="newton")
+    assert s["status"] == "diverged", s["status"]
+    assert "not a converged solution" in s["message"]
+    P = np.array(s["axial"]["P_Pa"])
+    assert np.all(np.isfinite(P)) and P.max() > 0

@@ -2,7 +2,7 @@
 #include "fvc.H"
 #include "fvm.H"
 #include "fvMatrices.H"
-#include "granularFrictionWallFvPatchScalarField.H"
+#include "newtonFields.H"
 #include "granularMomentum.H"
 
 // * * * * * * * * * * * * * * * Static functions * * * * * * * * * * * * * //
@@ -50,16 +50,7 @@ Foam::channelNewtonSystem::channelNewtonSystem
     etaMax_("etaMax", dimDynamicViscosity, Zero),
     momentumScale_(),
     continuityScale_(),
-    h2by4_
-    (
-        IOobject
-        (
-            "h2by4", mesh_.time().timeName(), mesh_,
-            IOobject::NO_READ, IOobject::NO_WRITE, false
-        ),
-        mesh_,
-        dimensionedScalar(dimArea, Zero)
-    )
+    h2by4_(newtonFields::halfSpacingSqr(mesh_))
 {
     const Vector<label>& solD = mesh_.solutionD();
     for (direction d = 0; d < vector::nComponents; ++d)
@@ -94,19 +85,6 @@ Foam::channelNewtonSystem::channelNewtonSystem
     continuityScale_ =
         0.5*Uref_*fvc::surfaceSum(mesh_.magSf())().primitiveField();
 
-    h2by4_.primitiveFieldRef() = 0.25/sqr(mesh_.deltaCoeffs().primitiveField());
-    forAll(h2by4_.boundaryField(), patchi)
-    {
-        fvsPatchScalarField& hp = h2by4_.boundaryFieldRef()[patchi];
-        if (hp.patch().coupled())
-        {
-            hp = 0.25/sqr(mesh_.deltaCoeffs().boundaryField()[patchi]);
-        }
-        else
-        {
-            hp = 0;
-        }
-    }
 
     Info<< "Newton channel: U_ref = " << Uref_ << " m/s, P_ref = " << Pref_
         << " Pa, stabilisation etaMax = " << etaMax_.value() << " Pa s"
@@ -229,23 +207,7 @@ void Foam::channelNewtonSystem::prepareWrite()
 
 void Foam::channelNewtonSystem::setThresholdFloor(const scalar d0)
 {
-    rheology_.setThresholdFloor(d0);
-    forAll(eta_.boundaryField(), patchi)
-    {
-        if
-        (
-            isA<granularFrictionWallFvPatchScalarField>
-            (
-                eta_.boundaryField()[patchi]
-            )
-        )
-        {
-            refCast<granularFrictionWallFvPatchScalarField>
-            (
-                eta_.boundaryFieldRef()[patchi]
-            ).setThresholdFloor(d0);
-        }
-    }
+    newtonFields::setThresholdFloor(rheology_, eta_, d0);
     updateDerived();
 }
 

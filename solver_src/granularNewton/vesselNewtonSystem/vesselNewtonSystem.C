@@ -1,7 +1,7 @@
 #include "vesselNewtonSystem.H"
 #include "fvc.H"
 #include "fixedValueFvPatchFields.H"
-#include "granularFrictionWallFvPatchScalarField.H"
+#include "newtonFields.H"
 
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
 
@@ -24,16 +24,7 @@ Foam::vesselNewtonSystem::vesselNewtonSystem
         0.5*mag(fields.rhoS.value() - fields.rhoF.value())*mag(fields.g.value())
     ),
     continuityScale_(),
-    h2by4_
-    (
-        IOobject
-        (
-            "h2by4", mesh_.time().timeName(), mesh_,
-            IOobject::NO_READ, IOobject::NO_WRITE, false
-        ),
-        mesh_,
-        dimensionedScalar(dimArea, Zero)
-    ),
+    h2by4_(newtonFields::halfSpacingSqr(mesh_)),
     loadCell_(-1)
 {
     // The geometric directions: an axisymmetric wedge has no swirl
@@ -73,20 +64,6 @@ Foam::vesselNewtonSystem::vesselNewtonSystem
     continuityScale_ =
         0.5*Uref_*fvc::surfaceSum(mesh_.magSf())().primitiveField();
 
-    h2by4_.primitiveFieldRef() =
-        0.25/sqr(mesh_.deltaCoeffs().primitiveField());
-    forAll(h2by4_.boundaryField(), patchi)
-    {
-        fvsPatchScalarField& hp = h2by4_.boundaryFieldRef()[patchi];
-        if (hp.patch().coupled())
-        {
-            hp = 0.25/sqr(mesh_.deltaCoeffs().boundaryField()[patchi]);
-        }
-        else
-        {
-            hp = 0;
-        }
-    }
 
     // The solid continuity rows sum to zero when the discharge takes out
     // what comes in: one of them (the first cell next to an r_s-imposed
@@ -457,23 +434,7 @@ void Foam::vesselNewtonSystem::prepareWrite()
 
 void Foam::vesselNewtonSystem::setThresholdFloor(const scalar d0)
 {
-    f_.rheology.setThresholdFloor(d0);
-    forAll(f_.eta.boundaryField(), patchi)
-    {
-        if
-        (
-            isA<granularFrictionWallFvPatchScalarField>
-            (
-                f_.eta.boundaryField()[patchi]
-            )
-        )
-        {
-            refCast<granularFrictionWallFvPatchScalarField>
-            (
-                f_.eta.boundaryFieldRef()[patchi]
-            ).setThresholdFloor(d0);
-        }
-    }
+    newtonFields::setThresholdFloor(f_.rheology, f_.eta, d0);
     updateDerived();
 }
 

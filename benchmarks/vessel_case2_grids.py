@@ -32,19 +32,12 @@ import sys
 import tempfile
 from pathlib import Path
 
-import numpy as np
-
 from foamgran.bench import DEPTHS, mid_radius_P, time_cell, timed_runs, write_json
 from foamgran.post.dispatch import post_case
+from foamgran.post.vessel import mid_radius_mean
 from foamgran.provenance import header_line, load_now, provenance
 from foamgran.study.report import grid_study
 from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
-
-
-def mid_radius_mean(axial: dict, top: float = 1.0, bottom: float = 11.0) -> float:
-    """The mid-radius P averaged over the rows between top and bottom m deep."""
-    z, P = np.array(axial["depth_m"]), np.array(axial["P_Pa"])
-    return float(P[(z > top) & (z < bottom)].mean())
 
 
 def main() -> int:

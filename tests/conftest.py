@@ -96,10 +96,11 @@ def _spec_key(kind: str, flags: dict) -> tuple[str, str]:
 
 @pytest.fixture(scope="session")
 def case_runs(build, tmp_path_factory):
-    """case_runs(kind, **flags): the posted summary (and "case_dir") of a
-    channel or vessel case set up with these setup flags and run as set up,
-    once per session whichever test file asks first. For the tests that only
-    read a run's results: a test that stops, resumes or edits a case runs its own."""
+    """case_runs(kind, np=1, **flags): the posted summary (and "case_dir") of a
+    channel or vessel case set up with these setup flags and run as set up on
+    np MPI ranks, once per session whichever test file asks first. For the
+    tests that only read a run's results: a test that stops, resumes or edits
+    a case runs its own."""
     from foamgran.channel.setup import setup_channel
     from foamgran.channel.spec import channel_spec_from_args
     from foamgran.post.dispatch import post_case
@@ -109,16 +110,17 @@ def case_runs(build, tmp_path_factory):
     root = tmp_path_factory.mktemp("runs")
     cache: dict[tuple[str, str], dict] = {}
 
-    def get(kind: str, **flags) -> dict:
-        key = _spec_key(kind, flags)
+    def get(kind: str, np: int = 1, **flags) -> dict:
+        key = (*_spec_key(kind, flags), np)
         if key not in cache:
-            name = "_".join(f"{k}{Path(v).name if isinstance(v, Path) else v}" for k, v in sorted(flags.items()))
+            name = "_".join(f"{k}{Path(v).name if isinstance(v, Path) else v}"
+                            for k, v in sorted((flags | ({"np": np} if np > 1 else {})).items()))
             case = root / f"{kind}{len(cache)}_{name}".replace(".", "p")
             if kind == "channel":
                 setup_channel(case, channel_spec_from_args(**flags))
             else:
                 setup_vessel(case, vessel_spec_from_args(**flags))
-            run_case(case, show_progress=False)
+            run_case(case, np=np, show_progress=False)
             cache[key] = post_case(case) | {"case_dir": str(case)}
         return copy.deepcopy(cache[key])
 

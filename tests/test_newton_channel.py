@@ -144,18 +144,10 @@ def _mpirun(case: Path, build, np_: int) -> str:
     return r.stdout
 
 
-def test_newton_two_ranks_equal_serial(channel_runs, build, tmp_path):
-    from foamgran.channel.setup import setup_channel
-    from foamgran.channel.spec import channel_spec_from_args
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-
+def test_newton_two_ranks_equal_serial(channel_runs):
     serial = channel_runs(phi="30", cells=CELLS, algorithm="newton")
-    case = tmp_path / "p"
-    setup_channel(case, channel_spec_from_args(phi="30", cells=CELLS, algorithm="newton"))
-    r = run_case(case, np=2, show_progress=False)
-    assert r.converged, r.message
-    par = post_case(case)
+    par = channel_runs(phi="30", cells=CELLS, algorithm="newton", np=2)
+    assert par["converged"], par["status"]
     a, b = np.array(serial["centerline"]["P_Pa"]), np.array(par["centerline"]["P_Pa"])
     assert np.max(np.abs(a - b)) <= 1e-6 * np.max(np.abs(a))
 

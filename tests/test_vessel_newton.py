@@ -6,15 +6,11 @@ import numpy as np
 import pytest
 from conftest import assert_continuity
 
+from foamgran.post.vessel import mid_radius_mean
+
 pytestmark = pytest.mark.solver
 
 GRID = "18x41"
-
-
-def mid_radius_mean(s: dict, top: float = 1.0, bottom: float = 11.0) -> float:
-    a = s["axial"]
-    z, P = np.array(a["depth_m"]), np.array(a["P_Pa"])
-    return float(P[(z > top) & (z < bottom)].mean())
 
 
 def test_case2_newton_converges_near_simple(vessel_runs):
@@ -31,24 +27,17 @@ def test_case2_newton_converges_near_simple(vessel_runs):
     assert newton["parameters"]["algorithm"] == "newton"
     assert newton["iterations"] <= 30  # Newton steps (21 measured)
     assert_continuity(newton, 1e-5)
-    rel = mid_radius_mean(newton) / mid_radius_mean(simple) - 1
+    rel = mid_radius_mean(newton["axial"]) / mid_radius_mean(simple["axial"]) - 1
     assert -0.02 < rel < -0.01, rel
     # the solid fed is the solid discharged, and every liquid port carries its flow
     assert abs(newton["mass_balance"]["solid"]["imbalance"]) < 1e-9
     assert abs(newton["mass_balance"]["liquid"]["imbalance"]) < 1e-6
 
 
-def test_case2_newton_two_ranks_equal_serial(vessel_runs, build, tmp_path):
-    from foamgran.post.dispatch import post_case
-    from foamgran.runner import run_case
-    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
-
+def test_case2_newton_two_ranks_equal_serial(vessel_runs):
     serial = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
-    case = tmp_path / "p"
-    setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid=GRID, algorithm="newton"))
-    r = run_case(case, np=2, show_progress=False)
-    assert r.converged, r.message
-    par = post_case(case)
+    par = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton", np=2)
+    assert par["converged"], par["status"]
     a, b = np.array(serial["axial"]["P_Pa"]), np.array(par["axial"]["P_Pa"])
     assert np.max(np.abs(a - b)) <= 1e-4 * np.max(np.abs(a))
 

@@ -64,6 +64,13 @@ def axial_profile(data: CellData, height: float, zones: list[dict]) -> dict:
     return out
 
 
+def mid_radius_mean(axial: dict, top: float = 1.0, bottom: float = 11.0) -> float:
+    """The mid-radius P (summary.json `axial`) averaged over the rows between
+    `top` and `bottom` m deep."""
+    z, P = np.array(axial["depth_m"]), np.array(axial["P_Pa"])
+    return float(P[(z > top) & (z < bottom)].mean())
+
+
 def column_sawtooth(axial: dict, top: float = 1.0, bottom: float = 11.0) -> float:
     """How much of the mid-radius P alternates from one cell row to the next:
     mean |P_i - (P_i-1 + P_i+1)/2| over mean P, rows between `top` and

@@ -29,25 +29,5 @@ auto alphaForBedStress = [&](const scalar target, const scalar aStart)
 // the column's bed stress is from the load it is fed under
 auto inflowLoadDeficit = [&](const std::function<scalar(label)>& cellPi)
 {
-    scalar sumArea = 0, sumDeficit = 0;
-    forAll(mesh.boundary(), patchi)
-    {
-        if (!alphaFixedPatch[patchi])
-        {
-            continue;
-        }
-        const fvPatchScalarField& alphaB = alphaS.boundaryField()[patchi];
-        const labelUList& faceCells = mesh.boundary()[patchi].faceCells();
-        const scalarField& area = mesh.magSf().boundaryField()[patchi];
-        const scalarField& PB = P.boundaryField()[patchi];
-        forAll(faceCells, facei)
-        {
-            sumArea += area[facei];
-            sumDeficit +=
-                area[facei]*(alphaB[facei]*PB[facei] - cellPi(faceCells[facei]));
-        }
-    }
-    reduce(sumArea, sumOp<scalar>());
-    reduce(sumDeficit, sumOp<scalar>());
-    return sumArea > 0 ? sumDeficit/sumArea : scalar(0);
+    return vesselRules::inflowLoadDeficit(alphaFixedPatch, alphaS, P, cellPi);
 };

@@ -37,6 +37,7 @@ Description
 #include "outerAccelerator.H"
 #include "outerDamping.H"
 #include "iterationMarkers.H"
+#include "vesselRules.H"
 #include "vesselNewton.H"
 
 #include <functional>

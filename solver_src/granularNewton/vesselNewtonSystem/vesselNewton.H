@@ -21,10 +21,9 @@ namespace granularNewton
 {
 
 //- The vessel's steady two-fluid problem by Newton (with the continuation
-//  in d0 for a regularised rheology); the exit code (0; 3 DIVERGED).
-//  checkSettings: build the PETSc solver and take one step, writing
-//  nothing (bad PETSc input ends the process with exit code 2)
-int solveVessel(const vesselFields& fields, const bool checkSettings = false);
+//  in d0 for a regularised rheology); the exit code (0; a failed run ends
+//  the process with its own, 3 for DIVERGED)
+int solveVessel(const vesselFields& fields);
 
 } // End namespace granularNewton
 } // End namespace Foam

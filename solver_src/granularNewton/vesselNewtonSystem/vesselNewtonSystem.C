@@ -1,6 +1,6 @@
 #include "vesselNewtonSystem.H"
 #include "fvc.H"
-#include "fixedValueFvPatchFields.H"
+#include "vesselRules.H"
 #include "newtonFields.H"
 
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
@@ -147,137 +147,89 @@ void Foam::vesselNewtonSystem::setState(const scalarField& x)
 
 void Foam::vesselNewtonSystem::setBoundaryRules()
 {
-    volScalarField& alphaS = f_.alphaS;
-    volVectorField& Us = f_.Us;
-    volVectorField& Uf = f_.Uf;
-
-    // inletOutlet r_s looks at the sign of the solid's boundary flux
+    // The solid's boundary flux: what inletOutlet r_s looks at (its sign)
+    // and the discharge counts
     surfaceScalarField::Boundary& phiSb = f_.phiS.boundaryFieldRef();
-    forAll(phiSb, patchi)
+    auto setBoundaryFlux = [&]()
     {
-        if (!mesh_.boundary()[patchi].coupled())
+        forAll(phiSb, patchi)
         {
-            phiSb[patchi] =
-                Us.boundaryField()[patchi] & mesh_.boundary()[patchi].Sf();
-        }
-    }
-    alphaS.correctBoundaryConditions();
-    f_.alphaF = 1 - alphaS;
-
-    // Liquid ports: U = v n/r_f (liquidPorts.H)
-    for (const Tuple2<label, scalar>& port : f_.liquidPorts)
-    {
-        const label patchi = port.first();
-        const scalarField rF
-        (
-            max(1 - alphaS.boundaryField()[patchi], scalar(1e-3))
-        );
-        Uf.boundaryFieldRef()[patchi] ==
-            port.second()*mesh_.boundary()[patchi].nf()/rF;
-    }
-
-    // Controlled discharge: the solid in through the other boundaries out
-    // through the discharge patches (solidDischarge.H)
-    if (f_.dischargePatches.size())
-    {
-        scalar qIn = 0, aOut = 0;
-        forAll(mesh_.boundary(), patchi)
-        {
-            const fvPatch& fvp = mesh_.boundary()[patchi];
-            if (polyPatch::constraintType(fvp.type())) continue;
-            if (f_.dischargePatches.found(patchi))
+            if (!mesh_.boundary()[patchi].coupled())
             {
-                aOut += gSum(alphaS.boundaryField()[patchi]*fvp.magSf());
-            }
-            else
-            {
-                qIn -= gSum
-                (
-                    alphaS.boundaryField()[patchi]
-                   *(Us.boundaryField()[patchi] & fvp.Sf())
-                );
+                phiSb[patchi] =
+                    f_.Us.boundaryField()[patchi]
+                  & mesh_.boundary()[patchi].Sf();
             }
         }
-        const scalar uOut = max(qIn, scalar(0))/max(aOut, VSMALL);
-        for (const label patchi : f_.dischargePatches)
-        {
-            Us.boundaryFieldRef()[patchi] ==
-                uOut*mesh_.boundary()[patchi].nf();
-        }
-    }
+    };
 
-    Us.correctBoundaryConditions();
-    Uf.correctBoundaryConditions();
+    setBoundaryFlux();
+    f_.alphaS.correctBoundaryConditions();
+    f_.alphaF = 1 - f_.alphaS;
+    vesselRules::setLiquidPorts(f_.liquidPorts, f_.alphaS, f_.Uf);
+    vesselRules::setSolidDischarge
+    (
+        f_.dischargePatches, f_.alphaS, f_.phiS, f_.Us
+    );
+    f_.Us.correctBoundaryConditions();
+    f_.Uf.correctBoundaryConditions();
     f_.p_rgh.correctBoundaryConditions();
-    forAll(phiSb, patchi)
-    {
-        if (!mesh_.boundary()[patchi].coupled())
-        {
-            phiSb[patchi] =
-                Us.boundaryField()[patchi] & mesh_.boundary()[patchi].Sf();
-        }
-    }
+    setBoundaryFlux();
 }
 
 
 void Foam::vesselNewtonSystem::updateDerived()
 {
-    // P from the EOS, except where it is imposed (updateP.H)
-    {
-        const tmp<volScalarField> tPeos(f_.eos.P(f_.alphaS));
-        f_.P.primitiveFieldRef() = tPeos().primitiveField();
-        volScalarField::Boundary& Pbf = f_.P.boundaryFieldRef();
-        forAll(Pbf, patchi)
-        {
-            if (!isA<fixedValueFvPatchScalarField>(Pbf[patchi]))
-            {
-                Pbf[patchi] == tPeos().boundaryField()[patchi];
-            }
-        }
-        f_.P.correctBoundaryConditions();
-    }
+    vesselRules::updateSolidPressure(f_.eos, f_.alphaS, f_.P);
     f_.Pi = f_.alphaS*f_.P;
-
-    // eta (solidViscosity.H)
-    f_.eta = f_.rheology.eta();
-    if (f_.etaMin.value() > 0)
-    {
-        f_.eta.primitiveFieldRef() =
-            max(f_.eta.primitiveField(), f_.etaMin.value());
-    }
-    f_.eta.correctBoundaryConditions();
-
+    vesselRules::updateSolidViscosity(f_.rheology, f_.etaMin, f_.eta);
     f_.K = f_.drag.K(f_.alphaS, f_.Uf, f_.Us);
     f_.p = f_.p_rgh + f_.rhoF*f_.gh;
 }
 
 
+Foam::tmp<Foam::surfaceScalarField>
+Foam::vesselNewtonSystem::faceSolidFraction() const
+{
+    return fvc::interpolate(f_.alphaS, "interpolate(alpha.solid)");
+}
+
+
+Foam::tmp<Foam::volVectorField> Foam::vesselNewtonSystem::solidForce
+(
+    const volVectorField& gradp,
+    const volVectorField& gradPi
+) const
+{
+    return -f_.alphaS*gradp - gradPi + f_.alphaS*(f_.rhoS - f_.rhoF)*f_.g;
+}
+
+
+Foam::tmp<Foam::volVectorField>
+Foam::vesselNewtonSystem::liquidForce(const volVectorField& gradp) const
+{
+    return -f_.alphaF*gradp;
+}
+
+
 void Foam::vesselNewtonSystem::fluxes
 (
+    const surfaceScalarField& alphaSf,
+    const volVectorField& forceS,
+    const volVectorField& forceF,
     surfaceScalarField& phiS,
     surfaceScalarField& phiF
 ) const
 {
-    const surfaceScalarField alphaSf
-    (
-        fvc::interpolate(f_.alphaS, "interpolate(alpha.solid)")
-    );
     const surfaceScalarField alphaFf(1 - alphaSf);
     const surfaceScalarField& magSf = mesh_.magSf();
-    const dimensionedScalar drho(f_.rhoS - f_.rhoF);
 
-    // The phases' forces other than drag and stress, per volume
-    const volVectorField gradp(fvc::grad(f_.p_rgh));
-    const volVectorField forceS
-    (
-        -f_.alphaS*gradp - fvc::grad(f_.Pi) + f_.alphaS*drho*f_.g
-    );
-    const volVectorField forceF(-f_.alphaF*gradp);
+    // The same forces at the faces, from snGrad
     const surfaceScalarField snGradp(fvc::snGrad(f_.p_rgh)*magSf);
     const surfaceScalarField forceSfS
     (
         -alphaSf*snGradp - fvc::snGrad(f_.Pi)*magSf
-      + alphaSf*drho*(f_.g & mesh_.Sf())
+      + alphaSf*(f_.rhoS - f_.rhoF)*(f_.g & mesh_.Sf())
     );
     const surfaceScalarField forceSfF(-alphaFf*snGradp);
 
@@ -310,31 +262,6 @@ void Foam::vesselNewtonSystem::fluxes
 }
 
 
-Foam::scalar Foam::vesselNewtonSystem::loadDeficit() const
-{
-    scalar sumArea = 0, sumDeficit = 0;
-    forAll(mesh_.boundary(), patchi)
-    {
-        if (!f_.alphaFixedPatch[patchi])
-        {
-            continue;
-        }
-        const scalarField& aB = f_.alphaS.boundaryField()[patchi];
-        const scalarField& PB = f_.P.boundaryField()[patchi];
-        const labelUList& faceCells = mesh_.boundary()[patchi].faceCells();
-        const scalarField& area = mesh_.magSf().boundaryField()[patchi];
-        forAll(faceCells, facei)
-        {
-            sumArea += area[facei];
-            sumDeficit += area[facei]*(aB[facei]*PB[facei] - f_.Pi[faceCells[facei]]);
-        }
-    }
-    reduce(sumArea, sumOp<scalar>());
-    reduce(sumDeficit, sumOp<scalar>());
-    return sumArea > 0 ? sumDeficit/sumArea : scalar(0);
-}
-
-
 void Foam::vesselNewtonSystem::residual(scalarField& F)
 {
     const label nv = nVar();
@@ -345,12 +272,8 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
     const volScalarField& alphaF = f_.alphaF;
     const volVectorField& Us = f_.Us;
     const volVectorField& Uf = f_.Uf;
-    const dimensionedScalar drho(f_.rhoS - f_.rhoF);
 
-    const surfaceScalarField alphaSf
-    (
-        "alphaSf", fvc::interpolate(alphaS, "interpolate(alpha.solid)")
-    );
+    const surfaceScalarField alphaSf("alphaSf", faceSolidFraction());
     const surfaceScalarField alphaFf("alphaFf", 1 - alphaSf);
     const volScalarField alphaEta("alphaEta.solid", alphaS*f_.eta);
     const volScalarField alphaMu("alphaMu.liquid", alphaF*f_.muF);
@@ -365,13 +288,18 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
 
     // Momentum of both phases, per volume (UEqns.H's operators; the
     // convection term is granularTwoPhaseFoam's, with its Sp)
+    // (the gradients are the face fluxes' too; the force terms are summed
+    // in this order, not as -solidForce: Newton's crawl from the uniform
+    // start is sensitive to their rounding)
     const volVectorField gradp(fvc::grad(f_.p_rgh));
+    const volVectorField gradPi(fvc::grad(f_.Pi));
+    const dimensionedScalar drho(f_.rhoS - f_.rhoF);
     volVectorField Ms
     (
         fvc::div(alphaRhoPhiS, Us) - fvc::div(alphaRhoPhiS)*Us
       - fvc::laplacian(alphaEta, Us)
       + f_.K*(Us - Uf)
-      + alphaS*gradp + fvc::grad(f_.Pi) - alphaS*drho*f_.g
+      + alphaS*gradp + gradPi - alphaS*drho*f_.g
     );
     if (f_.volumeStress)
     {
@@ -393,7 +321,10 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
     // Continuity: solid (upwind r_s, as alphaEqn.H) and mixture (pEqn.H)
     surfaceScalarField phiS("phiS", f_.phiS);
     surfaceScalarField phiF("phiF", f_.phiF);
-    fluxes(phiS, phiF);
+    fluxes
+    (
+        alphaSf, solidForce(gradp, gradPi), liquidForce(gradp), phiS, phiF
+    );
     const scalarField Cs
     (
         fvc::div(phiS, alphaS, "div(phi.solid,alpha.solid)")()
@@ -418,17 +349,30 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
         F[nv*c + 2*nU + 1] = Cs[c]/continuityScale_[c];
     }
 
-    const scalar deficit = f_.inletLoad ? loadDeficit() : 0;
-    if (loadCell_ >= 0)
+    if (f_.inletLoad)
     {
-        F[nv*loadCell_ + 2*nU + 1] = deficit/Pref_;
+        const scalarField& Pi = f_.Pi;
+        const scalar deficit = vesselRules::inflowLoadDeficit
+        (
+            f_.alphaFixedPatch, f_.alphaS, f_.P,
+            [&](label celli) { return Pi[celli]; }
+        );
+        if (loadCell_ >= 0)
+        {
+            F[nv*loadCell_ + 2*nU + 1] = deficit/Pref_;
+        }
     }
 }
 
 
 void Foam::vesselNewtonSystem::prepareWrite()
 {
-    fluxes(f_.phiS, f_.phiF);
+    const volVectorField gradp(fvc::grad(f_.p_rgh));
+    fluxes
+    (
+        faceSolidFraction(), solidForce(gradp, fvc::grad(f_.Pi)),
+        liquidForce(gradp), f_.phiS, f_.phiF
+    );
 }
 
 

@@ -84,12 +84,29 @@ class vesselNewtonSystem
     //- Boundary values the solver sets: discharge, ports
     void setBoundaryRules();
 
-    //- The phases' stabilised face fluxes of the current state
-    void fluxes(surfaceScalarField& phiS, surfaceScalarField& phiF) const;
+    //- alpha.solid at the faces (the momentum's and mixture's fractions)
+    tmp<surfaceScalarField> faceSolidFraction() const;
 
-    //- Face-area-weighted mean of r_s P of the r_s-imposed faces minus
-    //  that of their cells
-    scalar loadDeficit() const;
+    //- The phases' forces per volume other than drag and stress, from the
+    //  cell gradients of p_rgh and r_s P: pore pressure, bed stress,
+    //  buoyant weight (solid); pore pressure (liquid)
+    tmp<volVectorField> solidForce
+    (
+        const volVectorField& gradp,
+        const volVectorField& gradPi
+    ) const;
+    tmp<volVectorField> liquidForce(const volVectorField& gradp) const;
+
+    //- The phases' stabilised face fluxes of the current state, from the
+    //  face fractions and the cell forces
+    void fluxes
+    (
+        const surfaceScalarField& alphaSf,
+        const volVectorField& forceS,
+        const volVectorField& forceF,
+        surfaceScalarField& phiS,
+        surfaceScalarField& phiF
+    ) const;
 
 public:
 

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 from conftest import assert_continuity
@@ -42,13 +45,25 @@ def test_case2_newton_two_ranks_equal_serial(vessel_runs):
     assert np.max(np.abs(a - b)) <= 1e-4 * np.max(np.abs(a))
 
 
-def test_case3_newton_stops_diverged_keeping_last_step(vessel_runs):
-    """Case 3 (Mohr-Coulomb) on Newton today: the d0 continuation converges from
-    d0 = 4.4 down to 0.045 1/s and then fails (where the coupled solver's branch
-    folds, docs/notebook/2026-12-18-steady-branch-arclength.md). The run ends
-    DIVERGED with the last converged step on disk, and post labels it so."""
+def test_case3_newton_follows_the_branch_and_stops_diverged(vessel_runs):
+    """Case 3 (Mohr-Coulomb) on Newton today (smooth regularisation, harmonic eta,
+    the defaults with --algorithm newton): the steps in ln d0 converge from 4.4 down
+    to ~0.0045 1/s, where they fail; the pseudo-arclength continuation from the last
+    two steps finds the branch turning back there (to larger d0, as the coupled
+    solver's branch does at 0.047 on its grid) and turning again, then stops at a
+    corner near 0.0058 (docs/notebook/2026-12-24-newton-arclength.md). The run ends
+    DIVERGED with the last branch point on disk, and post labels it so."""
     s = vessel_runs(preset="paper-case3", grid=GRID, algorithm="newton")
+    assert s["parameters"]["regularisation"] == "smooth"
     assert s["status"] == "diverged", s["status"]
     assert "not a converged solution" in s["message"]
+    log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
+    assert "Pseudo-arclength continuation from d0 = " in log
+    # the bordered corrector converges points, and the branch turns (d0 rises again)
+    points = [float(m) for m in re.findall(r"Pseudo-arclength: point at d0 = (\S+) ", log)]
+    assert len(points) >= 5
+    assert log.count("Pseudo-arclength: turning point") >= 1
+    assert max(points) > 1.1 * points[0]
+    assert "DIVERGED: the pseudo-arclength corrector failed" in log
     P = np.array(s["axial"]["P_Pa"])
     assert np.all(np.isfinite(P)) and P.max() > 0

@@ -51,7 +51,7 @@ ALGORITHM_WORDS = {"simple": "SIMPLE", "newton": "Newton"}
 COUPLED_MAX_ITERATIONS = 5000  # Newton iterations, all stages: ~20x what 18x41 case 3 takes (~230)
 COUPLED_CONVERGED_GRID = (36, 82)  # finest coupled case 3 converged without source zones; finer: a note
 # smallest d0 the Newton algorithm's continuation has converged at on case 3 (18x41, 2026-12-24)
-NEWTON_MC_REACHED_D0 = 0.045  # 1/s
+NEWTON_MC_REACHED_D0 = 0.0045  # 1/s
 COUPLED_FIRST_D0 = 0.1  # 1/s: coupled case 3's first stage; a smaller d0 follows by arclength (folds)
 DEFAULT_GRID = (36, 82)
 NU_S = 1e-3  # case 2 solid kinematic viscosity [m^2/s] (paper)
@@ -173,10 +173,12 @@ def vessel_spec_from_args(
     algorithm: str | None = None,
 ) -> VesselSpec:
     """Validated spec from CLI values (None = default); UserError names the flag or field.
-    The coupled solver's defaults differ: the smooth regularisation (its arclength
-    needs a Jacobian without the kink of max) and the harmonic mean of eta (with the
-    linear one the branch folds; docs/design.md 3.6, decision 13, and
-    docs/notebook/2026-12-18-steady-branch-arclength.md)."""
+    For a Mohr-Coulomb case the coupled solver's and the Newton algorithm's defaults
+    differ: the smooth regularisation (their arclength needs a Jacobian without the
+    kink of max) and the harmonic mean of eta (with the linear one the branch folds
+    sooner; docs/design.md 3.6, decision 13, and
+    docs/notebook/2026-12-18-steady-branch-arclength.md,
+    docs/notebook/2026-12-24-newton-arclength.md)."""
     if preset not in PRESETS:
         raise UserError(f"--preset: '{preset}' is not a preset; use one of: {', '.join(PRESETS)}")
     p = PRESETS[preset]
@@ -191,13 +193,14 @@ def vessel_spec_from_args(
     require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
     slv = parse_choice("--solver", solver, SOLVERS, "a solver", " or ".join(SOLVERS))
     coupled = slv == "coupled"
-    mc_coupled = coupled and p.rheology == "MohrCoulomb"
-    reg = parse_regularisation("--regularisation",
-                               "smooth" if mc_coupled and regularisation is None else regularisation)
-    eta_int = parse_eta_interpolation("--eta-interpolation",
-                                      "harmonic" if mc_coupled and eta_interpolation is None else eta_interpolation)
-    shear = parse_wall_cell_shear("--wall-cell-shear", wall_cell_shear)
     alg = parse_choice("--algorithm", algorithm, ALGORITHMS, "an algorithm", " or ".join(ALGORITHMS))
+    # the coupled solver and the Newton algorithm follow case 3's branch by arclength
+    mc_branch = (coupled or alg == "newton") and p.rheology == "MohrCoulomb"
+    reg = parse_regularisation("--regularisation",
+                               "smooth" if mc_branch and regularisation is None else regularisation)
+    eta_int = parse_eta_interpolation("--eta-interpolation",
+                                      "harmonic" if mc_branch and eta_interpolation is None else eta_interpolation)
+    shear = parse_wall_cell_shear("--wall-cell-shear", wall_cell_shear)
     if coupled and alg != "simple":
         raise UserError("--algorithm: the coupled solver has its own Newton method; drop --algorithm or use "
                         "--solver granularTwoPhaseFoam")
@@ -276,9 +279,10 @@ def newton_note(rheology: str, d0: float) -> str | None:
     continuation has not reached the paper's d0 (None for a viscous one)."""
     if rheology != "MohrCoulomb" or d0 >= NEWTON_MC_REACHED_D0:
         return None
-    return (f"note: the Newton algorithm's d0 continuation of a Mohr-Coulomb vessel has not got below "
-            f"d0 = {NEWTON_MC_REACHED_D0:g} 1/s (18x41: DIVERGED there, the last converged step kept); for "
-            f"d0 = {d0:g} expect that, or use --solver coupled (docs/results.md, \"Vessel on Newton\")")
+    return (f"note: the Newton algorithm's continuation of a Mohr-Coulomb vessel has not got below "
+            f"d0 = {NEWTON_MC_REACHED_D0:g} 1/s (18x41: its branch turns back there and the run ends DIVERGED, "
+            f"the last branch point kept); for d0 = {d0:g} expect that, or use --solver coupled "
+            f"(docs/results.md, \"Vessel on Newton\")")
 
 
 def template_context(spec: VesselSpec) -> dict[str, Any]:

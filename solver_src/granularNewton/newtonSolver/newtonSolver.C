@@ -23,6 +23,12 @@ struct Foam::newtonSolver::petscData
     Mat J = nullptr;
     MatFDColoring fdc = nullptr;
     SNES snes = nullptr;
+    //- The LU of the Jacobian outside SNES (factorJacobian) and its vectors
+    KSP lu = nullptr;
+    Mat Jmf = nullptr;
+    Vec base = nullptr;
+    Vec b = nullptr;
+    Vec y = nullptr;
     PetscInt nLocal = 0;
     //- The options the user gave in the dictionary (names without '-')
     wordList userOptions;
@@ -383,6 +389,11 @@ Foam::newtonSolver::~newtonSolver()
 {
     petscData& p = *petsc_;
     if (p.snes) SNESDestroy(&p.snes);
+    if (p.lu) KSPDestroy(&p.lu);
+    if (p.Jmf) MatDestroy(&p.Jmf);
+    if (p.base) VecDestroy(&p.base);
+    if (p.b) VecDestroy(&p.b);
+    if (p.y) VecDestroy(&p.y);
     if (p.fdc) MatFDColoringDestroy(&p.fdc);
     if (p.J) MatDestroy(&p.J);
     if (p.x) VecDestroy(&p.x);
@@ -794,7 +805,151 @@ void Foam::newtonSolver::evaluate(scalarField& F)
     scalarField x(petsc_->nLocal);
     system_.getState(x);
     F.setSize(x.size());
+    // a trial state (a predictor) may put a cell where the residual is not
+    // finite: a NaN norm, not a trapped exception, as inside a solve
+    const bool trapping = sigFpe::active();
+    if (trapping)
+    {
+        sigFpe::unset();
+    }
     formFunction(x.cdata(), F.data());
+    if (trapping)
+    {
+        sigFpe::set();
+    }
+}
+
+
+// * * * * * * * * * * * * * * Bordered solves  * * * * * * * * * * * * * //
+
+namespace
+{
+
+void copyIn(const Foam::scalarField& f, Vec v)
+{
+    PetscScalar* a;
+    newtonCheck(VecGetArray(v, &a));
+    forAll(f, i)
+    {
+        a[i] = f[i];
+    }
+    newtonCheck(VecRestoreArray(v, &a));
+}
+
+
+void copyOut(Vec v, Foam::scalarField& f)
+{
+    PetscInt n;
+    newtonCheck(VecGetLocalSize(v, &n));
+    f.setSize(n);
+    const PetscScalar* a;
+    newtonCheck(VecGetArrayRead(v, &a));
+    forAll(f, i)
+    {
+        f[i] = a[i];
+    }
+    newtonCheck(VecRestoreArrayRead(v, &a));
+}
+
+} // End anonymous namespace
+
+
+void Foam::newtonSolver::factorJacobian()
+{
+    petscData& p = *petsc_;
+    scalarField xs(p.nLocal);
+    system_.getState(xs);
+    copyIn(xs, p.x);
+
+    const bool trapping = sigFpe::active();
+    if (trapping)
+    {
+        sigFpe::unset();
+    }
+    newtonCheck(MatFDColoringApply(p.J, p.fdc, p.x, this));
+    if (!p.lu)
+    {
+        // GMRES on J applied by differences of F, preconditioned by the
+        // MUMPS LU of the coloured J (as the SNES's Newton-Krylov)
+        newtonCheck(MatCreateMFFD(PETSC_COMM_WORLD, p.nLocal, p.nLocal,
+            PETSC_DETERMINE, PETSC_DETERMINE, &p.Jmf));
+        newtonCheck
+        (
+            MatMFFDSetFunction
+            (
+                p.Jmf,
+                [](void* ctx, Vec x, Vec F) -> PetscErrorCode
+                {
+                    return snesFunction(nullptr, x, F, ctx);
+                },
+                this
+            )
+        );
+        newtonCheck(VecDuplicate(p.x, &p.base));
+        newtonCheck(VecDuplicate(p.x, &p.b));
+        newtonCheck(VecDuplicate(p.x, &p.y));
+        newtonCheck(KSPCreate(PETSC_COMM_WORLD, &p.lu));
+        newtonCheck(KSPSetType(p.lu, KSPGMRES));
+        newtonCheck(KSPSetTolerances(p.lu, 1e-6, 1e-30, PETSC_DEFAULT, 100));
+        PC pc;
+        newtonCheck(KSPGetPC(p.lu, &pc));
+        newtonCheck(PCSetType(pc, PCLU));
+        newtonCheck(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+        // a singular J (at a fold) is a bad step, not a fatal error
+        newtonCheck(KSPSetErrorIfNotConverged(p.lu, PETSC_FALSE));
+    }
+    newtonCheck(KSPSetOperators(p.lu, p.Jmf, p.J));
+    // (the operator's base is set by linearise)
+    newtonCheck(MatMFFDSetBase(p.Jmf, p.x, nullptr));
+    PC pc;
+    newtonCheck(KSPGetPC(p.lu, &pc));
+    newtonCheck(PCSetUp(pc));
+    if (trapping)
+    {
+        sigFpe::set();
+    }
+    // the differences left the fields at a perturbed state
+    system_.setState(xs);
+}
+
+
+void Foam::newtonSolver::linearise(const scalarField& F)
+{
+    petscData& p = *petsc_;
+    scalarField xs(p.nLocal);
+    system_.getState(xs);
+    copyIn(xs, p.base);
+    copyIn(F, p.r);
+    newtonCheck(MatMFFDSetBase(p.Jmf, p.base, p.r));
+}
+
+
+Foam::label Foam::newtonSolver::solveJacobian
+(
+    const scalarField& b,
+    scalarField& y
+)
+{
+    petscData& p = *petsc_;
+    scalarField xs(p.nLocal);
+    system_.getState(xs);
+    copyIn(b, p.b);
+    const bool trapping = sigFpe::active();
+    if (trapping)
+    {
+        sigFpe::unset();
+    }
+    newtonCheck(KSPSolve(p.lu, p.b, p.y));
+    if (trapping)
+    {
+        sigFpe::set();
+    }
+    PetscInt its;
+    newtonCheck(KSPGetIterationNumber(p.lu, &its));
+    copyOut(p.y, y);
+    // the differences left the fields at a perturbed state
+    system_.setState(xs);
+    return label(its);
 }
 
 
@@ -821,7 +976,7 @@ Foam::newtonSolver::result Foam::newtonSolver::solve()
     lastRebuild_ = 0;
     // PETSc's line search and factorisations are not written for trapped
     // floating-point exceptions: a NaN residual is a failed step there
-    const bool trapping = sigFpe::requested();
+    const bool trapping = sigFpe::active();
     if (trapping)
     {
         sigFpe::unset();

@@ -200,6 +200,22 @@ public:
     //  layout (for checks)
     void evaluate(scalarField& F);
 
+    // The Jacobian outside SNES (a bordered solve: pseudo-arclength)
+
+        //- The coloured Jacobian at the system's current state and its
+        //  MUMPS LU, the preconditioner of solveJacobian (the system is
+        //  left at that state)
+        void factorJacobian();
+
+        //- Linearise at the system's current state, whose residual is F:
+        //  the operator of solveJacobian
+        void linearise(const scalarField& F);
+
+        //- y = J^-1 b, J the Jacobian where linearise was called: GMRES on
+        //  J by differences of F, preconditioned by the last
+        //  factorJacobian's LU; the GMRES iterations
+        label solveJacobian(const scalarField& b, scalarField& y);
+
     //- Stop with exit code 2 if PETSc left any of the user's options
     //  unused (called after the first linear solve)
     void checkOptionsUsed();

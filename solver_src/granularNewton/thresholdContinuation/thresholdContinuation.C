@@ -1,6 +1,7 @@
 #include "thresholdContinuation.H"
 #include "iterationMarkers.H"
 #include "clockTime.H"
+#include "pseudoArclength.H"
 
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
 
@@ -78,6 +79,104 @@ int Foam::thresholdContinuation::stop()
     granularIteration::stopped(runTime_);
     // (the abort function object removes its stop file)
     runTime_.functionObjects().end();
+    return 0;
+}
+
+
+int Foam::thresholdContinuation::followBranch
+(
+    scalarField& x1,
+    scalar& s1,
+    scalarField& x0,
+    scalar& s0,
+    const scalar sTarget,
+    const scalar target,
+    const label maxSteps
+)
+{
+    pseudoArclength branch(system_, solver_, dict_.subOrEmptyDict("arclength"));
+    bool stopRequest = false;
+    const pseudoArclength::outcome how = branch.follow
+    (
+        x1, s1, x0, s0, sTarget,
+        [&](scalar, label)
+        {
+            writeStep();
+            stopRequest = stopRequested();
+            return !stopRequest && steps_ < maxSteps;
+        },
+        [&](scalar fnorm, const scalarList& norms)
+        {
+            ++steps_;
+            Info<< "Time = " << steps_ << nl
+                << "Convergence: residual = " << fnorm;
+            forAll(norms, g)
+            {
+                Info<< ' ' << system_.groupNames()[g] << " = " << norms[g];
+            }
+            Info<< " linear = 1" << endl;
+        }
+    );
+    Info<< "Pseudo-arclength: " << branch.iterations() << " corrector"
+        << " iterations, " << branch.factorisations() << " LUs, "
+        << branch.folds().size() << " turning points" << endl;
+    runTime_.printExecutionTime(Info);
+
+    if (stopRequest)
+    {
+        return stop();
+    }
+    if (how == pseudoArclength::outcome::reachedTarget)
+    {
+        // Newton at the target from the interpolation of the two points
+        // around it, else from the nearer one
+        const scalar w = (sTarget - s0)/(s1 - s0);
+        const scalarField interpolated(x0 + w*(x1 - x0));
+        const scalarField& nearer = (w < 0.5 ? x0 : x1);
+        system_.setThresholdFloor(target);
+        solver_.setLooseTolerance(0);
+        solver_.checkStall(false);
+        for (const scalarField* start : {&interpolated, &nearer})
+        {
+            system_.setState(*start);
+            Info<< nl << "Threshold continuation: d0 = " << target << endl;
+            const newtonSolver::result res = solver_.solve();
+            steps_ += res.iterations;
+            linearIts_ += res.linearIterations;
+            evaluations_ += res.residualEvaluations;
+            Info<< "Newton: " << (res.converged ? "converged" : "failed")
+                << " in " << res.iterations << " steps ("
+                << res.reason.c_str() << "); " << steps_
+                << " Newton steps in all" << nl;
+            if (res.stopped)
+            {
+                return stop();
+            }
+            if (res.converged)
+            {
+                writeStep();
+                granularIteration::converged(runTime_);
+                return 0;
+            }
+        }
+        system_.setThresholdFloor(Foam::exp(s1));
+        system_.setState(x1);
+        Info<< nl << "DIVERGED: the branch passed d0 = " << target
+            << " but Newton did not converge at it; last point d0 = "
+            << Foam::exp(s1) << " kept at time " << lastWritten_ << endl;
+        return 3;
+    }
+    runTime_.setTime(lastWritten_, label(lastWritten_));
+    if (how == pseudoArclength::outcome::failed)
+    {
+        Info<< nl << "DIVERGED: the pseudo-arclength corrector failed below"
+            << " its smallest step; last point d0 = " << Foam::exp(s1)
+            << " kept at time " << lastWritten_ << endl;
+        return 3;
+    }
+    Info<< nl << "NOT CONVERGED: the branch was followed to d0 = "
+        << Foam::exp(s1) << " (target " << target << ") within the step"
+        << " limit; last point kept at time " << lastWritten_ << nl << endl;
     return 0;
 }
 
@@ -174,8 +273,12 @@ int Foam::thresholdContinuation::run()
             << exit(FatalIOError, 2);
     }
 
+    const bool arclength = pseudoArclength::enabled(dict_);
+
     Info<< "Newton continuation in ln d0 from " << d0Start << " to "
-        << target << " 1/s" << endl;
+        << target << " 1/s"
+        << (arclength ? ", by arclength where the steps in d0 fail" : "")
+        << endl;
 
     const scalar lnTarget = Foam::log(target);
     scalar lnDone = GREAT;          // ln d0 of the last converged step
@@ -287,6 +390,16 @@ int Foam::thresholdContinuation::run()
                 continue;
             }
             step *= 0.5;
+            if (step < minStep && savedBefore.size() && arclength)
+            {
+                // the branch turns (or bends too sharply for steps in d0):
+                // follow it by its arclength from the last two points
+                return followBranch
+                (
+                    saved, lnDone, savedBefore, lnBefore, lnTarget, target,
+                    maxSteps
+                );
+            }
             if (step < minStep)
             {
                 Info<< nl << "DIVERGED: Newton failed at d0 = " << d0

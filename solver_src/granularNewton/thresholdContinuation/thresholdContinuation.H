@@ -29,8 +29,11 @@ Description
     STOPPED (a stop request, looked for after every Newton step: the last
     iterate is written as the time of the Newton steps so far; exit 0).
 
-    Pseudo-arclength continuation is not needed for the channel (its branch
-    in d0 does not turn); the vessel will add it here.
+    Where the steps in ln d0 fall below minStep (the branch turns back, or
+    bends too sharply) and continuation.arclength.enabled is set, the branch
+    is followed on by pseudoArclength from the last two converged steps;
+    each point is written as a time folder, and where it passes the case's
+    d0, Newton solves at it. (The channel's branch does not turn.)
 
     Dictionary (system/fvSolution, Newton):
     \verbatim
@@ -45,6 +48,7 @@ Description
             targetSteps 4;      // Newton steps per solve aimed at
             maxGrowth   1.5;    // largest growth of the step
             maxSteps    1000;   // Newton steps in all
+            arclength   { enabled no; }  // see pseudoArclength.H
         }
     \endverbatim
 \*---------------------------------------------------------------------------*/
@@ -90,6 +94,20 @@ class thresholdContinuation
 
     //- End a run stopped on request: write the last iterate; exit code 0
     int stop();
+
+    //- Past a failure of the steps in d0: the branch by pseudo-arclength
+    //  from the last two converged steps (x1 at s1 = ln d0, x0 at s0) to
+    //  the target; the exit code
+    int followBranch
+    (
+        scalarField& x1,
+        scalar& s1,
+        scalarField& x0,
+        scalar& s0,
+        const scalar sTarget,
+        const scalar target,
+        const label maxSteps
+    );
 
 public:
 

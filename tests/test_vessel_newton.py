@@ -46,24 +46,25 @@ def test_case2_newton_two_ranks_equal_serial(vessel_runs):
 
 
 def test_case3_newton_follows_the_branch_and_stops_diverged(vessel_runs):
-    """Case 3 (Mohr-Coulomb) on Newton today (smooth regularisation, harmonic eta,
-    the defaults with --algorithm newton): the steps in ln d0 converge from 4.4 down
-    to ~0.0045 1/s, where they fail; the pseudo-arclength continuation from the last
-    two steps finds the branch turning back there (to larger d0, as the coupled
-    solver's branch does at 0.047 on its grid) and turning again, then stops at a
-    corner near 0.0058 (docs/notebook/2026-12-24-newton-arclength.md). The run ends
-    DIVERGED with the last branch point on disk, and post labels it so."""
+    """Case 3 (Mohr-Coulomb) on Newton today, with the defaults of --algorithm
+    newton for it (smooth regularisation, harmonic eta, central momentum
+    convection): the steps in ln d0 converge from 4.4 down to ~4.5e-4 1/s and
+    fail there; the pseudo-arclength continuation from the last two steps finds
+    the branch turning back (to larger d0), turning again, and falling below
+    1e-4 (7.2e-5 measured), where its corrector fails
+    (docs/notebook/2026-12-24-newton-arclength.md). The run ends DIVERGED with
+    the last branch point on disk, and post labels it so."""
     s = vessel_runs(preset="paper-case3", grid=GRID, algorithm="newton")
     assert s["parameters"]["regularisation"] == "smooth"
     assert s["status"] == "diverged", s["status"]
     assert "not a converged solution" in s["message"]
     log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
-    assert "Pseudo-arclength continuation from d0 = " in log
-    # the bordered corrector converges points, and the branch turns (d0 rises again)
+    start = float(re.search(r"Pseudo-arclength continuation from d0 = (\S+),", log).group(1))
+    assert start < 1e-3  # the d0 steps got this far
     points = [float(m) for m in re.findall(r"Pseudo-arclength: point at d0 = (\S+) ", log)]
-    assert len(points) >= 5
-    assert log.count("Pseudo-arclength: turning point") >= 1
-    assert max(points) > 1.1 * points[0]
+    assert log.count("Pseudo-arclength: turning point") >= 2
+    assert max(points) > 1.2 * start  # the branch turned back to larger d0
+    assert min(points) < 1e-4  # and then below the d0 steps' stop
     assert "DIVERGED: the pseudo-arclength corrector failed" in log
     P = np.array(s["axial"]["P_Pa"])
     assert np.all(np.isfinite(P)) and P.max() > 0

@@ -1,5 +1,6 @@
 #include "pseudoArclength.H"
 #include "sigFpe.H"
+#include "volFields.H"
 
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
 
@@ -66,6 +67,7 @@ Foam::pseudoArclength::outcome Foam::pseudoArclength::follow
     scalarField& x0,
     scalar& s0,
     const scalar sTarget,
+    const scalar sMax,
     const pointFunction& onPoint,
     const iterationFunction& onIteration
 )
@@ -201,6 +203,22 @@ Foam::pseudoArclength::outcome Foam::pseudoArclength::follow
                     ok = false;
                 }
             }
+            if (!ok && debug_ && F.size())
+            {
+                // where the residual that did not fall is largest
+                const label nv = system_.nVar();
+                label worst = 0;
+                forAll(F, i)
+                {
+                    if (mag(F[i]) > mag(F[worst]))
+                    {
+                        worst = i;
+                    }
+                }
+                Pout<< "    largest |F| " << F[worst] << " in cell "
+                    << worst/nv << " at " << system_.mesh().C()[worst/nv]
+                    << ", unknown " << worst % nv << endl;
+            }
             if (!ok)
             {
                 ds *= 0.5;
@@ -252,6 +270,11 @@ Foam::pseudoArclength::outcome Foam::pseudoArclength::follow
         if (s1 <= sTarget)
         {
             result = outcome::reachedTarget;
+            break;
+        }
+        if (s1 > sMax)
+        {
+            result = outcome::turnedBack;
             break;
         }
     }

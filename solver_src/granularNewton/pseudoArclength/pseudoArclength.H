@@ -24,7 +24,8 @@ Description
       lets the next step grow by 1.5 (up to maxStep); a failed corrector
       halves the step, down to minStep; a point farther than 2 ds from its
       predictor is refused (it jumped to another branch);
-    - a sign change of ds/dsigma is logged as a turning point.
+    - a sign change of ds/dsigma is logged as a turning point; a branch
+      that turns back above the continuation's start ends the run.
 
     Where the branch passes the target s, the state at the target is
     solved by the caller (Newton at fixed d0 from the interpolation of the
@@ -65,7 +66,7 @@ public:
     typedef std::function<void(scalar, const scalarList&)> iterationFunction;
 
     //- How following the branch ended
-    enum class outcome { reachedTarget, failed, stopped, pointLimit };
+    enum class outcome { reachedTarget, failed, turnedBack, stopped, pointLimit };
 
 private:
 
@@ -109,8 +110,10 @@ public:
     static bool enabled(const dictionary& continuationDict);
 
     //- Follow the branch from the converged points (x1, s1), the last, and
-    //  (x0, s0), the one before, until s falls below sTarget; x1, s1 and
-    //  x0, s0 are the last two points on return (the system is at x1)
+    //  (x0, s0), the one before, until s falls below sTarget (or rises
+    //  above sMax: the branch has turned back to where the continuation
+    //  started); x1, s1 and x0, s0 are the last two points on return (the
+    //  system is at x1)
     outcome follow
     (
         scalarField& x1,
@@ -118,6 +121,7 @@ public:
         scalarField& x0,
         scalar& s0,
         const scalar sTarget,
+        const scalar sMax,
         const pointFunction& onPoint,
         const iterationFunction& onIteration
     );

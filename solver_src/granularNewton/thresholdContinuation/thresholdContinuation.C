@@ -91,6 +91,7 @@ int Foam::thresholdContinuation::followBranch
     scalar& s0,
     const scalar sTarget,
     const scalar target,
+    const scalar sStart,
     const label maxSteps
 )
 {
@@ -98,7 +99,7 @@ int Foam::thresholdContinuation::followBranch
     bool stopRequest = false;
     const pseudoArclength::outcome how = branch.follow
     (
-        x1, s1, x0, s0, sTarget,
+        x1, s1, x0, s0, sTarget, sStart,
         [&](scalar, label)
         {
             writeStep();
@@ -167,6 +168,14 @@ int Foam::thresholdContinuation::followBranch
         return 3;
     }
     runTime_.setTime(lastWritten_, label(lastWritten_));
+    if (how == pseudoArclength::outcome::turnedBack)
+    {
+        Info<< nl << "DIVERGED: the branch turned back above the"
+            << " continuation's start (d0 = " << Foam::exp(s1) << ") after "
+            << branch.folds().size() << " turning points; last point kept"
+            << " at time " << lastWritten_ << endl;
+        return 3;
+    }
     if (how == pseudoArclength::outcome::failed)
     {
         Info<< nl << "DIVERGED: the pseudo-arclength corrector failed below"
@@ -397,7 +406,7 @@ int Foam::thresholdContinuation::run()
                 return followBranch
                 (
                     saved, lnDone, savedBefore, lnBefore, lnTarget, target,
-                    maxSteps
+                    Foam::log(d0Start), maxSteps
                 );
             }
             if (step < minStep)

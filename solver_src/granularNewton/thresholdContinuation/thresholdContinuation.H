@@ -97,7 +97,7 @@ class thresholdContinuation
 
     //- Past a failure of the steps in d0: the branch by pseudo-arclength
     //  from the last two converged steps (x1 at s1 = ln d0, x0 at s0) to
-    //  the target; the exit code
+    //  the target (or back above sStart = ln d0Start); the exit code
     int followBranch
     (
         scalarField& x1,
@@ -106,6 +106,7 @@ class thresholdContinuation
         scalar& s0,
         const scalar sTarget,
         const scalar target,
+        const scalar sStart,
         const label maxSteps
     );
 

@@ -233,15 +233,18 @@ void Foam::vesselNewtonSystem::fluxes
     );
     const surfaceScalarField forceSfF(-alphaFf*snGradp);
 
-    // Weights: 1/A of each phase with the solid viscosity bounded
+    // Weights: 1/A of each phase with the solid viscosity bounded, as
+    // 1/(1/eta_f + 1/etaMax): smooth, where min(eta_f, etaMax) puts a
+    // corner into F at every face whose eta_f crosses etaMax (case 3's
+    // plug near d0 = 5e-4 on 36x82)
     const surfaceScalarField Kf(fvc::interpolate(f_.K));
     const dimensionedScalar etaMax("etaMax", dimDynamicViscosity, etaMax_);
     const dimensionedScalar tiny("tiny", dimArea*f_.K.dimensions(), VSMALL);
+    const surfaceScalarField etaf(fvc::interpolate(f_.eta));
     const surfaceScalarField DS
     (
         h2by4_
-       /(h2by4_*Kf + alphaSf*min(fvc::interpolate(f_.eta), etaMax)
-       + tiny)
+       /(h2by4_*Kf + alphaSf*etaf*etaMax/(etaf + etaMax) + tiny)
     );
     const surfaceScalarField DF
     (

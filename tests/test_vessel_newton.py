@@ -52,3 +52,21 @@ def test_case3_newton_stops_diverged_keeping_last_step(vessel_runs):
     assert "not a converged solution" in s["message"]
     P = np.array(s["axial"]["P_Pa"])
     assert np.all(np.isfinite(P)) and P.max() > 0
+
+
+def test_unknown_algorithm_is_one_line_error(build, tmp_path):
+    """granularTwoPhaseFoam's algorithm is a runtime-selectable family
+    (vesselAlgorithm): an unknown `algorithm` word is bad input, one line
+    naming the valid words, exit code 2 (as granularSimpleFoam's)."""
+    from foamgran.errors import UserError
+    from foamgran.runner import run_case
+    from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
+
+    case = tmp_path / "v"
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid=GRID))
+    f = case / "system" / "fvSolution"
+    text = f.read_text()
+    assert "algorithm       SIMPLE;" in text
+    f.write_text(text.replace("algorithm       SIMPLE;", "algorithm       Picard;"))
+    with pytest.raises(UserError, match=r"algorithm Picard is unknown; give one of 2\(Newton SIMPLE\)"):
+        run_case(case, show_progress=False)

@@ -161,6 +161,10 @@ def _cmd_post(a: argparse.Namespace) -> int:
     state = ("converged" if s["converged"]
              else f"{status_label(s['status'], s['iterations'], s['time'])}: NOT a converged solution")
     print(f"foamgran: wrote {a.case / 'post' / 'summary.json'} ({state}), figures: {', '.join(s.get('figures', []))}")
+    if s.get("odd_even"):
+        from .post.oddeven import odd_even_line
+
+        print(f"foamgran: {odd_even_line(s['odd_even'])}")
     return 0
 
 

@@ -9,11 +9,12 @@ carries the paper comparison with its status.
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import assert_continuity, zoned_config
+from conftest import assert_continuity, cli, zoned_config
 
 from foamgran.vessel.config import load_vessel_config
 from foamgran.vessel.slice_balance import slice_profile
@@ -75,6 +76,24 @@ def test_case2_liquor_path_closes(vessel_runs):
     for name, d in lp.items():
         total = sum(v["fraction"] for v in d["to"].values())
         assert total == pytest.approx(1.0, abs=0.01), (name, d)
+
+
+def test_case2_has_no_odd_even_mode_and_post_prints_it(vessel_runs, tmp_path, capsys):
+    """Issue 38: the viscous column has no sawtooth. Every 8-cell window
+    between 1 and 11 m deep (28 on 18x41, none loose) reads 0 on both
+    columns: the only alternating cells are the kinks at inlets 1 and 2 and
+    at the zone edges, 1-2 cells each (docs/results.md, "Odd-even indicator")."""
+    s = vessel_runs(preset="paper-case2", grid="18x41")
+    oe = s["odd_even"]
+    assert oe["limit"] == 0.01 and oe["depth_range_m"] == [1.0, 11.0]
+    for column in ("mid_radius", "axis"):
+        assert oe[column] == {"value": 0.0, "depth_m": None, "windows": 28, "loose_windows": 0}, column
+    # `foamgran post` prints it (on a copy: the shared run stays as it was posted)
+    case = tmp_path / "c2"
+    shutil.copytree(s["case_dir"], case)
+    rc, out, _ = cli("post", case, capsys=capsys)
+    assert rc == 0
+    assert "foamgran: odd-even indicator 1-11 m: mid-radius 0 %, axis 0 % (limit 1 %)" in out
 
 
 def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_runs, tmp_path):

@@ -20,6 +20,7 @@ import numpy as np  # noqa: E402
 from .channel import convergence_figure  # noqa: E402
 from .foamdata import CellData, read_latest, read_time  # noqa: E402
 from .logs import COUPLED_CONVERGENCE, NEWTON_CONVERGENCE, VESSEL_CONVERGENCE  # noqa: E402
+from .oddeven import odd_even_summary  # noqa: E402
 from .plotting import finish_depth  # noqa: E402
 from .summary import status_label, summary_header, write_summary  # noqa: E402
 
@@ -89,6 +90,19 @@ def column_profile(data: CellData, height: float, outermost: bool) -> dict:
     pairs = sorted(((height - yy, float(data.fields["P"][ii[k]]), float(data.centres[ii[k], 0]))
                     for yy, ii in zip(ys, idx, strict=True)))
     return {"depth_m": [p[0] for p in pairs], "P_Pa": [p[1] for p in pairs], "r_m": [p[2] for p in pairs]}
+
+
+def nearest_column(data: CellData, height: float, zones: list[dict], fraction: float = 0.5) -> dict:
+    """P in the cell of each row nearest r = `fraction` x the local vessel
+    radius, not interpolated (an interpolation between two columns would
+    average a checkerboard away); rows by depth."""
+    ys, idx = rows(data)
+    depth = height - ys
+    R = local_radius(zones, depth)
+    cells = [ii[np.argmin(np.abs(data.centres[ii, 0] - fraction * rr))] for rr, ii in zip(R, idx, strict=True)]
+    order = np.argsort(depth)
+    return {"depth_m": [float(depth[k]) for k in order], "P_Pa": [float(data.fields["P"][cells[k]]) for k in order],
+            "r_m": [float(data.centres[cells[k], 0]) for k in order]}
 
 
 def wall_profile(data: CellData, height: float) -> dict:
@@ -201,10 +215,15 @@ def vessel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
     cfg = p["config"]
     ports = log_port_flows(case / run["log"])
     wall = wall_profile(data, cfg["height"])
+    axis = column_profile(data, cfg["height"], outermost=False)
+    mid = nearest_column(data, cfg["height"], cfg["zones"])
     return summary_header(meta, run, data.time) | {
         "axial": axial_profile(data, cfg["height"], cfg["zones"]),
         "wall": wall,
-        "axis": column_profile(data, cfg["height"], outermost=False),
+        "axis": axis,
+        # issue 38: the cell-to-cell alternation of P down the mid-radius and axis columns
+        "odd_even": odd_even_summary({name: (np.array(c["depth_m"]), np.array(c["P_Pa"]))
+                                      for name, c in (("mid_radius", mid), ("axis", axis))}),
         "mass_balance": mass_balance(ports, log_continuity(case / run["log"])) if ports else None,
         "ports": ports,
         "operator": operator_view(data, meta, ports, wall),

@@ -121,10 +121,12 @@ def test_summary_entry_and_the_printed_line():
     assert odd_even_line(entry).endswith("axis 2.3 % (ABOVE the limit, at 6.0 m) (limit 1 %)")
 
 
-def _checkerboard_vessel(nr: int = 18, nz: int = 41, amplitude: float = 0.03) -> tuple[CellData, list[dict]]:
-    """A one-zone vessel of radius 0.2 m whose P has a checkerboard (-1)^(i+j)."""
-    radius = 0.2
-    x = (np.arange(nr) + 0.5) * radius / nr
+def _checkerboard_vessel(nr: int = 18, nz: int = 41, amplitude: float = 0.03,
+                         zone_radius: float = 0.201) -> tuple[CellData, list[dict]]:
+    """A one-zone vessel of nr x nz cells over a radius of 0.2 m whose P has a
+    checkerboard (-1)^(i+j); its zone says `zone_radius`, so that r = R/2
+    falls between two cell centres, near the middle."""
+    x = (np.arange(nr) + 0.5) * 0.2 / nr
     depth = _depths(nz)
     X, Z = np.meshgrid(x, depth)
     ij = np.add.outer(np.arange(nz), np.arange(nr))
@@ -134,14 +136,19 @@ def _checkerboard_vessel(nr: int = 18, nz: int = 41, amplitude: float = 0.03) ->
     fields = {"P": P.ravel(), "p": np.zeros(n), "alpha.solid": np.full(n, 0.5),
               "U.solid": np.zeros((n, 3)), "U.liquid": np.zeros((n, 3))}
     data = CellData(1.0, centres, fields, {}, {}, {}, np.ones(n))
-    return data, [{"depth_top": 0.0, "depth_bottom": HEIGHT, "radius": radius}]
+    return data, [{"depth_top": 0.0, "depth_bottom": HEIGHT, "radius": zone_radius}]
 
 
 def test_mid_radius_column_is_a_cell_column_not_an_interpolation():
     data, zones = _checkerboard_vessel()
     col = nearest_column(data, HEIGHT, zones)
-    assert np.allclose(col["r_m"], 0.5 * 0.2 - 0.5 * 0.2 / 18)  # r = R/2 falls on a face: the inner of the two
+    inner, outer = 8.5 * 0.2 / 18, 9.5 * 0.2 / 18  # the centres either side of R/2 = 0.1005 m
+    assert np.allclose(col["r_m"], outer)
     assert odd_even(np.array(col["depth_m"]), np.array(col["P_Pa"])).value == pytest.approx(0.03, rel=0.03)
-    # the interpolated mid-radius profile averages the two columns and the checkerboard away
+    # the interpolated mid-radius profile mixes the two columns, weights 1 - w
+    # and w: the checkerboard is left with |2 w - 1| of its amplitude (0 midway)
+    w = (0.1005 - inner) / (outer - inner)
     ax = axial_profile(data, HEIGHT, zones)
-    assert odd_even(np.array(ax["depth_m"]), np.array(ax["P_Pa"])).value < 1e-3
+    interp = odd_even(np.array(ax["depth_m"]), np.array(ax["P_Pa"])).value
+    assert interp == pytest.approx(0.03 * abs(2 * w - 1), rel=0.05)
+    assert interp < 0.1 * 0.03

@@ -94,8 +94,9 @@ def column_profile(data: CellData, height: float, outermost: bool) -> dict:
 
 def nearest_column(data: CellData, height: float, zones: list[dict], fraction: float = 0.5) -> dict:
     """P in the cell of each row nearest r = `fraction` x the local vessel
-    radius, not interpolated (an interpolation between two columns would
-    average a checkerboard away); rows by depth."""
+    radius, not interpolated (an interpolation between two columns with
+    weights 1 - w and w leaves |2 w - 1| of a checkerboard, none midway);
+    rows by depth."""
     ys, idx = rows(data)
     depth = height - ys
     R = local_radius(zones, depth)

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 from conftest import assert_continuity
@@ -42,14 +45,27 @@ def test_case2_newton_two_ranks_equal_serial(vessel_runs):
     assert np.max(np.abs(a - b)) <= 1e-4 * np.max(np.abs(a))
 
 
-def test_case3_newton_stops_diverged_keeping_last_step(vessel_runs):
-    """Case 3 (Mohr-Coulomb) on Newton today: the d0 continuation converges from
-    d0 = 4.4 down to 0.045 1/s and then fails (where the coupled solver's branch
-    folds, docs/notebook/2026-12-18-steady-branch-arclength.md). The run ends
-    DIVERGED with the last converged step on disk, and post labels it so."""
+def test_case3_newton_follows_the_branch_and_stops_diverged(vessel_runs):
+    """Case 3 (Mohr-Coulomb) on Newton today, with the defaults of --algorithm
+    newton for it (smooth regularisation, harmonic eta, central momentum
+    convection): the steps in ln d0 converge from 4.4 down to ~4.5e-4 1/s and
+    fail there; the pseudo-arclength continuation from the last two steps finds
+    the branch turning back (to larger d0), turning again, and falling below
+    1e-4 (7.2e-5 measured), where its corrector fails
+    (docs/notebook/2026-12-24-newton-arclength.md). The run ends DIVERGED with
+    the last branch point on disk, and post labels it so."""
     s = vessel_runs(preset="paper-case3", grid=GRID, algorithm="newton")
+    assert s["parameters"]["regularisation"] == "smooth"
     assert s["status"] == "diverged", s["status"]
     assert "not a converged solution" in s["message"]
+    log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
+    start = float(re.search(r"Pseudo-arclength continuation from d0 = (\S+),", log).group(1))
+    assert start < 1e-3  # the d0 steps got this far
+    points = [float(m) for m in re.findall(r"Pseudo-arclength: point at d0 = (\S+) ", log)]
+    assert log.count("Pseudo-arclength: turning point") >= 2
+    assert max(points) > 1.2 * start  # the branch turned back to larger d0
+    assert min(points) < 1e-4  # and then below the d0 steps' stop
+    assert "DIVERGED: the pseudo-arclength corrector failed" in log
     P = np.array(s["axial"]["P_Pa"])
     assert np.all(np.isfinite(P)) and P.max() > 0
 

@@ -157,6 +157,28 @@ PetscErrorCode snesConverged
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * * * untrappedFpe  * * * * * * * * * * * * * * //
+
+Foam::newtonSolver::untrappedFpe::untrappedFpe()
+:
+    trapping_(sigFpe::active())
+{
+    if (trapping_)
+    {
+        sigFpe::unset();
+    }
+}
+
+
+Foam::newtonSolver::untrappedFpe::~untrappedFpe()
+{
+    if (trapping_)
+    {
+        sigFpe::set();
+    }
+}
+
+
 // * * * * * * * * * * * * * * Static functions  * * * * * * * * * * * * * //
 
 void Foam::newtonSolver::initialise()
@@ -807,16 +829,8 @@ void Foam::newtonSolver::evaluate(scalarField& F)
     F.setSize(x.size());
     // a trial state (a predictor) may put a cell where the residual is not
     // finite: a NaN norm, not a trapped exception, as inside a solve
-    const bool trapping = sigFpe::active();
-    if (trapping)
-    {
-        sigFpe::unset();
-    }
+    const untrappedFpe untrapped;
     formFunction(x.cdata(), F.data());
-    if (trapping)
-    {
-        sigFpe::set();
-    }
 }
 
 
@@ -861,11 +875,7 @@ void Foam::newtonSolver::factorJacobian()
     system_.getState(xs);
     copyIn(xs, p.x);
 
-    const bool trapping = sigFpe::active();
-    if (trapping)
-    {
-        sigFpe::unset();
-    }
+    const untrappedFpe untrapped;
     newtonCheck(MatFDColoringApply(p.J, p.fdc, p.x, this));
     if (!p.lu)
     {
@@ -904,10 +914,6 @@ void Foam::newtonSolver::factorJacobian()
     PC pc;
     newtonCheck(KSPGetPC(p.lu, &pc));
     newtonCheck(PCSetUp(pc));
-    if (trapping)
-    {
-        sigFpe::set();
-    }
     // the differences left the fields at a perturbed state
     system_.setState(xs);
 }
@@ -934,16 +940,8 @@ Foam::label Foam::newtonSolver::solveJacobian
     scalarField xs(p.nLocal);
     system_.getState(xs);
     copyIn(b, p.b);
-    const bool trapping = sigFpe::active();
-    if (trapping)
-    {
-        sigFpe::unset();
-    }
+    const untrappedFpe untrapped;
     newtonCheck(KSPSolve(p.lu, p.b, p.y));
-    if (trapping)
-    {
-        sigFpe::set();
-    }
     PetscInt its;
     newtonCheck(KSPGetIterationNumber(p.lu, &its));
     copyOut(p.y, y);
@@ -976,23 +974,17 @@ Foam::newtonSolver::result Foam::newtonSolver::solve()
     lastRebuild_ = 0;
     // PETSc's line search and factorisations are not written for trapped
     // floating-point exceptions: a NaN residual is a failed step there
-    const bool trapping = sigFpe::active();
-    if (trapping)
     {
-        sigFpe::unset();
-    }
-    if (!optionsChecked_ && !p.userOptions.empty())
-    {
-        // the first solve sets up the linear solver the options chose
-        newtonUserCheck(dict_, SNESSolve(p.snes, nullptr, p.x));
-    }
-    else
-    {
-        newtonCheck(SNESSolve(p.snes, nullptr, p.x));
-    }
-    if (trapping)
-    {
-        sigFpe::set();
+        const untrappedFpe untrapped;
+        if (!optionsChecked_ && !p.userOptions.empty())
+        {
+            // the first solve sets up the linear solver the options chose
+            newtonUserCheck(dict_, SNESSolve(p.snes, nullptr, p.x));
+        }
+        else
+        {
+            newtonCheck(SNESSolve(p.snes, nullptr, p.x));
+        }
     }
 
     // leave the system at the final iterate

@@ -89,6 +89,22 @@ public:
     //- PETSc's state: defined in the .C only
     struct petscData;
 
+    //- Floating-point exceptions untrapped while it lives (and trapped
+    //  again after, if they were): PETSc's line searches and
+    //  factorisations, and the residual of a trial state, may meet a NaN,
+    //  which is a failed step there, not a crash
+    class untrappedFpe
+    {
+        const bool trapping_;
+
+    public:
+
+        untrappedFpe();
+        ~untrappedFpe();
+        untrappedFpe(const untrappedFpe&) = delete;
+        void operator=(const untrappedFpe&) = delete;
+    };
+
 private:
 
     newtonSystem& system_;

@@ -1,5 +1,4 @@
 #include "pseudoArclength.H"
-#include "sigFpe.H"
 #include "volFields.H"
 
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
@@ -62,10 +61,7 @@ void Foam::pseudoArclength::residualAt
 
 Foam::pseudoArclength::outcome Foam::pseudoArclength::follow
 (
-    scalarField& x1,
-    scalar& s1,
-    scalarField& x0,
-    scalar& s0,
+    lastPoints& points,
     const scalar sTarget,
     const scalar sMax,
     const pointFunction& onPoint,
@@ -74,11 +70,12 @@ Foam::pseudoArclength::outcome Foam::pseudoArclength::follow
 {
     // (a trial state may put a cell where F is not finite: a failed
     // attempt, not a trapped exception)
-    const bool trapping = sigFpe::active();
-    if (trapping)
-    {
-        sigFpe::unset();
-    }
+    const newtonSolver::untrappedFpe untrapped;
+
+    scalarField& x1 = points.x1;
+    scalar& s1 = points.s1;
+    scalarField& x0 = points.x0;
+    scalar& s0 = points.s0;
 
     // Unit secant (vx, vs) of the last two points; its length the first ds
     scalarField vx(x1 - x0);
@@ -281,10 +278,6 @@ Foam::pseudoArclength::outcome Foam::pseudoArclength::follow
 
     system_.setThresholdFloor(Foam::exp(s1));
     system_.setState(x1);
-    if (trapping)
-    {
-        sigFpe::set();
-    }
     return result;
 }
 

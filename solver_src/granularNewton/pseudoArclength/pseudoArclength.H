@@ -65,6 +65,16 @@ public:
     //- A corrector iteration: the max norm of each group, |F|_2
     typedef std::function<void(scalar, const scalarList&)> iterationFunction;
 
+    //- The last two converged points of the branch, s = ln d0: (x1, s1)
+    //  the last, (x0, s0) the one before
+    struct lastPoints
+    {
+        scalarField x1;
+        scalar s1;
+        scalarField x0;
+        scalar s0;
+    };
+
     //- How following the branch ended
     enum class outcome { reachedTarget, failed, turnedBack, stopped, pointLimit };
 
@@ -109,17 +119,13 @@ public:
     //- Whether the dictionary asks for it
     static bool enabled(const dictionary& continuationDict);
 
-    //- Follow the branch from the converged points (x1, s1), the last, and
-    //  (x0, s0), the one before, until s falls below sTarget (or rises
-    //  above sMax: the branch has turned back to where the continuation
-    //  started); x1, s1 and x0, s0 are the last two points on return (the
-    //  system is at x1)
+    //- Follow the branch from its last two points until s falls below
+    //  sTarget (or rises above sMax: the branch has turned back to where
+    //  the continuation started); on return they are the last two points
+    //  (the system is at x1)
     outcome follow
     (
-        scalarField& x1,
-        scalar& s1,
-        scalarField& x0,
-        scalar& s0,
+        lastPoints& points,
         const scalar sTarget,
         const scalar sMax,
         const pointFunction& onPoint,

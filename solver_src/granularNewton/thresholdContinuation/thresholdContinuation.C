@@ -85,10 +85,7 @@ int Foam::thresholdContinuation::stop()
 
 int Foam::thresholdContinuation::followBranch
 (
-    scalarField& x1,
-    scalar& s1,
-    scalarField& x0,
-    scalar& s0,
+    pseudoArclength::lastPoints& points,
     const scalar sTarget,
     const scalar target,
     const scalar sStart,
@@ -96,10 +93,14 @@ int Foam::thresholdContinuation::followBranch
 )
 {
     pseudoArclength branch(system_, solver_, dict_.subOrEmptyDict("arclength"));
+    const scalarField& x1 = points.x1;
+    const scalarField& x0 = points.x0;
+    const scalar& s1 = points.s1;
+    const scalar& s0 = points.s0;
     bool stopRequest = false;
     const pseudoArclength::outcome how = branch.follow
     (
-        x1, s1, x0, s0, sTarget, sStart,
+        points, sTarget, sStart,
         [&](scalar, label)
         {
             writeStep();
@@ -403,10 +404,13 @@ int Foam::thresholdContinuation::run()
             {
                 // the branch turns (or bends too sharply for steps in d0):
                 // follow it by its arclength from the last two points
+                pseudoArclength::lastPoints points
+                {
+                    saved, lnDone, savedBefore, lnBefore
+                };
                 return followBranch
                 (
-                    saved, lnDone, savedBefore, lnBefore, lnTarget, target,
-                    Foam::log(d0Start), maxSteps
+                    points, lnTarget, target, Foam::log(d0Start), maxSteps
                 );
             }
             if (step < minStep)

@@ -57,6 +57,7 @@ Description
 #define thresholdContinuation_H
 
 #include "newtonSolver.H"
+#include "pseudoArclength.H"
 #include "Time.H"
 
 namespace Foam
@@ -96,14 +97,11 @@ class thresholdContinuation
     int stop();
 
     //- Past a failure of the steps in d0: the branch by pseudo-arclength
-    //  from the last two converged steps (x1 at s1 = ln d0, x0 at s0) to
-    //  the target (or back above sStart = ln d0Start); the exit code
+    //  from the last two converged steps to the target (or back above
+    //  sStart = ln d0Start); the exit code
     int followBranch
     (
-        scalarField& x1,
-        scalar& s1,
-        scalarField& x0,
-        scalar& s0,
+        pseudoArclength::lastPoints& points,
         const scalar sTarget,
         const scalar target,
         const scalar sStart,

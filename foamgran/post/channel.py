@@ -116,13 +116,18 @@ def convergence_figure(case: Path, log: Path, title: str, line=CHANNEL_CONVERGEN
         return None
     h = convergence_history(log, line)
     fig, ax = plt.subplots(figsize=(5.5, 3.5))
+    plotted = False
     for name, vals in h.items():
         if len(vals):
             ax.semilogy(np.arange(1, len(vals) + 1), np.maximum(vals, 1e-16), lw=1, label=name)
+            plotted = True
     ax.set_xlabel("iteration")
     ax.set_ylabel("residual / relative change")
     ax.set_title(title, fontsize=8)
-    ax.legend(fontsize=7)
+    if plotted:
+        ax.legend(fontsize=7)
+    else:  # e.g. a hydrostatic channel, converged at its start
+        ax.text(0.5, 0.5, "no residual history in the log", transform=ax.transAxes, ha="center", fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(case / "post" / "convergence.png", dpi=120)

@@ -37,18 +37,52 @@ Foam::thresholdContinuation::thresholdContinuation
             {
                 Info<< "Time = " << steps_ + it << nl;
             }
-            Info<< "Convergence: residual = " << fnorm;
-            forAll(norms, g)
-            {
-                Info<< ' ' << system_.groupNames()[g] << " = " << norms[g];
-            }
-            Info<< " linear = " << lits << endl;
+            logConvergence(fnorm, norms, lits);
         }
     );
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * //
+
+void Foam::thresholdContinuation::logConvergence
+(
+    const scalar fnorm,
+    const scalarList& norms,
+    const label linearIts
+) const
+{
+    Info<< "Convergence: residual = " << fnorm;
+    forAll(norms, g)
+    {
+        Info<< ' ' << system_.groupNames()[g] << " = " << norms[g];
+    }
+    Info<< " linear = " << linearIts << endl;
+}
+
+
+Foam::newtonSolver::result Foam::thresholdContinuation::solveAt
+(
+    const scalar d0
+)
+{
+    if (d0 > 0)
+    {
+        Info<< nl << "Threshold continuation: d0 = " << d0 << endl;
+    }
+    const newtonSolver::result res = solver_.solve();
+    steps_ += res.iterations;
+    linearIts_ += res.linearIterations;
+    evaluations_ += res.residualEvaluations;
+    Info<< "Newton: " << (res.converged ? "converged" : "failed")
+        << " in " << res.iterations << " steps (" << res.reason.c_str()
+        << "), " << res.linearIterations << " linear iterations, "
+        << res.residualEvaluations << " residual evaluations; "
+        << steps_ << " Newton steps in all" << nl;
+    runTime_.printExecutionTime(Info);
+    return res;
+}
+
 
 void Foam::thresholdContinuation::writeStep()
 {
@@ -110,13 +144,8 @@ int Foam::thresholdContinuation::followBranch
         [&](scalar fnorm, const scalarList& norms)
         {
             ++steps_;
-            Info<< "Time = " << steps_ << nl
-                << "Convergence: residual = " << fnorm;
-            forAll(norms, g)
-            {
-                Info<< ' ' << system_.groupNames()[g] << " = " << norms[g];
-            }
-            Info<< " linear = 1" << endl;
+            Info<< "Time = " << steps_ << nl;
+            logConvergence(fnorm, norms, 1);
         }
     );
     Info<< "Pseudo-arclength: " << branch.iterations() << " corrector"
@@ -141,15 +170,7 @@ int Foam::thresholdContinuation::followBranch
         for (const scalarField* start : {&interpolated, &nearer})
         {
             system_.setState(*start);
-            Info<< nl << "Threshold continuation: d0 = " << target << endl;
-            const newtonSolver::result res = solver_.solve();
-            steps_ += res.iterations;
-            linearIts_ += res.linearIterations;
-            evaluations_ += res.residualEvaluations;
-            Info<< "Newton: " << (res.converged ? "converged" : "failed")
-                << " in " << res.iterations << " steps ("
-                << res.reason.c_str() << "); " << steps_
-                << " Newton steps in all" << nl;
+            const newtonSolver::result res = solveAt(target);
             if (res.stopped)
             {
                 return stop();
@@ -196,31 +217,12 @@ int Foam::thresholdContinuation::run()
     const scalar target = system_.threshold();
     const label maxSteps(dict_.getOrDefault<label>("maxSteps", 1000));
 
-    // (the threshold floor is set by the caller)
-    auto solveOnce = [&](const scalar d0) -> newtonSolver::result
-    {
-        if (d0 > 0)
-        {
-            Info<< nl << "Threshold continuation: d0 = " << d0 << endl;
-        }
-        const newtonSolver::result res = solver_.solve();
-        steps_ += res.iterations;
-        linearIts_ += res.linearIterations;
-        evaluations_ += res.residualEvaluations;
-        Info<< "Newton: " << (res.converged ? "converged" : "failed")
-            << " in " << res.iterations << " steps (" << res.reason.c_str()
-            << "), " << res.linearIterations << " linear iterations, "
-            << res.residualEvaluations << " residual evaluations; "
-            << steps_ << " Newton steps in all" << nl;
-        runTime_.printExecutionTime(Info);
-        return res;
-    };
 
     if (!(target > 0))
     {
         // Plain Newton (nothing to back off to)
         solver_.checkStall(false);
-        const newtonSolver::result res = solveOnce(0);
+        const newtonSolver::result res = solveAt(0);
         if (res.stopped)
         {
             return stop();
@@ -333,7 +335,7 @@ int Foam::thresholdContinuation::run()
         // failure runs to maxIter: near a hard d0 even small steps crawl
         // at first and then converge (192x576 at d0 ~ 3e-3)
         solver_.checkStall(saved.empty() || lastConverged);
-        const newtonSolver::result res = solveOnce(d0);
+        const newtonSolver::result res = solveAt(d0);
         ++nSolves;
         if (res.stopped)
         {

@@ -96,6 +96,19 @@ class thresholdContinuation
     //- End a run stopped on request: write the last iterate; exit code 0
     int stop();
 
+    //- One Newton solve at the current threshold floor d0 (0: none) from
+    //  the system's state, counted and logged
+    newtonSolver::result solveAt(const scalar d0);
+
+    //- The log line of one Newton (or corrector) step, which foamgran
+    //  run's progress line reads
+    void logConvergence
+    (
+        const scalar fnorm,
+        const scalarList& norms,
+        const label linearIts
+    ) const;
+
     //- Past a failure of the steps in d0: the branch by pseudo-arclength
     //  from the last two converged steps to the target (or back above
     //  sStart = ln d0Start); the exit code

@@ -208,7 +208,6 @@ void Foam::channelNewtonSystem::prepareWrite()
 void Foam::channelNewtonSystem::setThresholdFloor(const scalar d0)
 {
     newtonFields::setThresholdFloor(rheology_, eta_, d0);
-    updateDerived();
 }
 
 

@@ -65,7 +65,9 @@ public:
         return 0;
     }
 
-    //- Continuation floor on the threshold (the models use max(own, floor))
+    //- Continuation floor on the threshold (the models use max(own,
+    //  floor)); it takes effect at the next setState, which updates what
+    //  depends on it (every residual comes after a setState)
     virtual void setThresholdFloor(const scalar)
     {}
 

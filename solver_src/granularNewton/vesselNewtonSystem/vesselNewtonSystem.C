@@ -382,7 +382,6 @@ void Foam::vesselNewtonSystem::prepareWrite()
 void Foam::vesselNewtonSystem::setThresholdFloor(const scalar d0)
 {
     newtonFields::setThresholdFloor(f_.rheology, f_.eta, d0);
-    updateDerived();
 }
 
 

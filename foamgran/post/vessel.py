@@ -72,16 +72,6 @@ def mid_radius_mean(axial: dict, top: float = 1.0, bottom: float = 11.0) -> floa
     return float(P[(z > top) & (z < bottom)].mean())
 
 
-def column_sawtooth(axial: dict, top: float = 1.0, bottom: float = 11.0) -> float:
-    """How much of the mid-radius P alternates from one cell row to the next:
-    mean |P_i - (P_i-1 + P_i+1)/2| over mean P, rows between `top` and
-    `bottom` m deep (the odd-even mode of a Mohr-Coulomb plug; docs/results.md,
-    "Vessel case 3 speed")."""
-    z, P = np.array(axial["depth_m"]), np.array(axial["P_Pa"])
-    inner = ((z > top) & (z < bottom))[1:-1]
-    return float(np.abs(P[1:-1] - 0.5 * (P[:-2] + P[2:]))[inner].mean() / P[1:-1][inner].mean())
-
-
 def column_profile(data: CellData, height: float, outermost: bool) -> dict:
     """Solid pressure in the outermost (the load the shell sees) or innermost
     (on the axis, where inlets 1 and 2 discharge) cell of each row."""

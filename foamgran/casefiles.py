@@ -57,6 +57,25 @@ def run_utility(cmd: list[str], cwd: Path, env: dict[str, str], log_name: str) -
         raise UserError(f"{cmd[0]} failed: {' '.join(t.strip() for t in tail)[:300]}; log in {cwd / log_name}")
 
 
+def check_settings(case: Path, env: dict[str, str], solver: str) -> None:
+    """`solver -checkSettings` on a case (Newton: PETSc builds its solver from the
+    case's options and takes one step, writing nothing); logs to log.checkSettings.
+    An option PETSc does not know or use, or an unknown solver name, is a
+    UserError naming --petsc."""
+    log = case / "log.checkSettings"
+    rc = run_logged([solver, "-checkSettings"], case, env, log.name)
+    if rc == 0:
+        return
+    lines = [ln.strip() for ln in log.read_text(errors="replace").splitlines()]
+    fatal = next((i for i, ln in enumerate(lines) if "FOAM FATAL" in ln), None)
+    detail = next((ln for ln in lines[fatal + 1:] if ln), "") if fatal is not None else ""
+    if rc == 2 and detail.startswith("Newton.petsc: "):
+        what = detail.removeprefix("Newton.petsc: ").split("; correct")[0]
+        raise UserError(f"--petsc: {what}; correct or remove that --petsc option")
+    raise UserError(f"{solver} -checkSettings failed (exit {rc}): {detail or 'see its log'}; "
+                    f"log in {log}")
+
+
 def create_case(case: Path, force: bool, fill: Callable[[Path], None], meta: dict) -> Path:
     """Build a case with fill(tmpdir), then move it to `case` in one step."""
     check_destination(case, force)

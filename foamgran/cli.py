@@ -19,6 +19,8 @@ if TYPE_CHECKING:  # (the setup modules are imported only by the commands that n
     from .channel.spec import ChannelSpec
     from .vessel.setup import VesselSpec
 
+PETSC_HELP = ("a PETSc option of the Newton solve (--algorithm newton), without its '-', e.g. ksp_type=gmres "
+              "(repeatable; checked at setup: an option PETSc does not know or use is an error)")
 REG_HELP = ("Mohr-Coulomb threshold: max (default, the paper's Delta = max(rate, d0)) "
             "or smooth (Delta = sqrt(rate^2 + d0^2), no kink at d0)")
 
@@ -48,9 +50,7 @@ def _parser() -> argparse.ArgumentParser:
     ch.add_argument("--regularisation", metavar="FORM", help=REG_HELP)
     ch.add_argument("--algorithm", metavar="NAME",
                     help="simple (default: SIMPLE iterations) | newton (Newton on PETSc, continuation in d0)")
-    ch.add_argument("--petsc", action="append", metavar="OPTION=VALUE",
-                    help="a PETSc option of the Newton solve, without its '-', e.g. ksp_type=gmres (repeatable; "
-                    "checked at setup: an option PETSc does not know or use is an error)")
+    ch.add_argument("--petsc", action="append", metavar="OPTION=VALUE", help=PETSC_HELP)
     ch.add_argument("--force", action="store_true", help="replace an existing case")
 
     ve = kinds.add_parser("vessel", help="paper cases 2/3: two-phase digester vessel")
@@ -81,6 +81,7 @@ def _parser() -> argparse.ArgumentParser:
                     "(Newton on PETSc: case 2 on every grid; case 3 by d0 steps and arclength gets to 7.2e-5 1/s "
                     "on 18x41, 8.5e-4 on 36x82; defaults --regularisation smooth, --eta-interpolation harmonic for "
                     "case 3)")
+    ve.add_argument("--petsc", action="append", metavar="OPTION=VALUE", help=PETSC_HELP)
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")
     ve.add_argument("--map-from", metavar="CASE", type=Path,
                     help="start from the fields of this vessel case (latest time, or CASE/TIME) on any grid")
@@ -127,7 +128,7 @@ def _setup_spec(a: argparse.Namespace) -> ChannelSpec | VesselSpec:
     return vessel_spec_from_args(a.preset, phi=a.phi, phi_wall=a.phi_wall, grid=a.grid, config=a.config, d0=a.d0,
                                  max_iterations=a.max_iterations, regularisation=a.regularisation, map_from=a.map_from,
                                  eta_interpolation=a.eta_interpolation, solver=a.solver,
-                                 wall_cell_shear=a.wall_cell_shear, algorithm=a.algorithm)
+                                 wall_cell_shear=a.wall_cell_shear, algorithm=a.algorithm, petsc=a.petsc)
 
 
 def _cmd_setup(a: argparse.Namespace) -> int:

@@ -133,6 +133,8 @@ def test_run_and_post_on_missing_case(tmp_path):
         (["--solver", "coupled", "--map-from", "/nonexistent/case"], "--map-from"),
         (["--solver", "coupled", "--wall-cell-shear", "no-slip"], "--wall-cell-shear"),
         (["--wall-cell-shear", "without-slip"], "--wall-cell-shear"),  # granularTwoPhaseFoam has no such choice
+        (["--petsc", "ksp_type=gmres"], "--petsc"),  # PETSc options are for --algorithm newton
+        (["--algorithm", "newton", "--petsc", "-ksp_type gmres"], "--petsc"),
     ],
 )
 def test_setup_vessel_bad_input(tmp_path, flags, needle):

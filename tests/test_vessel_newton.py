@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 from pathlib import Path
 
@@ -86,3 +87,42 @@ def test_unknown_algorithm_is_one_line_error(build, tmp_path):
     f.write_text(text.replace("algorithm       SIMPLE;", "algorithm       Picard;"))
     with pytest.raises(UserError, match=r"algorithm Picard is unknown; give one of 2\(Newton SIMPLE\)"):
         run_case(case, show_progress=False)
+
+
+@pytest.mark.parametrize("option, message", [
+    ("ksp_tpye=gmres", r"did not use the option\(s\) 1\(ksp_tpye\)"),
+    ("pc_factor_mat_solver_type=mumpss", "Could not locate solver type mumpss"),
+])
+def test_bad_petsc_option_is_refused_at_setup(build, tmp_path, capsys, option, message):
+    """The vessel's --petsc as the channel's: granularTwoPhaseFoam -checkSettings
+    builds the PETSc solver from the case's options at setup; a bad one is one
+    line naming --petsc, exit code 2, and nothing is written."""
+    from conftest import cli
+
+    case = tmp_path / "v"
+    rc, _, err = cli("setup", "vessel", case, "--preset", "paper-case2", "--grid", GRID, "--algorithm", "newton",
+                     "--petsc", option, capsys=capsys)
+    assert rc == 2
+    # (the default vessel file's side-flow warning comes first)
+    lines = [ln for ln in err.strip().splitlines() if not ln.startswith("warning: liquid side flows")]
+    assert len(lines) == 1 and lines[0].startswith("foamgran: error: --petsc: ") and "Traceback" not in err
+    assert re.search(message, lines[0])
+    assert not case.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_petsc_options_from_setup_reach_the_vessel_solve(build, tmp_path, capsys):
+    from conftest import cli
+
+    case = tmp_path / "v"
+    rc, _, err = cli("setup", "vessel", case, "--preset", "paper-case2", "--grid", GRID, "--algorithm", "newton",
+                     "--petsc", "ksp_converged_reason", capsys=capsys)
+    assert rc == 0, err
+    assert "Settings checked: usable" in (case / "log.checkSettings").read_text()
+    assert not any(case.glob("[1-9]*")), "the check wrote a time folder"
+    assert cli("run", case, "--quiet", capsys=capsys)[0] == 0
+    log = (case / "log.granularTwoPhaseFoam").read_text()
+    assert "PETSc options -ksp_converged_reason" in log
+    n = len(re.findall(r"Linear solve converged", log))
+    steps = int(json.loads((case / "run.json").read_text())["iterations"])
+    assert n >= steps > 0
+

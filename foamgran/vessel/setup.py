@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from .. import toolchain
-from ..casefiles import create_case, render_tree, run_utility
+from ..casefiles import check_settings, create_case, render_tree, run_utility
 from ..errors import UserError
 from ..params import (
     WALL_CELL_SHEARS,
@@ -29,6 +29,7 @@ from ..params import (
     parse_count,
     parse_eta_interpolation,
     parse_float,
+    parse_petsc_options,
     parse_regularisation,
     parse_wall_cell_shear,
     require_positive,
@@ -138,6 +139,7 @@ class VesselSpec:
     solver: str = SOLVER  # granularTwoPhaseFoam | coupled (SOLVERS)
     wall_cell_shear: str = WALL_CELL_SHEARS[0]  # coupled: with-slip | without-slip (params.WALL_CELL_SHEARS)
     algorithm: str = "simple"  # granularTwoPhaseFoam: simple | newton (ALGORITHMS)
+    petsc: tuple[tuple[str, str], ...] = ()  # PETSc options of the Newton solve (--petsc), without the '-'
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -171,6 +173,7 @@ def vessel_spec_from_args(
     solver: str | None = None,
     wall_cell_shear: str | None = None,
     algorithm: str | None = None,
+    petsc: list[str] | None = None,
 ) -> VesselSpec:
     """Validated spec from CLI values (None = default); UserError names the flag or field.
     For a Mohr-Coulomb case the coupled solver's and the Newton algorithm's defaults
@@ -201,6 +204,9 @@ def vessel_spec_from_args(
     eta_int = parse_eta_interpolation("--eta-interpolation",
                                       "harmonic" if mc_branch and eta_interpolation is None else eta_interpolation)
     shear = parse_wall_cell_shear("--wall-cell-shear", wall_cell_shear)
+    opts = parse_petsc_options("--petsc", petsc)
+    if opts and alg != "newton":
+        raise UserError("--petsc: PETSc options are for the Newton algorithm; add --algorithm newton")
     if coupled and alg != "simple":
         raise UserError("--algorithm: the coupled solver has its own Newton method; drop --algorithm or use "
                         "--solver granularTwoPhaseFoam")
@@ -228,7 +234,7 @@ def vessel_spec_from_args(
         print(w, file=sys.stderr)
     return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start,
                       eta_int,
-                      slv, shear, alg)
+                      slv, shear, alg, opts)
 
 
 def _zoned(cfg: VesselConfig) -> bool:
@@ -291,7 +297,7 @@ def template_context(spec: VesselSpec) -> dict[str, Any]:
     physics = {"rheology": spec.rheology, "phi": spec.phi, "phi_wall": spec.phi_wall, "nu_s": spec.nu_s, "d0": spec.d0,
                "regularisation": spec.regularisation, "max_iterations": spec.max_iterations,
                "eta_interpolation": spec.eta_interpolation, "solver": spec.solver,
-               "algorithm_word": ALGORITHM_WORDS[spec.algorithm]}
+               "algorithm_word": ALGORITHM_WORDS[spec.algorithm], "petsc": spec.petsc}
     if spec.eta_interpolation == "harmonic":
         # the harmonic mean divides by eta, which is 0 in loose cells: a floor of
         # the liquor's viscosity (the loose chips are at least as viscous as it)
@@ -330,6 +336,8 @@ def setup_vessel(case: Path, spec: VesselSpec, force: bool = False) -> Path:
         run_utility(["topoSet"], tmp, env, "log.topoSet")
         if start is not None:
             map_fields(tmp, start, env)
+        if spec.algorithm == "newton":
+            check_settings(tmp, env, SOLVER)
 
     meta = {
         "kind": "vessel",

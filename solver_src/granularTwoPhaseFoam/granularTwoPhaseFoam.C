@@ -19,6 +19,10 @@ Description
     accelerator and damping are classes of granularModels/solverControl;
     Newton solves the steady problem on PETSc (granularNewton's
     vesselNewtonSystem). An unknown algorithm is bad input: exit code 2.
+    With -checkSettings the solver reads the case and checks the
+    algorithm's settings (for Newton: its PETSc options and solver names,
+    through a Jacobian and a factorisation of the initial fields) without
+    solving or writing; exit code 2 on bad input.
     The dictionaries and log markers are described in
     templates/vessel/README.md.
 \*---------------------------------------------------------------------------*/
@@ -43,6 +47,12 @@ int main(int argc, char *argv[])
         "Steady two-fluid liquid/granular-bed flow (wood chips in liquor)"
         " with equation of state, Darcy-Forchheimer drag and viscous or"
         " Mohr-Coulomb solid rheology"
+    );
+    argList::addBoolOption
+    (
+        "checkSettings",
+        "Check the algorithm's settings without solving (exit code 2 on"
+        " bad input)"
     );
 
     #include "addCheckCaseOptions.H"
@@ -70,6 +80,14 @@ int main(int argc, char *argv[])
         velocityScale
     };
     autoPtr<vesselAlgorithm> algorithm(vesselAlgorithm::New(fields));
+
+    if (args.found("checkSettings"))
+    {
+        const int rc = algorithm->check();
+        Info<< "Settings checked: " << (rc == 0 ? "usable" : "bad") << nl
+            << "End\n" << endl;
+        return rc;
+    }
 
     const int rc = algorithm->solve();
 

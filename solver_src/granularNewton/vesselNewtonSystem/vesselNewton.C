@@ -2,7 +2,11 @@
 #include "vesselNewtonSystem.H"
 #include "thresholdContinuation.H"
 
-int Foam::granularNewton::solveVessel(const vesselFields& fields)
+int Foam::granularNewton::solveVessel
+(
+    const vesselFields& fields,
+    const bool checkSettings
+)
 {
     const dictionary newtonDict
     (
@@ -14,8 +18,18 @@ int Foam::granularNewton::solveVessel(const vesselFields& fields)
     {
         vesselNewtonSystem system(fields, newtonDict);
         newtonSolver solver(system, newtonDict);
-        thresholdContinuation run(fields.runTime, system, solver, newtonDict);
-        rc = run.run();
+        if (checkSettings)
+        {
+            solver.checkSetup();
+        }
+        else
+        {
+            thresholdContinuation run
+            (
+                fields.runTime, system, solver, newtonDict
+            );
+            rc = run.run();
+        }
     }
     newtonSolver::finalise();
     if (rc != 0)

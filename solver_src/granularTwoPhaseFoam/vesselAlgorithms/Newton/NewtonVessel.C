@@ -20,6 +20,12 @@ Foam::vesselAlgorithms::Newton::Newton(const vesselAlgorithmFields& fields)
 {}
 
 
+int Foam::vesselAlgorithms::Newton::check()
+{
+    return granularNewton::solveVessel(fields_.vessel, true);
+}
+
+
 int Foam::vesselAlgorithms::Newton::solve()
 {
     const vesselFields& v = fields_.vessel;

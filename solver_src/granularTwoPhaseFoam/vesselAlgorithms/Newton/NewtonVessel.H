@@ -38,6 +38,10 @@ public:
 
     virtual ~Newton() = default;
 
+    //- The PETSc solver built from the Newton dictionary and one step
+    //  taken from the initial fields, nothing written
+    virtual int check();
+
     virtual int solve();
 };
 

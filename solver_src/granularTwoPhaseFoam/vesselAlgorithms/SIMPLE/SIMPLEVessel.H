@@ -49,6 +49,12 @@ public:
 
     virtual ~SIMPLE() = default;
 
+    //- SIMPLE has no settings beyond those OpenFOAM reads on construction
+    virtual int check()
+    {
+        return 0;
+    }
+
     virtual int solve();
 };
 

@@ -16,8 +16,11 @@ Description
     - Newton: Newton on PETSc with its own continuation in d0
       (granularNewton's vesselNewtonSystem, the Newton dictionary).
 
-    solve() runs the algorithm and returns the solver's exit code. An
-    unknown `algorithm` is bad input: one line, exit code 2.
+    solve() runs the algorithm and returns the solver's exit code; check()
+    reads and checks its settings without solving (the solver's
+    -checkSettings option, which `foamgran setup` runs). An unknown
+    `algorithm`, or a PETSc option Newton's solver rejects or does not use,
+    is bad input: one line, exit code 2.
 
 SourceFiles
     vesselAlgorithm.C
@@ -114,6 +117,11 @@ public:
     static autoPtr<vesselAlgorithm> New(const vesselAlgorithmFields& fields);
 
     virtual ~vesselAlgorithm() = default;
+
+    //- Read and check the algorithm's settings without solving or writing
+    //  (the solver's -checkSettings, which `foamgran setup` runs); 0, or
+    //  the process ends with exit code 2 on bad input
+    virtual int check() = 0;
 
     //- Solve the steady problem; the exit code (0, 3 DIVERGED)
     virtual int solve() = 0;

@@ -76,6 +76,14 @@ def read_list(path: Path) -> list:
     return ParsedParameterFile(str(path), listDictWithHeader=True, noVectorOrTensor=True).content
 
 
+def write_points(path: Path, points: np.ndarray) -> None:
+    """Replace a polyMesh points file (a headed vectorField) by `points` (n x 3),
+    every digit written; the other polyMesh files are left as they are."""
+    f = ParsedParameterFile(str(path), listDictWithHeader=True, noVectorOrTensor=True)
+    f.content = [_Vector(*row) for row in np.asarray(points, dtype=float).tolist()]
+    f.writeFile()
+
+
 def read_boundary(path: Path) -> list[tuple[str, dict]]:
     """polyMesh/boundary: (patch name, its entries) in the file's order."""
     return list(ParsedBoundaryDict(str(path)).content.items())

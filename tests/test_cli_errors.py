@@ -155,6 +155,19 @@ def test_vessel_config_field_errors(tmp_path):
     assert not case.exists()
 
 
+@pytest.mark.parametrize("value", ["0", "1.5", "65", '"three"'])
+def test_vessel_azimuthal_cells_errors(tmp_path, value):
+    from foamgran.vessel.config import DEFAULT_CONFIG
+
+    bad = tmp_path / "bad.toml"
+    text = DEFAULT_CONFIG.read_text()
+    bad.write_text(text.replace("\nwedge_angle = ", f"\nazimuthal_cells = {value}\nwedge_angle = ", 1))
+    case = tmp_path / "v"
+    r = foamgran("setup", "vessel", case, "--config", bad)
+    assert_one_line_error(r, "vessel.azimuthal_cells")
+    assert not case.exists()
+
+
 @pytest.mark.parametrize(
     "content, needle",
     [

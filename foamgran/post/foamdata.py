@@ -20,6 +20,12 @@ class CellData:
     patch_centres: dict[str, np.ndarray]
     patch_areas: dict[str, np.ndarray]
     volumes: np.ndarray
+    heights: np.ndarray | None = None  # (n,) each cell's extent in y, the vertical
+
+    @property
+    def radii(self) -> np.ndarray:
+        """Distance of the cell centres from the y axis (a wedge's or a 3-D sector's)."""
+        return np.hypot(self.centres[:, 0], self.centres[:, 2])
 
 
 def read_latest(case: Path) -> CellData:
@@ -57,8 +63,14 @@ def read_time(case: Path, time: float | None) -> CellData:
             pareas[name] = np.asarray(blk.compute_cell_sizes(length=False, volume=False)["Area"])
     vols = np.asarray(internal.compute_cell_sizes(length=False, area=False)["Volume"])
     return CellData(float(r.active_time_value), np.asarray(internal.cell_centers().points), fields, patches, pcentres,
-                    pareas,
-                    vols)
+                    pareas, vols, _cell_heights(internal))
+
+
+def _cell_heights(mesh: pv.UnstructuredGrid) -> np.ndarray:
+    """Each cell's extent in y (max - min over its points)."""
+    y = np.asarray(mesh.points)[np.asarray(mesh.cell_connectivity), 1]
+    starts = np.asarray(mesh.cell_offsets)[:-1]
+    return np.maximum.reduceat(y, starts) - np.minimum.reduceat(y, starts)
 
 
 def column_average(centres: np.ndarray, values: np.ndarray, x0: float, axis: int = 0) -> tuple[np.ndarray, np.ndarray]:

@@ -40,11 +40,23 @@ def local_radius(zones: list[dict], depth: np.ndarray) -> np.ndarray:
 
 
 def rows(data: CellData) -> tuple[np.ndarray, list[np.ndarray]]:
-    """Unique cell-row heights and, per row, the cell indices sorted by radius."""
+    """Cell-row heights and, per row, the cell indices sorted by radius. On a mesh
+    whose cells lie in rows (foamgran's blockMesh wedge or 3-D sector) a row is
+    the cells of one centre height; on any other mesh (cells not in rows, e.g. a
+    perturbed one) it is a band of the median cell height, from the top, at the
+    band's mean centre height: a profile then mixes cells up to half a cell
+    above and below its depth."""
     y = np.round(data.centres[:, 1], 9)
     ys = np.unique(y)
-    idx = [np.where(y == yy)[0][np.argsort(data.centres[y == yy, 0])] for yy in ys]
-    return ys, idx
+    r = data.radii
+    if len(ys) <= len(y) // 2 or data.heights is None:
+        return ys, [np.where(y == yy)[0][np.argsort(r[y == yy])] for yy in ys]
+    dy = float(np.median(data.heights))
+    band = np.floor((y.max() + 0.5 * dy - y) / dy).astype(int)
+    bands = [np.where(band == k)[0] for k in np.unique(band)]
+    heights = np.array([data.centres[ii, 1].mean() for ii in bands])
+    order = np.argsort(heights)
+    return heights[order], [bands[k][np.argsort(r[bands[k]])] for k in order]
 
 
 def axial_profile(data: CellData, height: float, zones: list[dict]) -> dict:
@@ -53,7 +65,7 @@ def axial_profile(data: CellData, height: float, zones: list[dict]) -> dict:
     R = local_radius(zones, depth)
     out = {"r_m": [], "depth_m": [], "P_Pa": [], "p_Pa": [], "r_s": [], "v_s_m_s": [], "v_f_m_s": []}
     for d, rr, ii in sorted(zip(depth, R, idx, strict=True), key=lambda t: t[0]):
-        x = data.centres[ii, 0]
+        x = data.radii[ii]
         rm = 0.5 * rr
         out["r_m"].append(float(rm))
         out["depth_m"].append(float(d))
@@ -77,7 +89,8 @@ def column_profile(data: CellData, height: float, outermost: bool) -> dict:
     (on the axis, where inlets 1 and 2 discharge) cell of each row."""
     ys, idx = rows(data)
     k = -1 if outermost else 0
-    pairs = sorted(((height - yy, float(data.fields["P"][ii[k]]), float(data.centres[ii[k], 0]))
+    r = data.radii
+    pairs = sorted(((height - yy, float(data.fields["P"][ii[k]]), float(r[ii[k]]))
                     for yy, ii in zip(ys, idx, strict=True)))
     return {"depth_m": [p[0] for p in pairs], "P_Pa": [p[1] for p in pairs], "r_m": [p[2] for p in pairs]}
 
@@ -90,10 +103,11 @@ def nearest_column(data: CellData, height: float, zones: list[dict], fraction: f
     ys, idx = rows(data)
     depth = height - ys
     R = local_radius(zones, depth)
-    cells = [ii[np.argmin(np.abs(data.centres[ii, 0] - fraction * rr))] for rr, ii in zip(R, idx, strict=True)]
+    r = data.radii
+    cells = [ii[np.argmin(np.abs(r[ii] - fraction * rr))] for rr, ii in zip(R, idx, strict=True)]
     order = np.argsort(depth)
     return {"depth_m": [float(depth[k]) for k in order], "P_Pa": [float(data.fields["P"][cells[k]]) for k in order],
-            "r_m": [float(data.centres[cells[k], 0]) for k in order]}
+            "r_m": [float(r[cells[k]]) for k in order]}
 
 
 def wall_profile(data: CellData, height: float) -> dict:
@@ -224,7 +238,7 @@ def vessel_summary(case: Path, meta: dict, run: dict, data: CellData) -> dict:
 
 def _field_map(ax, data: CellData, values: np.ndarray, height: float, title: str, cmap: str, unit: str) -> None:
     c = data.centres
-    tc = ax.tricontourf(c[:, 0], height - c[:, 1], values, levels=24, cmap=cmap)
+    tc = ax.tricontourf(data.radii, height - c[:, 1], values, levels=24, cmap=cmap)
     plt.colorbar(tc, ax=ax, label=unit, shrink=0.8)
     ax.set_ylim(height, 0)
     ax.set_xlabel("r (m)")
@@ -259,7 +273,7 @@ def vessel_figures(case: Path, s: dict, data: CellData) -> list[str]:
         mag = np.hypot(U[:, 0], U[:, 1])
         f = np.minimum(mag / v_in, 4.0) / np.maximum(mag, 1e-30)
         # angles="uv" is screen space: physical up is screen up on the depth axis
-        ax.quiver(c[sel, 0], H - c[sel, 1], U[:, 0] * f, U[:, 1] * f, color=col,
+        ax.quiver(data.radii[sel], H - c[sel, 1], U[:, 0] * f, U[:, 1] * f, color=col,
                   angles="uv", scale_units="inches", scale=8.0, width=0.005)
         ax.set_ylim(H, 0)
         ax.set_xlim(0, max(z["radius"] for z in cfg["zones"]) * 1.05)

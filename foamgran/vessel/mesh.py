@@ -1,11 +1,14 @@
-"""The vessel as an axisymmetric block-structured wedge mesh, and per-port data.
+"""The vessel as an axisymmetric block-structured wedge mesh (or a 3-D sector), and per-port data.
 
 Geometry. The axis is along y (vertical, top at y = height, gravity -y), the radius
 along x; the mesh is a wedge of `wedge_angle` degrees symmetric about the x-y plane
 (OpenFOAM `wedge` patches `back`, z < 0, and `front`, z > 0), one cell in the
 azimuthal direction, collapsed onto the axis (the `axis` patch, type empty, ends up
 with no faces). A point at radius r is meshed at (r cos a, y, +-r sin a), a = half
-the wedge angle.
+the wedge angle. With `azimuthal_cells` N > 1 the same blocks get N cells
+azimuthally (blockMesh places them on the flat chord between the two sides, and
+makes the axis cells prisms) and the sides are `symmetryPlane` patches: a 3-D
+sector with the wedge's geometry, areas and port velocities.
 
 Representation of the cross-section steps. The mesh is a grid of blocks: radial
 columns between the radii {0, outlet and inlet-3 radii, every zone radius} and axial
@@ -59,6 +62,13 @@ from .model import LENGTH_TOL, AxisSource, VesselConfig
 MAX_CELLS = 5_000_000  # beyond this a 2-D wedge case is a typo, not a study
 
 WEDGE, FRONT, BACK, AXIS, WALL = "wedge", "front", "back", "axis", "wall"
+SYMMETRY = "symmetryPlane"  # the sides of a 3-D sector (vessel.azimuthal_cells > 1)
+
+
+def side_type(cfg: VesselConfig) -> str:
+    """OpenFOAM patch type of the sector's sides front and back: wedge for the
+    axisymmetric one-cell wedge, symmetryPlane for a 3-D sector."""
+    return WEDGE if cfg.azimuthal_cells == 1 else SYMMETRY
 
 
 @dataclass(frozen=True)
@@ -329,30 +339,30 @@ def _blocks_and_patches(cfg: VesselConfig, lay: Layout, half_angle: float) -> tu
             blocks.append(
                 {
                     "vertices": v,
-                    "cells": [lay.r_cells[i], lay.d_cells[j], 1],
+                    "cells": [lay.r_cells[i], lay.d_cells[j], cfg.azimuthal_cells],
                     "label": f"{zone} r {lay.r_edges[i]:g}-{lay.r_edges[i + 1]:g} "
                     f"depth {lay.d_edges[j]:g}-{lay.d_edges[j + 1]:g}",
                 }
             )
             inner, outer = [v[0], v[4], v[7], v[3]], [v[1], v[2], v[6], v[5]]
             bottom, top = [v[0], v[1], v[5], v[4]], [v[3], v[7], v[6], v[2]]
-            nr, nz = lay.r_cells[i], lay.d_cells[j]
+            nr, nz, na = lay.r_cells[i], lay.d_cells[j], cfg.azimuthal_cells
             add(BACK, [v[0], v[3], v[2], v[1]], nr * nz)
             add(FRONT, [v[4], v[5], v[6], v[7]], nr * nz)
             if i == 0:
                 add(AXIS, inner, 0)  # collapsed onto the axis: blockMesh drops it
             if j == 0:
-                add("inlet", top, nr)
+                add("inlet", top, nr * na)
             elif (i, j - 1) not in exists:
-                add(WALL, top, nr)  # step face (zone above is narrower)
+                add(WALL, top, nr * na)  # step face (zone above is narrower)
             if j == len(lay.d_cells) - 1:
-                add(bottom_patch(i), bottom, nr)
+                add(bottom_patch(i), bottom, nr * na)
             elif (i, j + 1) not in exists:
-                add(WALL, bottom, nr)  # step face (zone below is narrower)
+                add(WALL, bottom, nr * na)  # step face (zone below is narrower)
             if (i + 1, j) not in exists:
-                add(lay.row_screen[j] or WALL, outer, nz)
+                add(lay.row_screen[j] or WALL, outer, nz * na)
 
-    types = {WALL: "wall", FRONT: WEDGE, BACK: WEDGE, AXIS: "empty"}
+    types = {WALL: "wall", FRONT: side_type(cfg), BACK: side_type(cfg), AXIS: "empty"}
     patches = [
         {"name": n, "type": types.get(n, "patch"), "faces": faces[n], "n_faces": n_cell_faces[n]} for n in order
     ]
@@ -428,7 +438,8 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
         d0, d1, r = cfg.screen_band(s)
         d = _patch_port(name, s.area, 2 * math.pi * r * (d1 - d0), 2 * r * math.sin(a) * (d1 - d0), n_faces[name],
                         factor)
-        d |= {"radius_m": r, "depth_range_m": [d0, d1], "band_height_m": d1 - d0, "cell_layers": n_faces[name]}
+        d |= {"radius_m": r, "depth_range_m": [d0, d1], "band_height_m": d1 - d0,
+              "cell_layers": n_faces[name] // cfg.azimuthal_cells}
         ports[name] = _with_flow(d, s.velocity, s.area, [1.0, 0.0, 0.0], factor)
 
     # Liquid inlets 1 and 2: the axis-adjacent cells within the pipe radius (or the
@@ -453,7 +464,7 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
             "cell_radius_m": r1,
             "n_rings": n_ring,
             "n_layers": len(layers),
-            "n_cells": n_ring * len(layers),
+            "n_cells": n_ring * len(layers) * cfg.azimuthal_cells,
             "zone_volume_wedge_m3": vol_w,
             "zone_volume_m3": vol_w * factor,
             "area_m2": s.area,
@@ -497,7 +508,9 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
     grid = {
         "nr": nr,
         "nz": nz,
-        "n_cells": sum(lay.d_cells[j] * sum(lay.r_cells[: lay.columns_in_row(j)]) for j in range(len(lay.d_cells))),
+        "n_cells": cfg.azimuthal_cells * sum(lay.d_cells[j] * sum(lay.r_cells[: lay.columns_in_row(j)])
+                                             for j in range(len(lay.d_cells))),
+        "azimuthal_cells": cfg.azimuthal_cells,
         "radial_edges_m": list(lay.r_edges),
         "radial_cells": list(lay.r_cells),
         "axial_edges_depth_m": list(lay.d_edges),
@@ -506,6 +519,7 @@ def vessel_mesh_context(cfg: VesselConfig, nr: int, nz: int) -> dict[str, Any]:
     return {
         "mesh": {
             "wedge_angle_deg": cfg.wedge_angle,
+            "side_type": side_type(cfg),
             "vertices": vertices,
             "blocks": blocks,
             "patches": patches,

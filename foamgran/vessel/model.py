@@ -19,6 +19,8 @@ AREA_TOL = 0.01
 BALANCE_TOL = 1e-6
 # Wedge angles above this make the flat-chord wedge error (theta^2/6) exceed 0.5 %.
 MAX_WEDGE_DEG = 10.0
+# Cells across a 3-D sector (vessel.azimuthal_cells): beyond this a typo, not a mesh
+MAX_AZIMUTHAL_CELLS = 64
 # Eq. 17's denominator 0.831 - 0.139 ln(kappa) vanishes at kappa = exp(0.831/0.139).
 EOS_C0, EOS_C1 = 0.831, 0.139
 KAPPA_MAX = math.exp(EOS_C0 / EOS_C1)
@@ -163,6 +165,9 @@ class VesselConfig:
     eos: Eos
     drag: Drag
     source: str = "default"  # file it was read from, for messages and metadata
+    # cells across the meshed sector: 1 = the axisymmetric wedge (OpenFOAM wedge sides); more = a 3-D
+    # sector of wedge_angle with symmetryPlane sides
+    azimuthal_cells: int = 1
 
     def zone(self, name: str) -> Zone:
         for z in self.zones:

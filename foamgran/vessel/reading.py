@@ -27,7 +27,7 @@ from .model import (
 # that `velocty = ...` reads as "unknown key", not as "velocity missing".
 KEYS: dict[str, tuple[str, ...]] = {
     "": ("vessel", "zones", "ports", "solid", "liquid", "eos", "drag"),
-    "vessel": ("height", "wedge_angle"),
+    "vessel": ("height", "wedge_angle", "azimuthal_cells"),
     "zone": ("name", "depth", "radius"),
     "ports": PORT_NAMES,
     "inlet": ("area", "velocity", "r_s", "solid_pressure"),
@@ -202,6 +202,7 @@ def parse_vessel_config(data: dict[str, Any], source: str = "default") -> Vessel
     tv = top.table("vessel", "vessel", "the [vessel] table with height and wedge_angle")
     height = tv.number("height", "the vessel height in metres")
     wedge = tv.number("wedge_angle", "the wedge angle in degrees, e.g. 5")
+    azimuthal = tv.optional_number("azimuthal_cells", "the cells across the sector, 1 (the wedge) or more (3-D)")
     zones = _read_zones(top.raw("zones", "one [[zones]] table per zone, top to bottom"))
     ports = _read_ports(top.table("ports", "ports", "the [ports.*] tables"))
     ts = top.table("solid", "solid", "the [solid] table")
@@ -222,10 +223,18 @@ def parse_vessel_config(data: dict[str, Any], source: str = "default") -> Vessel
         forchheimer=td.number("forchheimer", "the Forchheimer coefficient in kg m^-4 (Table 1: 3.9e6)"),
     )
 
-    cfg = VesselConfig(height, wedge, zones, ports, rho_s, rho_f, mu, eos, drag, source)
+    cfg = VesselConfig(height, wedge, zones, ports, rho_s, rho_f, mu, eos, drag, source,
+                       1 if math.isnan(azimuthal) else _count("vessel.azimuthal_cells", azimuthal))
     cfg = _fill_defaults(cfg)
     validate(cfg)
     return cfg
+
+
+def _count(field: str, v: float) -> int:
+    if v != int(v) or v < 1:
+        raise UserError(f"{field}: {v:g} is not a whole number >= 1; give 1 (the axisymmetric wedge) or more "
+                        "(a 3-D sector)")
+    return int(v)
 
 
 def _fill_defaults(cfg: VesselConfig) -> VesselConfig:

@@ -1,30 +1,33 @@
-// Sector of the full revolution that an axisymmetric wedge mesh holds:
-// inlet areas and flow rates are given for the whole vessel
+// Sector of the full revolution that the mesh holds, between its two sides
+// through the axis: the wedge patches of an axisymmetric wedge, or the two
+// symmetry planes of a 3-D sector. Inlet areas and flow rates are given for
+// the whole vessel
 scalar sectorFraction = 1;
 {
-    DynamicList<vector> wedgeNormals;
+    DynamicList<vector> sideNormals;
     forAll(mesh.boundaryMesh(), patchi)
     {
         const polyPatch& pp = mesh.boundaryMesh()[patchi];
-        if (isA<wedgePolyPatch>(pp))
+        if (isA<wedgePolyPatch>(pp) || isA<symmetryPlanePolyPatch>(pp))
         {
             const vector sumSf(gSum(vectorField(pp.faceAreas())));
-            wedgeNormals.append(sumSf/max(mag(sumSf), VSMALL));
+            sideNormals.append(sumSf/max(mag(sumSf), VSMALL));
         }
     }
-    if (wedgeNormals.size() == 2)
+    if (sideNormals.size() == 2)
     {
         const scalar c =
-            max(min(-(wedgeNormals[0] & wedgeNormals[1]), scalar(1)), -1);
+            max(min(-(sideNormals[0] & sideNormals[1]), scalar(1)), -1);
         sectorFraction = Foam::acos(c)/constant::mathematical::twoPi;
-        Info<< "Axisymmetric wedge: angle "
+        Info<< "Sector of "
             << radToDeg(Foam::acos(c)) << " deg, sector fraction "
             << sectorFraction << nl << endl;
     }
     else
     {
-        Info<< "No wedge pair found: inlet areas and flow rates are taken"
-            << " as given for this mesh" << nl << endl;
+        Info<< "No pair of sides (wedge or symmetryPlane) found: inlet"
+            << " areas and flow rates are taken as given for this mesh"
+            << nl << endl;
     }
 }
 

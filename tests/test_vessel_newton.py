@@ -46,6 +46,31 @@ def test_case2_newton_two_ranks_equal_serial(vessel_runs):
     assert np.max(np.abs(a - b)) <= 1e-4 * np.max(np.abs(a))
 
 
+def test_case2_newton_four_ranks_run(vessel_runs):
+    """--np 4 (oversubscribed on 2 cores) converges with both phases' continuity
+    closed. Its P is not the serial one to 1e-4: it differs by 1.06e-3 of the
+    largest P, a shift set in the two top rows, where the cell velocities carry
+    the odd-even mode of the next test and the two runs settle it differently
+    (docs/notebook/2026-12-24-vessel-newton-velocity-mode.md)."""
+    par = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton", np=4)
+    assert par["converged"], par["status"]
+    assert_continuity(par, 1e-6)
+
+
+@pytest.mark.xfail(strict=True, reason="known defect: the Newton vessel's cell velocities carry an odd-even "
+                   "mode at the top and bottom (docs/notebook/2026-12-24-vessel-newton-velocity-mode.md)")
+def test_case2_newton_velocities_have_no_odd_even_mode(vessel_runs):
+    """In the top 2 m (above the jets of inlets 1 and 2) the alternating part of
+    the liquid's axial velocity down the mid-radius, |u_i - (u_i-1 + u_i+1)/2|/2,
+    stays below the inflow speed (2.4 mm/s). SIMPLE on 18x41: 0.39 mm/s; Newton
+    today 0.17 m/s there (and 0.22 m/s below 9 m)."""
+    s = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
+    u, z = np.array(s["axial"]["v_f_m_s"]), np.array(s["axial"]["depth_m"])
+    alternating = np.abs(u[1:-1] - 0.5 * (u[:-2] + u[2:])) / 2
+    top = z[1:-1] < 2.0
+    assert alternating[top].max() < s["parameters"]["config"]["ports"]["inlet"]["velocity"]
+
+
 def test_case3_newton_follows_the_branch_and_stops_diverged(vessel_runs):
     """Case 3 (Mohr-Coulomb) on Newton today, with the defaults of --algorithm
     newton for it (smooth regularisation, harmonic eta, central momentum

@@ -25,8 +25,12 @@ Description
     F_k the phase's pressure, bed-stress and buoyancy force (per volume;
     at the face from snGrad, in the cell from Gauss gradients) and the
     weights
-        D_s = 1/(K_f + 4 r_s,f min(eta_f, etaMax)/h_f^2)
+        D_s = 1/(K_f + 4 r_s,f eta_b/h_f^2), eta_b = 1/(1/eta_f + 1/etaMax)
         D_f = 1/(K_f + rho_f s_f + 4 r_f,f mu/h_f^2).
+    (For the phases' common motion, which the drag does not resist, these
+    weights are ~1/K where its momentum operator asks for h^2/(4 eta): case
+    2's cell velocities carry an odd-even mode near the top and bottom,
+    docs/notebook/2026-12-24-vessel-newton-velocity-mode.md.)
     The solid weight stays finite in a plug (eta = P sin(phi)/d0 huge),
     where the SIMPLE scheme's 1/A_s vanishes; the term vanishes for
     quadratic fields, so as the mesh is refined. Only internal and coupled

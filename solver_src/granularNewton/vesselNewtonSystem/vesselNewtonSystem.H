@@ -27,9 +27,8 @@ Description
     weights
         D_s = 1/(K_f + 4 r_s,f eta_b/h_f^2), eta_b = 1/(1/eta_f + 1/etaMax)
         D_f = 1/(K_f + rho_f s_f + 4 r_f,f mu/h_f^2).
-    (For the phases' common motion, which the drag does not resist, these
-    weights are ~1/K where its momentum operator asks for h^2/(4 eta): case
-    2's cell velocities carry an odd-even mode near the top and bottom,
+    (Known defect: case 2's cell velocities carry an odd-even mode near the
+    top and the bottom, whose cause is not found; not these weights,
     docs/notebook/2026-12-24-vessel-newton-velocity-mode.md.)
     The solid weight stays finite in a plug (eta = P sin(phi)/d0 huge),
     where the SIMPLE scheme's 1/A_s vanishes; the term vanishes for

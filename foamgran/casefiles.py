@@ -1,4 +1,4 @@
-"""Writing case folders: render templates, mesh, and move into place atomically.
+"""Writing case folders: render templates, mesh, check the solver's settings, and move into place atomically.
 
 A case is built in a hidden sibling folder and renamed into place only when
 everything succeeded, so a failed setup leaves nothing behind and an existing
@@ -72,8 +72,9 @@ def check_settings(case: Path, env: dict[str, str], solver: str) -> None:
     if rc == 2 and detail.startswith("Newton.petsc: "):
         what = detail.removeprefix("Newton.petsc: ").split("; correct")[0]
         raise UserError(f"--petsc: {what}; correct or remove that --petsc option")
-    raise UserError(f"{solver} -checkSettings failed (exit {rc}): {detail or 'see its log'}; "
-                    f"log in {log}")
+    # (the case is not written: its folder, and the log with it, go)
+    raise UserError(f"{solver} -checkSettings failed (exit {rc}): {detail or 'no FOAM FATAL line in its log'}; "
+                    "correct the --petsc options or the case file")
 
 
 def create_case(case: Path, force: bool, fill: Callable[[Path], None], meta: dict) -> Path:

@@ -134,6 +134,7 @@ def test_run_and_post_on_missing_case(tmp_path):
         (["--solver", "coupled", "--wall-cell-shear", "no-slip"], "--wall-cell-shear"),
         (["--wall-cell-shear", "without-slip"], "--wall-cell-shear"),  # granularTwoPhaseFoam has no such choice
         (["--petsc", "ksp_type=gmres"], "--petsc"),  # PETSc options are for --algorithm newton
+        (["--solver", "coupled", "--petsc", "ksp_type=gmres"], "--petsc"),
         (["--algorithm", "newton", "--petsc", "-ksp_type gmres"], "--petsc"),
     ],
 )
@@ -157,7 +158,7 @@ def test_vessel_config_field_errors(tmp_path):
     assert not case.exists()
 
 
-@pytest.mark.parametrize("value", ["0", "1.5", "65", '"three"'])
+@pytest.mark.parametrize("value", ["0", "-1", "1.5", "65", '"three"', "true", "nan"])
 def test_vessel_azimuthal_cells_errors(tmp_path, value):
     from foamgran.vessel.config import DEFAULT_CONFIG
 
@@ -167,6 +168,17 @@ def test_vessel_azimuthal_cells_errors(tmp_path, value):
     case = tmp_path / "v"
     r = foamgran("setup", "vessel", case, "--config", bad)
     assert_one_line_error(r, "vessel.azimuthal_cells")
+    assert not case.exists()
+
+
+def test_vessel_sector_refused_by_the_coupled_solver(tmp_path):
+    from foamgran.vessel.config import DEFAULT_CONFIG
+
+    cfg = tmp_path / "sector.toml"
+    cfg.write_text(DEFAULT_CONFIG.read_text().replace("\nwedge_angle = ", "\nazimuthal_cells = 3\nwedge_angle = ", 1))
+    case = tmp_path / "v"
+    r = foamgran("setup", "vessel", case, "--config", cfg, "--solver", "coupled")
+    assert_one_line_error(r, "vessel.azimuthal_cells: the coupled solver works on the axisymmetric wedge only")
     assert not case.exists()
 
 

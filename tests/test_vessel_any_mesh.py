@@ -53,7 +53,7 @@ def perturb_points(case: Path, amplitude: float, seed: int = 1) -> None:
     write_points(poly / "points", new)
 
 
-def p_at(s: dict, depths=DEPTHS) -> np.ndarray:
+def p_at(s: dict, depths: tuple[float, ...] = DEPTHS) -> np.ndarray:
     a = s["axial"]
     return np.interp(depths, a["depth_m"], a["P_Pa"])
 
@@ -63,7 +63,7 @@ def test_perturbed_wedge_converges_near_the_regular_one(vessel_runs, build, tmp_
     non-orthogonality 11 deg on average, 49 deg at most on 18x41, against 0 on
     the blockMesh wedge): Newton converges in 13 steps (23 on the regular
     mesh), the continuity errors stay below 1e-6, and P at 3, 6 and 9 m is
-    within 0.6 % of the regular wedge's (measured +0.1, +0.6, +0.4 %)."""
+    within 1 % of the regular wedge's (measured +0.14, +0.59, +0.93 %)."""
     from foamgran import toolchain
 
     regular = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
@@ -109,3 +109,10 @@ def test_three_d_sector_converges_to_the_wedge(vessel_runs, tmp_path):
     assert abs(s["mass_balance"]["liquid"]["imbalance"]) < 1e-6
     rel = p_at(s) / p_at(wedge) - 1
     assert np.all(np.abs(rel) < 1e-4), rel
+    # liquorPath scales the sector to the whole vessel as the solver does: the
+    # liquor paths are the wedge's
+    for source, path in wedge["liquor_path"].items():
+        other = s["liquor_path"][source]
+        assert other["inflow_m3_s"] == pytest.approx(path["inflow_m3_s"], rel=1e-3), source
+        for port, share in path["to"].items():
+            assert other["to"][port]["fraction"] == pytest.approx(share["fraction"], abs=1e-3), (source, port)

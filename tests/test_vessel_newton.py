@@ -52,18 +52,23 @@ def test_case2_newton_four_ranks_run(vessel_runs):
     largest P, a shift set in the two top rows, where the cell velocities carry
     the odd-even mode of the next test and the two runs settle it differently
     (docs/notebook/2026-12-24-vessel-newton-velocity-mode.md)."""
+    serial = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
     par = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton", np=4)
     assert par["converged"], par["status"]
     assert_continuity(par, 1e-6)
+    a, b = np.array(serial["axial"]["P_Pa"]), np.array(par["axial"]["P_Pa"])
+    assert np.max(np.abs(a - b)) < 2e-3 * np.max(np.abs(a))  # 1.06e-3 measured
 
 
 @pytest.mark.xfail(strict=True, reason="known defect: the Newton vessel's cell velocities carry an odd-even "
                    "mode at the top and bottom (docs/notebook/2026-12-24-vessel-newton-velocity-mode.md)")
 def test_case2_newton_velocities_have_no_odd_even_mode(vessel_runs):
     """In the top 2 m (above the jets of inlets 1 and 2) the alternating part of
-    the liquid's axial velocity down the mid-radius, |u_i - (u_i-1 + u_i+1)/2|/2,
-    stays below the inflow speed (2.4 mm/s). SIMPLE on 18x41: 0.39 mm/s; Newton
-    today 0.17 m/s there (and 0.22 m/s below 9 m)."""
+    the liquid's axial velocity down the mid-radius (summary.json's `axial`
+    profile, interpolated at r = R/2), |u_i - (u_i-1 + u_i+1)/2|/2, stays below
+    the inflow speed (2.4 mm/s). SIMPLE on 18x41: 0.39 mm/s; Newton today 0.17
+    m/s there and 0.22 m/s below 9 m (the notebook's 0.229 m/s is the largest
+    over the mid-radius cell column)."""
     s = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
     u, z = np.array(s["axial"]["v_f_m_s"]), np.array(s["axial"]["depth_m"])
     alternating = np.abs(u[1:-1] - 0.5 * (u[:-2] + u[2:])) / 2

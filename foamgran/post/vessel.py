@@ -1,8 +1,10 @@
 """`foamgran post` for a vessel case: axial profiles, mass balance, port flows, figures.
 
-The axis of the wedge is y (top at y = height), the radius is x; cell
-centres of the 1-cell-thick wedge lie on the x-y plane. Mid-radius means
-r = half the local vessel radius, interpolated along each cell row.
+The axis of the vessel is y (top at y = height); the radius is the distance
+from it, hypot(x, z) (a wedge's cell centres lie on the x-y plane, a 3-D
+sector's off it). Mid-radius means r = half the local vessel radius,
+interpolated along each cell row (`rows`: on a mesh whose cells are not in
+exact rows, the cells between two gaps in their centre heights).
 """
 
 from __future__ import annotations
@@ -42,21 +44,21 @@ def local_radius(zones: list[dict], depth: np.ndarray) -> np.ndarray:
 def rows(data: CellData) -> tuple[np.ndarray, list[np.ndarray]]:
     """Cell-row heights and, per row, the cell indices sorted by radius. On a mesh
     whose cells lie in rows (foamgran's blockMesh wedge or 3-D sector) a row is
-    the cells of one centre height; on any other mesh (cells not in rows, e.g. a
-    perturbed one) it is a band of the median cell height, from the top, at the
-    band's mean centre height: a profile then mixes cells up to half a cell
-    above and below its depth."""
+    the cells of one centre height. On any other (cells not in exact rows, e.g.
+    a perturbed one; known by data.heights, each cell's extent in y) a row is
+    the cells between two gaps in their sorted centre heights wider than half
+    the lowest cell, at its mean centre height: rows that the perturbation
+    moved by less than that are still told apart, whatever the cell heights."""
     y = np.round(data.centres[:, 1], 9)
     ys = np.unique(y)
     r = data.radii
     if len(ys) <= len(y) // 2 or data.heights is None:
         return ys, [np.where(y == yy)[0][np.argsort(r[y == yy])] for yy in ys]
-    dy = float(np.median(data.heights))
-    band = np.floor((y.max() + 0.5 * dy - y) / dy).astype(int)
-    bands = [np.where(band == k)[0] for k in np.unique(band)]
-    heights = np.array([data.centres[ii, 1].mean() for ii in bands])
-    order = np.argsort(heights)
-    return heights[order], [bands[k][np.argsort(r[bands[k]])] for k in order]
+    order = np.argsort(data.centres[:, 1])
+    gaps = np.diff(data.centres[order, 1]) > 0.5 * float(np.min(data.heights))
+    groups = np.split(order, np.nonzero(gaps)[0] + 1)
+    heights = np.array([data.centres[ii, 1].mean() for ii in groups])
+    return heights, [ii[np.argsort(r[ii])] for ii in groups]
 
 
 def axial_profile(data: CellData, height: float, zones: list[dict]) -> dict:
@@ -195,7 +197,7 @@ def operator_view(data: CellData, meta: dict, ports: dict, wall: dict) -> dict:
             "criterion": f"|u_s| < {HANG_UP_FRACTION:g} x inflow speed {v_in:g} m/s",
             "volume_fraction": float(vol[slow].sum() / vol.sum()),
             "depth_range_m": [float(depths.min()), float(depths.max())] if slow.any() else None,
-            "radius_range_m": ([float(data.centres[slow, 0].min()), float(data.centres[slow, 0].max())]
+            "radius_range_m": ([float(data.radii[slow].min()), float(data.radii[slow].max())]
                                if slow.any() else None),
         },
     }

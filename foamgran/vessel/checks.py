@@ -48,9 +48,9 @@ def _check_zones(cfg: VesselConfig) -> None:
             f"vessel.wedge_angle: {cfg.wedge_angle:g} deg is outside (0, {MAX_WEDGE_DEG:g}]; "
             "give a small wedge angle, e.g. 5"
         )
-    if cfg.azimuthal_cells > MAX_AZIMUTHAL_CELLS:
-        raise UserError(f"vessel.azimuthal_cells: {cfg.azimuthal_cells} is more than {MAX_AZIMUTHAL_CELLS}; "
-                        "give fewer cells across the sector")
+    if not 1 <= cfg.azimuthal_cells <= MAX_AZIMUTHAL_CELLS:
+        raise UserError(f"vessel.azimuthal_cells: {cfg.azimuthal_cells} is outside [1, {MAX_AZIMUTHAL_CELLS}]; "
+                        "give 1 (the axisymmetric wedge) or up to that many cells across a 3-D sector")
     seen: set[str] = set()
     for i, z in enumerate(cfg.zones):
         f = f"zones[{i}]"

@@ -258,8 +258,10 @@ def minimum_grid(cfg: VesselConfig) -> tuple[int, int]:
 
 def vessel_layout(cfg: VesselConfig, nr: int, nz: int) -> Layout:
     """Block layout for an NR x NZ grid; UserError naming --grid if it cannot work."""
-    if nr * nz > MAX_CELLS:
-        raise UserError(f"--grid: {nr}x{nz} has more than {MAX_CELLS} cells; give a coarser grid, e.g. 72x164")
+    if nr * nz * cfg.azimuthal_cells > MAX_CELLS:
+        across = f" x {cfg.azimuthal_cells} azimuthal cells" if cfg.azimuthal_cells > 1 else ""
+        raise UserError(f"--grid: {nr}x{nz}{across} has more than {MAX_CELLS} cells; give a coarser grid, e.g. "
+                        "72x164")
     if not _fits(cfg, nr, nz):
         mr, mz = minimum_grid(cfg)
         what = f"{mr} radial blocks and {len(row_edges(cfg)) - 1} axial ones, and inlets 1 and 2 need separate cells"

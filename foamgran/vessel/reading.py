@@ -224,15 +224,15 @@ def parse_vessel_config(data: dict[str, Any], source: str = "default") -> Vessel
     )
 
     cfg = VesselConfig(height, wedge, zones, ports, rho_s, rho_f, mu, eos, drag, source,
-                       1 if math.isnan(azimuthal) else _count("vessel.azimuthal_cells", azimuthal))
+                       1 if math.isnan(azimuthal) else _whole("vessel.azimuthal_cells", azimuthal))
     cfg = _fill_defaults(cfg)
     validate(cfg)
     return cfg
 
 
-def _count(field: str, v: float) -> int:
-    if v != int(v) or v < 1:
-        raise UserError(f"{field}: {v:g} is not a whole number >= 1; give 1 (the axisymmetric wedge) or more "
+def _whole(field: str, v: float) -> int:
+    if not math.isfinite(v) or v != int(v):
+        raise UserError(f"{field}: {v:g} is not a whole number; give 1 (the axisymmetric wedge) or more "
                         "(a 3-D sector)")
     return int(v)
 

@@ -205,8 +205,9 @@ def vessel_spec_from_args(
                                       "harmonic" if mc_branch and eta_interpolation is None else eta_interpolation)
     shear = parse_wall_cell_shear("--wall-cell-shear", wall_cell_shear)
     opts = parse_petsc_options("--petsc", petsc)
-    if opts and alg != "newton":
-        raise UserError("--petsc: PETSc options are for the Newton algorithm; add --algorithm newton")
+    if opts and (alg != "newton" or coupled):
+        raise UserError("--petsc: PETSc options are for granularTwoPhaseFoam's Newton algorithm; add --algorithm "
+                        "newton (and drop --solver coupled)")
     if coupled and alg != "simple":
         raise UserError("--algorithm: the coupled solver has its own Newton method; drop --algorithm or use "
                         "--solver granularTwoPhaseFoam")
@@ -223,6 +224,9 @@ def vessel_spec_from_args(
     # so that bad input still gets exactly one line
     warnings: list[str] = []
     cfg = load_vessel_config(config, warn=warnings.append)
+    if coupled and cfg.azimuthal_cells > 1:
+        raise UserError("vessel.azimuthal_cells: the coupled solver works on the axisymmetric wedge only; "
+                        "set azimuthal_cells = 1 in the case file or use --solver granularTwoPhaseFoam")
     if p.eos_inlet:
         cfg = with_inlet_solid_pressure(cfg, None)
     vessel_mesh_context(cfg, nr, nz)  # refuses a grid too coarse for the ports

@@ -1,34 +1,17 @@
 // Sector of the full revolution that the mesh holds, between its two sides
-// through the axis: the wedge patches of an axisymmetric wedge, or the two
-// symmetry planes of a 3-D sector. Inlet areas and flow rates are given for
+// through the axis (the wedge patches of an axisymmetric wedge, or the two
+// symmetry planes of a 3-D sector): inlet areas and flow rates are given for
 // the whole vessel
-scalar sectorFraction = 1;
+const scalar sectorFraction = vesselRules::sectorFraction(mesh);
+if (sectorFraction < 1)
 {
-    DynamicList<vector> sideNormals;
-    forAll(mesh.boundaryMesh(), patchi)
-    {
-        const polyPatch& pp = mesh.boundaryMesh()[patchi];
-        if (isA<wedgePolyPatch>(pp) || isA<symmetryPlanePolyPatch>(pp))
-        {
-            const vector sumSf(gSum(vectorField(pp.faceAreas())));
-            sideNormals.append(sumSf/max(mag(sumSf), VSMALL));
-        }
-    }
-    if (sideNormals.size() == 2)
-    {
-        const scalar c =
-            max(min(-(sideNormals[0] & sideNormals[1]), scalar(1)), -1);
-        sectorFraction = Foam::acos(c)/constant::mathematical::twoPi;
-        Info<< "Sector of "
-            << radToDeg(Foam::acos(c)) << " deg, sector fraction "
-            << sectorFraction << nl << endl;
-    }
-    else
-    {
-        Info<< "No pair of sides (wedge or symmetryPlane) found: inlet"
-            << " areas and flow rates are taken as given for this mesh"
-            << nl << endl;
-    }
+    Info<< "Sector of " << 360*sectorFraction << " deg, sector fraction "
+        << sectorFraction << nl << endl;
+}
+else
+{
+    Info<< "No pair of sides (wedge or symmetry) found: inlet areas and"
+        << " flow rates are taken as given for this mesh" << nl << endl;
 }
 
 // Liquid mass and momentum sources (paper: "fixed mass and momentum

@@ -29,8 +29,6 @@ Description
 
 #include "fvCFD.H"
 #include "simpleControl.H"
-#include "wedgePolyPatch.H"
-#include "symmetryPlanePolyPatch.H"
 #include "cellSet.H"
 #include "unitConversion.H"
 #include "granularRheology.H"

@@ -23,7 +23,7 @@ Description
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
 #include "gaussConvectionScheme.H"
-#include "wedgePolyPatch.H"
+#include "vesselRules.H"
 #include "cellSet.H"
 
 int main(int argc, char *argv[])
@@ -68,24 +68,8 @@ int main(int argc, char *argv[])
             alphaF.boundaryField()[patchi]*phiF.boundaryField()[patchi];
     }
 
-    // Whole-vessel scaling of a wedge sector
-    scalar sector = 1;
-    {
-        DynamicList<vector> n;
-        for (const polyPatch& pp : mesh.boundaryMesh())
-        {
-            if (isA<wedgePolyPatch>(pp))
-            {
-                const vector s(gSum(vectorField(pp.faceAreas())));
-                n.append(s/max(mag(s), VSMALL));
-            }
-        }
-        if (n.size() == 2)
-        {
-            sector = Foam::acos(max(min(-(n[0] & n[1]), scalar(1)), scalar(-1)))
-                /constant::mathematical::twoPi;
-        }
-    }
+    // Whole-vessel scaling of a wedge or a 3-D sector
+    const scalar sector = vesselRules::sectorFraction(mesh);
 
     // Inlets: patches with net inflow, and the source zones
     wordList inletPatches;

@@ -1,5 +1,8 @@
 #include "vesselRules.H"
 #include "fixedValueFvPatchFields.H"
+#include "wedgePolyPatch.H"
+#include "symmetryPlanePolyPatch.H"
+#include "symmetryPolyPatch.H"
 
 void Foam::vesselRules::updateSolidPressure
 (
@@ -128,6 +131,31 @@ Foam::scalar Foam::vesselRules::inflowLoadDeficit
     reduce(sumArea, sumOp<scalar>());
     reduce(sumDeficit, sumOp<scalar>());
     return sumArea > 0 ? sumDeficit/sumArea : scalar(0);
+}
+
+
+Foam::scalar Foam::vesselRules::sectorFraction(const polyMesh& mesh)
+{
+    DynamicList<vector> sides;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        if
+        (
+            isA<wedgePolyPatch>(pp)
+         || isA<symmetryPlanePolyPatch>(pp)
+         || isA<symmetryPolyPatch>(pp)
+        )
+        {
+            const vector sumSf(gSum(vectorField(pp.faceAreas())));
+            sides.append(sumSf/max(mag(sumSf), VSMALL));
+        }
+    }
+    if (sides.size() != 2)
+    {
+        return 1;
+    }
+    const scalar c = max(min(-(sides[0] & sides[1]), scalar(1)), scalar(-1));
+    return Foam::acos(c)/constant::mathematical::twoPi;
 }
 
 

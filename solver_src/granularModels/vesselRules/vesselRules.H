@@ -84,6 +84,12 @@ scalar inflowLoadDeficit
     const std::function<scalar(label)>& cellPi
 );
 
+//- The fraction of the whole revolution that the mesh holds: the angle
+//  between its two sides through the axis over 2 pi, where it has exactly
+//  two side patches (wedge, symmetryPlane or symmetry: an axisymmetric
+//  wedge or a 3-D sector); 1 otherwise (the mesh is the whole vessel)
+scalar sectorFraction(const polyMesh& mesh);
+
 } // End namespace vesselRules
 } // End namespace Foam
 

@@ -32,13 +32,7 @@ int main(int argc, char *argv[])
         "Steady incompressible granular flow with Mohr-Coulomb or viscous"
         " solid rheology"
     );
-    argList::addBoolOption
-    (
-        "checkSettings",
-        "Check the algorithm's settings without solving (exit code 2 on"
-        " bad input)"
-    );
-
+    #include "addCheckSettingsOption.H"
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
@@ -54,19 +48,7 @@ int main(int argc, char *argv[])
     };
     autoPtr<channelAlgorithm> algorithm(channelAlgorithm::New(fields));
 
-    if (args.found("checkSettings"))
-    {
-        const int rc = algorithm->check();
-        Info<< "Settings checked: " << (rc == 0 ? "usable" : "bad") << nl
-            << "End\n" << endl;
-        return rc;
-    }
-
-    const int rc = algorithm->solve();
-
-    Info<< "End\n" << endl;
-
-    return rc;
+    #include "runAlgorithm.H"
 }
 
 

@@ -47,13 +47,7 @@ int main(int argc, char *argv[])
         " with equation of state, Darcy-Forchheimer drag and viscous or"
         " Mohr-Coulomb solid rheology"
     );
-    argList::addBoolOption
-    (
-        "checkSettings",
-        "Check the algorithm's settings without solving (exit code 2 on"
-        " bad input)"
-    );
-
+    #include "addCheckSettingsOption.H"
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
@@ -80,19 +74,7 @@ int main(int argc, char *argv[])
     };
     autoPtr<vesselAlgorithm> algorithm(vesselAlgorithm::New(fields));
 
-    if (args.found("checkSettings"))
-    {
-        const int rc = algorithm->check();
-        Info<< "Settings checked: " << (rc == 0 ? "usable" : "bad") << nl
-            << "End\n" << endl;
-        return rc;
-    }
-
-    const int rc = algorithm->solve();
-
-    Info<< "End\n" << endl;
-
-    return rc;
+    #include "runAlgorithm.H"
 }
 
 

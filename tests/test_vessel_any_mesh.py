@@ -61,9 +61,9 @@ def p_at(s: dict, depths: tuple[float, ...] = DEPTHS) -> np.ndarray:
 def test_perturbed_wedge_converges_near_the_regular_one(vessel_runs, build, tmp_path):
     """Interior points moved by up to 0.1 of the smallest radial cell (checkMesh:
     non-orthogonality 11 deg on average, 49 deg at most on 18x41, against 0 on
-    the blockMesh wedge): Newton converges in 13 steps (23 on the regular
-    mesh), the continuity errors stay below 1e-6, and P at 3, 6 and 9 m is
-    within 1 % of the regular wedge's (measured +0.14, +0.59, +0.93 %)."""
+    the blockMesh wedge): Newton converges in 8 steps (8 on the regular mesh),
+    the continuity errors stay below 1e-6, and P at 3, 6 and 9 m is within 1 %
+    of the regular wedge's (measured +0.10, +0.48, +0.82 %)."""
     from foamgran import toolchain
 
     regular = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
@@ -89,7 +89,7 @@ def test_perturbed_wedge_converges_near_the_regular_one(vessel_runs, build, tmp_
 def test_three_d_sector_converges_to_the_wedge(vessel_runs, tmp_path):
     """The same 5 deg of the vessel as a 3-D sector, 3 cells across with
     symmetryPlane sides (vessel.azimuthal_cells = 3; 2040 cells, 8 unknowns
-    each: both phases' three velocity components): Newton converges in 14
+    each: both phases' three velocity components): Newton converges in 8
     steps, and the axisymmetric flow comes out, P at 3, 6 and 9 m equal to the
     wedge's to 1e-4."""
     wedge = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")

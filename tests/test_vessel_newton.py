@@ -22,21 +22,41 @@ def test_case2_newton_converges_near_simple(vessel_runs):
     continuity closed, in a few Newton steps, and near the SIMPLE solution of the
     same grid. The two differ in the pressure stabilisation (Rhie-Chow 1/A with
     the drag eliminated, against the bounded per-phase weights of the Newton
-    residual) and converge to one answer: the mid-radius P (1-11 m) differs by
-    -1.62 % on 18x41, -0.62 % on 36x82 and -0.25 % on 72x164 (docs/results.md,
-    "Vessel on Newton")."""
+    residual): the mid-radius P (1-11 m) differs by -0.16 % on 18x41, -0.03 % on
+    36x82 and -0.02 % on 72x164 (docs/results.md, "Vessel on Newton"; -1.62 % on
+    18x41 before the cell gradients were extrapolated at the fixed-velocity
+    boundaries)."""
     newton = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
     simple = vessel_runs(preset="paper-case2", grid=GRID)
     assert newton["converged"], newton["status"]
     assert newton["parameters"]["algorithm"] == "newton"
-    assert newton["iterations"] <= 30  # Newton steps (21 measured)
+    assert newton["iterations"] <= 15  # Newton steps (8 measured; 23 before)
     assert_continuity(newton, 1e-5)
     rel = mid_radius_mean(newton["axial"]) / mid_radius_mean(simple["axial"]) - 1
-    assert -0.02 < rel < -0.01, rel
+    assert abs(rel) < 0.005, rel
     # the solid fed is the solid discharged, and every liquid port carries its flow
     assert abs(newton["mass_balance"]["solid"]["imbalance"]) < 1e-9
     assert abs(newton["mass_balance"]["liquid"]["imbalance"]) < 1e-6
 
+
+def _alternating(summary: dict) -> tuple[np.ndarray, np.ndarray]:
+    """|u_i - (u_i-1 + u_i+1)/2|/2 of the liquid's axial velocity down the
+    mid-radius (summary.json's `axial` profile), and the depths it is at."""
+    u, z = np.array(summary["axial"]["v_f_m_s"]), np.array(summary["axial"]["depth_m"])
+    return np.abs(u[1:-1] - 0.5 * (u[:-2] + u[2:])) / 2, z[1:-1]
+
+
+def test_case2_newton_velocities_alternate_no_more_than_simple(vessel_runs):
+    """The momentum rows' cell gradients of p_rgh and r_s P are extrapolated at
+    the boundaries where the velocities are fixed (newtonFields::extrapolatedGrad):
+    with the patch values there (zeroGradient halves the normal gradient) the
+    Newton solution's cell velocities carried an odd-even mode of 0.22 m/s down
+    the mid-radius, 22x SIMPLE's. Now its largest alternating part, anywhere down
+    the column, is SIMPLE's own (at the jets of inlets 1 and 2): 11.6 against 10.1
+    mm/s on 18x41 (docs/notebook/2026-12-24-newton-boundary-gradients.md)."""
+    newton, _ = _alternating(vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton"))
+    simple, _ = _alternating(vessel_runs(preset="paper-case2", grid=GRID))
+    assert newton.max() < 1.25 * simple.max(), (newton.max(), simple.max())
 
 def test_case2_newton_two_ranks_equal_serial(vessel_runs):
     serial = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
@@ -48,54 +68,52 @@ def test_case2_newton_two_ranks_equal_serial(vessel_runs):
 
 def test_case2_newton_four_ranks_run(vessel_runs):
     """--np 4 (oversubscribed on 2 cores) converges with both phases' continuity
-    closed. Its P is not the serial one to 1e-4: it differs by 1.06e-3 of the
-    largest P, a shift set in the two top rows, where the cell velocities carry
-    the odd-even mode of the next test and the two runs settle it differently
-    (docs/notebook/2026-12-24-vessel-newton-velocity-mode.md)."""
+    closed, and its P is the serial one within 1e-4 of the largest P (8.7e-6
+    measured; 1.06e-3 while the cell velocities carried the odd-even mode,
+    which the four ranks settled differently in the two top rows)."""
     serial = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
     par = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton", np=4)
     assert par["converged"], par["status"]
     assert_continuity(par, 1e-6)
     a, b = np.array(serial["axial"]["P_Pa"]), np.array(par["axial"]["P_Pa"])
-    assert np.max(np.abs(a - b)) < 2e-3 * np.max(np.abs(a))  # 1.06e-3 measured
+    assert np.max(np.abs(a - b)) <= 1e-4 * np.max(np.abs(a))
 
 
-@pytest.mark.xfail(strict=True, reason="known defect: the Newton vessel's cell velocities carry an odd-even "
-                   "mode at the top and bottom (docs/notebook/2026-12-24-vessel-newton-velocity-mode.md)")
+@pytest.mark.xfail(strict=True, reason="known defect: on 18x41 the Newton vessel's cell velocities in the two "
+                   "top rows alternate by 9.8 mm/s (SIMPLE 0.39; 0.96 mm/s on 72x164), "
+                   "docs/notebook/2026-12-24-newton-boundary-gradients.md")
 def test_case2_newton_velocities_have_no_odd_even_mode(vessel_runs):
     """In the top 2 m (above the jets of inlets 1 and 2) the alternating part of
-    the liquid's axial velocity down the mid-radius (summary.json's `axial`
-    profile, interpolated at r = R/2), |u_i - (u_i-1 + u_i+1)/2|/2, stays below
-    the inflow speed (2.4 mm/s). SIMPLE on 18x41: 0.39 mm/s; Newton today 0.17
-    m/s there and 0.22 m/s below 9 m (the notebook's 0.229 m/s is the largest
-    over the mid-radius cell column)."""
+    the liquid's axial velocity down the mid-radius (interpolated at r = R/2)
+    stays below the inflow speed (2.4 mm/s). SIMPLE on 18x41: 0.39 mm/s; Newton
+    9.8 mm/s (170 mm/s before the extrapolated boundary gradients), 3.8 on 36x82
+    and 0.96 on 72x164: the top row, where the inflow is fixed, still moves
+    against it."""
     s = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
-    u, z = np.array(s["axial"]["v_f_m_s"]), np.array(s["axial"]["depth_m"])
-    alternating = np.abs(u[1:-1] - 0.5 * (u[:-2] + u[2:])) / 2
-    top = z[1:-1] < 2.0
-    assert alternating[top].max() < s["parameters"]["config"]["ports"]["inlet"]["velocity"]
+    alternating, z = _alternating(s)
+    assert alternating[z < 2.0].max() < s["parameters"]["config"]["ports"]["inlet"]["velocity"]
 
 
 def test_case3_newton_follows_the_branch_and_stops_diverged(vessel_runs):
     """Case 3 (Mohr-Coulomb) on Newton today, with the defaults of --algorithm
     newton for it (smooth regularisation, harmonic eta, central momentum
-    convection): the steps in ln d0 converge from 4.4 down to ~4.5e-4 1/s and
+    convection): the steps in ln d0 converge from 4.4 down to 7.8e-3 1/s and
     fail there; the pseudo-arclength continuation from the last two steps finds
-    the branch turning back (to larger d0), turning again, and falling below
-    1e-4 (7.2e-5 measured), where its corrector fails
-    (docs/notebook/2026-12-24-newton-arclength.md). The run ends DIVERGED with
-    the last branch point on disk, and post labels it so."""
+    the branch turning back at once (to larger d0, up to 9.4e-3), turning again,
+    and its corrector fails at 9.0e-3 (docs/notebook/2026-12-24-newton-boundary-
+    gradients.md; before the extrapolated boundary gradients the branch got to
+    7.2e-5, past an inconsistent top row). The run ends DIVERGED with the last
+    branch point on disk, and post labels it so."""
     s = vessel_runs(preset="paper-case3", grid=GRID, algorithm="newton")
     assert s["parameters"]["regularisation"] == "smooth"
     assert s["status"] == "diverged", s["status"]
     assert "not a converged solution" in s["message"]
     log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
     start = float(re.search(r"Pseudo-arclength continuation from d0 = (\S+),", log).group(1))
-    assert start < 1e-3  # the d0 steps got this far
+    assert start < 2e-2  # the d0 steps got this far (7.8e-3)
     points = [float(m) for m in re.findall(r"Pseudo-arclength: point at d0 = (\S+) ", log)]
     assert log.count("Pseudo-arclength: turning point") >= 2
-    assert max(points) > 1.2 * start  # the branch turned back to larger d0
-    assert min(points) < 1e-4  # and then below the d0 steps' stop
+    assert max(points) > 1.1 * start  # the branch turned back to larger d0 (9.4e-3)
     assert "DIVERGED: the pseudo-arclength corrector failed" in log
     P = np.array(s["axial"]["P_Pa"])
     assert np.all(np.isfinite(P)) and P.max() > 0

@@ -1,5 +1,8 @@
 #include "newtonFields.H"
 #include "granularFrictionWallFvPatchScalarField.H"
+#include "gaussGrad.H"
+#include "linear.H"
+#include "Map.H"
 
 Foam::tmp<Foam::surfaceScalarField>
 Foam::newtonFields::halfSpacingSqr(const fvMesh& mesh)
@@ -53,6 +56,67 @@ void Foam::newtonFields::setThresholdFloor
             ).setThresholdFloor(d0);
         }
     }
+}
+
+
+Foam::tmp<Foam::volVectorField> Foam::newtonFields::extrapolatedGrad
+(
+    const volScalarField& vf,
+    const boolList& extrapolate
+)
+{
+    const fvMesh& mesh = vf.mesh();
+    tmp<volVectorField> tg
+    (
+        fv::gaussGrad<scalar>::gradf
+        (
+            linearInterpolate(vf), "extrapolatedGrad(" + vf.name() + ')'
+        )
+    );
+    volVectorField& g = tg.ref();
+    vectorField& gi = g.primitiveFieldRef();
+    const vectorField& C = mesh.C();
+    const scalarField& V = mesh.V();
+
+    // Per boundary cell: g = g0 + sum_b S_b (vf_P - vf_b + (x_b - x_P).g)/V
+    Map<tensor> M;  // over the boundary cells only
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& fvp = mesh.boundary()[patchi];
+        if
+        (
+            !extrapolate[patchi]
+         || fvp.coupled()
+         || polyPatch::constraintType(fvp.type())
+        )
+        {
+            continue;
+        }
+        const fvPatchScalarField& vfp = vf.boundaryField()[patchi];
+        const labelUList& cells = fvp.faceCells();
+        const vectorField& Sf = fvp.Sf();
+        const vectorField& Cf = fvp.Cf();
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            const vector SbyV(Sf[i]/V[c]);
+            gi[c] += SbyV*(vf[c] - vfp[i]);
+            M.insert(c, tensor::zero);
+            M[c] += SbyV*(Cf[i] - C[c]);
+        }
+    }
+    forAllConstIters(M, iter)
+    {
+        const tensor A(tensor::I - iter.val());
+        // A cell closed by such faces on opposite sides has no normal
+        // gradient to extrapolate: keep the patch's value there
+        if (mag(det(A)) > 0.1)
+        {
+            gi[iter.key()] = inv(A) & gi[iter.key()];
+        }
+    }
+    g.correctBoundaryConditions();
+    return tg;
 }
 
 

@@ -3,7 +3,8 @@
 
 Description
     Pieces every newtonSystem of foamgran needs: the momentum-interpolation
-    spacing h_f^2/4 and the continuation floor on a rheology's threshold.
+    spacing h_f^2/4, the continuation floor on a rheology's threshold, and a
+    cell gradient that holds in the boundary cells.
 
 SourceFiles
     newtonFields.C
@@ -32,6 +33,22 @@ void setThresholdFloor
     granularRheology& rheology,
     volScalarField& eta,
     const scalar d0
+);
+
+//- The Gauss linear gradient of vf, except on the patches marked in
+//  extrapolate (coupled and constraint patches never are): there the face
+//  value is
+//  extrapolated from its cell by the cell's own gradient,
+//  vf_b = vf_P + (x_b - x_P).grad(vf)_P, instead of vf's patch value.
+//  Exact for a linear field in the boundary cells. Where the velocity is
+//  fixed the wall takes up the normal force; a zeroGradient vf_b = vf_P
+//  there halves the normal gradient, a cell force that the momentum row can
+//  balance only by a spurious cell velocity, which continuity carries into
+//  the column as an odd-even mode
+tmp<volVectorField> extrapolatedGrad
+(
+    const volScalarField& vf,
+    const boolList& extrapolate
 );
 
 } // End namespace newtonFields

@@ -188,6 +188,35 @@ void Foam::vesselNewtonSystem::updateDerived()
 }
 
 
+Foam::tmp<Foam::volVectorField>
+Foam::vesselNewtonSystem::porePressureGrad() const
+{
+    // Extrapolated wherever p_rgh is not fixed: where the velocities are
+    // (inlet, walls, ports)
+    boolList onPatch(mesh_.boundary().size());
+    forAll(onPatch, patchi)
+    {
+        onPatch[patchi] = !f_.p_rgh.boundaryField()[patchi].fixesValue();
+    }
+    return newtonFields::extrapolatedGrad(f_.p_rgh, onPatch);
+}
+
+
+Foam::tmp<Foam::volVectorField> Foam::vesselNewtonSystem::bedStressGrad() const
+{
+    // Extrapolated wherever the solid velocity is fixed: the inlet, the
+    // walls and ports, the controlled discharge. At the inlet the load
+    // sets the inflow cells' r_s P (inflowLoadDeficit), as SIMPLE's and
+    // the face fluxes do, not the face value of a cell gradient
+    boolList onPatch(mesh_.boundary().size());
+    forAll(onPatch, patchi)
+    {
+        onPatch[patchi] = f_.Us.boundaryField()[patchi].fixesValue();
+    }
+    return newtonFields::extrapolatedGrad(f_.Pi, onPatch);
+}
+
+
 Foam::tmp<Foam::surfaceScalarField>
 Foam::vesselNewtonSystem::faceSolidFraction() const
 {
@@ -294,8 +323,8 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
     // (the gradients are the face fluxes' too; the force terms are summed
     // in this order, not as -solidForce: Newton's crawl from the uniform
     // start is sensitive to their rounding)
-    const volVectorField gradp(fvc::grad(f_.p_rgh));
-    const volVectorField gradPi(fvc::grad(f_.Pi));
+    const volVectorField gradp(porePressureGrad());
+    const volVectorField gradPi(bedStressGrad());
     const dimensionedScalar drho(f_.rhoS - f_.rhoF);
     volVectorField Ms
     (
@@ -370,10 +399,10 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
 
 void Foam::vesselNewtonSystem::prepareWrite()
 {
-    const volVectorField gradp(fvc::grad(f_.p_rgh));
+    const volVectorField gradp(porePressureGrad());
     fluxes
     (
-        faceSolidFraction(), solidForce(gradp, fvc::grad(f_.Pi)),
+        faceSolidFraction(), solidForce(gradp, bedStressGrad()),
         liquidForce(gradp), f_.phiS, f_.phiF
     );
 }

@@ -23,13 +23,12 @@ Description
     with the face fluxes by momentum interpolation,
         phi_k = U_k,f.S_f + D_k (F_k,f - (F_k)_f.S_f),
     F_k the phase's pressure, bed-stress and buoyancy force (per volume;
-    at the face from snGrad, in the cell from Gauss gradients) and the
-    weights
+    at the face from snGrad, in the cell from Gauss gradients whose face
+    values are extrapolated from the cell where the wall or port takes up
+    the normal force: p_rgh wherever it is not fixed, r_s P wherever U.solid
+    is fixed, newtonFields::extrapolatedGrad) and the weights
         D_s = 1/(K_f + 4 r_s,f eta_b/h_f^2), eta_b = 1/(1/eta_f + 1/etaMax)
         D_f = 1/(K_f + rho_f s_f + 4 r_f,f mu/h_f^2).
-    (Known defect: case 2's cell velocities carry an odd-even mode near the
-    top and the bottom, whose cause is not found; not these weights,
-    docs/notebook/2026-12-24-vessel-newton-velocity-mode.md.)
     The solid weight stays finite in a plug (eta = P sin(phi)/d0 huge),
     where the SIMPLE scheme's 1/A_s vanishes; the term vanishes for
     quadratic fields, so as the mesh is refined. Only internal and coupled
@@ -86,6 +85,12 @@ class vesselNewtonSystem
 
     //- Boundary values the solver sets: discharge, ports
     void setBoundaryRules();
+
+    //- The cell gradients of p_rgh and of the bed stress r_s P in the
+    //  momentum rows, extrapolated on the boundaries whose wall or port
+    //  takes up the normal force (newtonFields::extrapolatedGrad)
+    tmp<volVectorField> porePressureGrad() const;
+    tmp<volVectorField> bedStressGrad() const;
 
     //- alpha.solid at the faces (the momentum's and mixture's fractions)
     tmp<surfaceScalarField> faceSolidFraction() const;

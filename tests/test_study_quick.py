@@ -69,23 +69,25 @@ def test_every_case_opens_in_paraview(study):
 
 
 def test_mohr_coulomb_vessel_flows_without_jamming(study):
-    # paper-case3 (capped at 4000 iterations in --quick) does not converge, but
-    # with the bed-stress correction it must neither diverge nor jam: the bed
-    # stays far from the r_s bound 0.8, the chips move down everywhere on
-    # mid-radius and both phases balance at the boundaries. (After 4000
-    # iterations from the inflow packing it is still shedding the inlet load,
-    # so its P level is no result; the converged level is checked in
-    # test_vessel_solver.py.)
-    out, _, s = study
+    # paper-case3 runs on the coupled solver (plan.py) and converges to the
+    # paper's d0 = 1e-5 on 18x41 in --quick too (341 Newton iterations): the
+    # bed stays far from the r_s bound 0.8, the chips move down everywhere on
+    # mid-radius and both phases balance at the boundaries, and the case-3
+    # statements of the paper are evaluated, none "not run"
+    out, rc, s = study
     case = next(c for c in s["cases"] if c["name"] == "vessel_case3")
-    assert case["status"] in ("converged", "not_converged")
+    assert case["status"] == "converged", case["status"]
     summ = json.loads((Path(case["folder"]) / "post" / "summary.json").read_text())
+    assert summ["parameters"]["solver"] == "coupled"
     ax = summ["axial"]
     # a jam sits at the bound 0.8; a column the walls carry never packs
     # beyond the chips' inflow packing (0.525, the EOS inverse of 5 kPa)
     assert max(ax["r_s"]) < 0.55
     assert min(ax["v_s_m_s"]) > 0
     assert_continuity(summ)
+    case3 = [c for c in s["claims"] if c["statement"].startswith("case 3") or "(vessel)" in c["statement"]]
+    assert len(case3) == 4 and all(c["status"] != "not run" for c in case3), case3
+    assert rc == 0 and all(c["converged"] for c in s["cases"])
 
 
 def test_grid_study_runs_the_viscous_case(study):

@@ -39,17 +39,14 @@ GRID_STUDY = ((18, 41), (36, 82), (54, 123), (72, 164))
 # 18x41 / 36x82 / 54x123, and the flow's part of the p difference moves with
 # the zone's height: 18x41 -> 27x62 -> 36x82 changed it by 1.2 % and 3.8 %.)
 QUICK_GRID_STUDY = ((18, 41), (36, 82), (54, 123))
-# --quick caps the Mohr-Coulomb vessel runs: a smoke test of the whole chain
-# in minutes; they report "not converged" unless they converge before it
-QUICK_MC_ITERATIONS = "4000"
-# The full study runs them on 18x41, where the d0 continuation meets its
-# criterion (case 3 in 25018 iterations, ~2 min; phi = 10 and 40 too; phi =
-# 20 at 40530, ~5 min, once the cycle damping has ended the two-iteration
-# cycle of its last stage), and caps them at 60000 iterations. On
-# 72x164 (~0.13 s per iteration) the continuation would take hours per case
-# and on 36x82 its second stage did not converge in 200000 iterations.
-FULL_MC_GRID = "18x41"
-FULL_MC_ITERATIONS = "60000"
+# The Mohr-Coulomb vessel cases (case 3 and its phi = 10, 20, 40 variants) run
+# on the coupled solver (`--solver coupled`), the only one that reaches the
+# paper's d0 = 1e-5 beyond 18x41 (granularTwoPhaseFoam's SIMPLE converges
+# them on 18x41 only, in 25018-40530 iterations, 2-5 min each; its Newton
+# algorithm's branch stops at d0 = 9e-3 there). --quick runs them on 18x41
+# (339-369 Newton iterations, ~2 s each), the full study on 72x164 with
+# case 2 (641-1172 iterations, 35-120 s each, hand runs)
+# (docs/notebook/2026-12-24-study-mohr-coulomb-coupled.md).
 
 
 def channel_cells(width: float, quick: bool) -> str:
@@ -71,8 +68,7 @@ def paper_plan(quick: bool = False, with_vessel: bool = True) -> list[StudyCase]
     if not with_vessel:
         return cases
     grid = "18x41" if quick else "72x164"
-    mc = {"preset": "paper-case3", "max-iterations": QUICK_MC_ITERATIONS if quick else FULL_MC_ITERATIONS,
-          "grid": grid if quick else FULL_MC_GRID}
+    mc = {"preset": "paper-case3", "solver": "coupled", "grid": grid}
     cases.append(StudyCase("vessel_case2", "vessel", {"preset": "paper-case2", "grid": grid}, "vessel-cases"))
     cases.append(StudyCase("vessel_case3", "vessel", mc, "vessel-cases"))
     for phi in VESSEL_PHIS:

@@ -63,7 +63,7 @@ def test_perturbed_wedge_converges_near_the_regular_one(vessel_runs, build, tmp_
     non-orthogonality 11 deg on average, 49 deg at most on 18x41, against 0 on
     the blockMesh wedge): Newton converges in 8 steps (8 on the regular mesh),
     the continuity errors stay below 1e-6, and P at 3, 6 and 9 m is within 1 %
-    of the regular wedge's (measured +0.10, +0.48, +0.82 %)."""
+    of the regular wedge's (measured +0.11, +0.57, +0.98 %)."""
     from foamgran import toolchain
 
     regular = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")

@@ -22,7 +22,7 @@ def test_case2_newton_converges_near_simple(vessel_runs):
     continuity closed, in a few Newton steps, and near the SIMPLE solution of the
     same grid. The two differ in the pressure stabilisation (Rhie-Chow 1/A with
     the drag eliminated, against the bounded per-phase weights of the Newton
-    residual): the mid-radius P (1-11 m) differs by -0.16 % on 18x41, -0.03 % on
+    residual): the mid-radius P (1-11 m) differs by -0.12 % on 18x41, -0.01 % on
     36x82 and -0.02 % on 72x164 (docs/results.md, "Vessel on Newton"; -1.62 % on
     18x41 before the cell gradients were extrapolated at the fixed-velocity
     boundaries)."""
@@ -52,7 +52,7 @@ def test_case2_newton_velocities_alternate_no_more_than_simple(vessel_runs):
     with the patch values there (zeroGradient halves the normal gradient) the
     Newton solution's cell velocities carried an odd-even mode of 0.22 m/s down
     the mid-radius, 22x SIMPLE's. Now its largest alternating part, anywhere down
-    the column, is SIMPLE's own (at the jets of inlets 1 and 2): 11.6 against 10.1
+    the column, is SIMPLE's own (at the jets of inlets 1 and 2): 11.2 against 10.1
     mm/s on 18x41 (docs/notebook/2026-12-24-newton-boundary-gradients.md)."""
     newton, _ = _alternating(vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton"))
     simple, _ = _alternating(vessel_runs(preset="paper-case2", grid=GRID))
@@ -79,16 +79,13 @@ def test_case2_newton_four_ranks_run(vessel_runs):
     assert np.max(np.abs(a - b)) <= 1e-4 * np.max(np.abs(a))
 
 
-@pytest.mark.xfail(strict=True, reason="known defect: on 18x41 the Newton vessel's cell velocities in the two "
-                   "top rows alternate by 9.8 mm/s (SIMPLE 0.39; 0.96 mm/s on 72x164), "
-                   "docs/notebook/2026-12-24-newton-boundary-gradients.md")
 def test_case2_newton_velocities_have_no_odd_even_mode(vessel_runs):
     """In the top 2 m (above the jets of inlets 1 and 2) the alternating part of
     the liquid's axial velocity down the mid-radius (interpolated at r = R/2)
     stays below the inflow speed (2.4 mm/s). SIMPLE on 18x41: 0.39 mm/s; Newton
-    9.8 mm/s (170 mm/s before the extrapolated boundary gradients), 3.8 on 36x82
-    and 0.96 on 72x164: the top row, where the inflow is fixed, still moves
-    against it."""
+    1.3 mm/s with the momentum rows' boundary gradients second order in the
+    normal direction (9.8 mm/s with first order, 170 mm/s with the patch
+    values), 0.38 on 36x82 and 0.14 on 72x164 (SIMPLE 0.39 and 0.28)."""
     s = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
     alternating, z = _alternating(s)
     assert alternating[z < 2.0].max() < s["parameters"]["config"]["ports"]["inlet"]["velocity"]
@@ -97,23 +94,23 @@ def test_case2_newton_velocities_have_no_odd_even_mode(vessel_runs):
 def test_case3_newton_follows_the_branch_and_stops_diverged(vessel_runs):
     """Case 3 (Mohr-Coulomb) on Newton today, with the defaults of --algorithm
     newton for it (smooth regularisation, harmonic eta, central momentum
-    convection): the steps in ln d0 converge from 4.4 down to 7.8e-3 1/s and
+    convection): the steps in ln d0 converge from 4.4 down to 7.4e-3 1/s and
     fail there; the pseudo-arclength continuation from the last two steps finds
-    the branch turning back at once (to larger d0, up to 9.4e-3), turning again,
-    and its corrector fails at 9.0e-3 (docs/notebook/2026-12-24-newton-boundary-
-    gradients.md; before the extrapolated boundary gradients the branch got to
-    7.2e-5, past an inconsistent top row). The run ends DIVERGED with the last
-    branch point on disk, and post labels it so."""
+    the branch turning back and forth between 7.4e-3 and 8.9e-3 (7 turning
+    points) until its corrector fails (docs/notebook/2026-12-24-newton-boundary-
+    gradients.md; with the boundary cells' patch values the branch got to
+    7.2e-5, pushed on by an inconsistent top row). The run ends DIVERGED with
+    the last branch point on disk, and post labels it so."""
     s = vessel_runs(preset="paper-case3", grid=GRID, algorithm="newton")
     assert s["parameters"]["regularisation"] == "smooth"
     assert s["status"] == "diverged", s["status"]
     assert "not a converged solution" in s["message"]
     log = (Path(s["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
     start = float(re.search(r"Pseudo-arclength continuation from d0 = (\S+),", log).group(1))
-    assert start < 2e-2  # the d0 steps got this far (7.8e-3)
+    assert start < 2e-2  # the d0 steps got this far (7.4e-3)
     points = [float(m) for m in re.findall(r"Pseudo-arclength: point at d0 = (\S+) ", log)]
     assert log.count("Pseudo-arclength: turning point") >= 2
-    assert max(points) > 1.1 * start  # the branch turned back to larger d0 (9.4e-3)
+    assert max(points) > 1.1 * start  # the branch turned back to larger d0 (8.9e-3)
     assert "DIVERGED: the pseudo-arclength corrector failed" in log
     P = np.array(s["axial"]["P_Pa"])
     assert np.all(np.isfinite(P)) and P.max() > 0

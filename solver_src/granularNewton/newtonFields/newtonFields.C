@@ -62,7 +62,8 @@ void Foam::newtonFields::setThresholdFloor
 Foam::tmp<Foam::volVectorField> Foam::newtonFields::extrapolatedGrad
 (
     const volScalarField& vf,
-    const boolList& extrapolate
+    const boolList& extrapolate,
+    const bool secondOrder
 )
 {
     const fvMesh& mesh = vf.mesh();
@@ -113,6 +114,89 @@ Foam::tmp<Foam::volVectorField> Foam::newtonFields::extrapolatedGrad
         if (mag(det(A)) > 0.1)
         {
             gi[iter.key()] = inv(A) & gi[iter.key()];
+        }
+    }
+    g.correctBoundaryConditions();
+    if (!secondOrder)
+    {
+        return tg;
+    }
+
+    // Second order in the boundary-normal direction: along the normal the
+    // gradient above is the one at the midpoint between the cell and its
+    // neighbour across from the face (exact there for a quadratic field);
+    // extrapolate it linearly to the cell centre with that neighbour's
+    // gradient, g_P += n (n.(g_P - g_N))
+    const vectorField g1(gi);
+    PtrList<vectorField> g1Across(mesh.boundary().size());
+    forAll(mesh.boundary(), patchi)
+    {
+        if (mesh.boundary()[patchi].coupled())
+        {
+            g1Across.set
+            (
+                patchi, g.boundaryField()[patchi].patchNeighbourField()
+            );
+        }
+    }
+    const labelUList& own = mesh.owner();
+    const labelUList& nei = mesh.neighbour();
+    const vectorField& Sfi = mesh.Sf().primitiveField();
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    forAll(mesh.boundary(), patchi)
+    {
+        const fvPatch& fvp = mesh.boundary()[patchi];
+        if
+        (
+            !extrapolate[patchi]
+         || fvp.coupled()
+         || polyPatch::constraintType(fvp.type())
+        )
+        {
+            continue;
+        }
+        const labelUList& cells = fvp.faceCells();
+        const vectorField nf(fvp.nf());
+        forAll(cells, i)
+        {
+            const label c = cells[i];
+            // The face most opposite to this one: an internal face, or a
+            // processor face (the neighbour's gradient from across it)
+            scalar best = -0.5;
+            vector gOther(Zero);
+            bool found = false;
+            for (const label f : mesh.cells()[c])
+            {
+                vector S;
+                vector gN;
+                if (f < mesh.nInternalFaces())
+                {
+                    S = own[f] == c ? Sfi[f] : -Sfi[f];
+                    gN = g1[own[f] == c ? nei[f] : own[f]];
+                }
+                else
+                {
+                    const label pj = pbm.whichPatch(f);
+                    if (!g1Across.set(pj))
+                    {
+                        continue;
+                    }
+                    const label fj = f - pbm[pj].start();
+                    S = mesh.Sf().boundaryField()[pj][fj];
+                    gN = g1Across[pj][fj];
+                }
+                const scalar cosine = (S & nf[i])/mag(S);
+                if (cosine < best)
+                {
+                    best = cosine;
+                    gOther = gN;
+                    found = true;
+                }
+            }
+            if (found)
+            {
+                gi[c] += nf[i]*(nf[i] & (g1[c] - gOther));
+            }
         }
     }
     g.correctBoundaryConditions();

@@ -189,7 +189,7 @@ void Foam::vesselNewtonSystem::updateDerived()
 
 
 Foam::tmp<Foam::volVectorField>
-Foam::vesselNewtonSystem::porePressureGrad() const
+Foam::vesselNewtonSystem::porePressureGrad(const bool secondOrder) const
 {
     // Extrapolated wherever p_rgh is not fixed: where the velocities are
     // (inlet, walls, ports)
@@ -198,11 +198,12 @@ Foam::vesselNewtonSystem::porePressureGrad() const
     {
         onPatch[patchi] = !f_.p_rgh.boundaryField()[patchi].fixesValue();
     }
-    return newtonFields::extrapolatedGrad(f_.p_rgh, onPatch);
+    return newtonFields::extrapolatedGrad(f_.p_rgh, onPatch, secondOrder);
 }
 
 
-Foam::tmp<Foam::volVectorField> Foam::vesselNewtonSystem::bedStressGrad() const
+Foam::tmp<Foam::volVectorField>
+Foam::vesselNewtonSystem::bedStressGrad(const bool secondOrder) const
 {
     // Extrapolated wherever the solid velocity is fixed: the inlet, the
     // walls and ports, the controlled discharge. At the inlet the load
@@ -213,7 +214,7 @@ Foam::tmp<Foam::volVectorField> Foam::vesselNewtonSystem::bedStressGrad() const
     {
         onPatch[patchi] = f_.Us.boundaryField()[patchi].fixesValue();
     }
-    return newtonFields::extrapolatedGrad(f_.Pi, onPatch);
+    return newtonFields::extrapolatedGrad(f_.Pi, onPatch, secondOrder);
 }
 
 
@@ -323,8 +324,11 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
     // (the gradients are the face fluxes' too; the force terms are summed
     // in this order, not as -solidForce: Newton's crawl from the uniform
     // start is sensitive to their rounding)
-    const volVectorField gradp(porePressureGrad());
-    const volVectorField gradPi(bedStressGrad());
+    // (second order at the boundaries in the momentum rows; first order in
+    // the momentum interpolation, whose continuity rows would otherwise
+    // reach three rings of cells, beyond the Jacobian's pattern)
+    const volVectorField gradp(porePressureGrad(true));
+    const volVectorField gradPi(bedStressGrad(true));
     const dimensionedScalar drho(f_.rhoS - f_.rhoF);
     volVectorField Ms
     (
@@ -351,11 +355,16 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
     );
 
     // Continuity: solid (upwind r_s, as alphaEqn.H) and mixture (pEqn.H)
+    const volVectorField gradp1(porePressureGrad(false));
     surfaceScalarField phiS("phiS", f_.phiS);
     surfaceScalarField phiF("phiF", f_.phiF);
     fluxes
     (
-        alphaSf, solidForce(gradp, gradPi), liquidForce(gradp), phiS, phiF
+        alphaSf,
+        solidForce(gradp1, bedStressGrad(false)),
+        liquidForce(gradp1),
+        phiS,
+        phiF
     );
     const scalarField Cs
     (
@@ -399,10 +408,10 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
 
 void Foam::vesselNewtonSystem::prepareWrite()
 {
-    const volVectorField gradp(porePressureGrad());
+    const volVectorField gradp(porePressureGrad(false));
     fluxes
     (
-        faceSolidFraction(), solidForce(gradp, bedStressGrad()),
+        faceSolidFraction(), solidForce(gradp, bedStressGrad(false)),
         liquidForce(gradp), f_.phiS, f_.phiF
     );
 }

@@ -89,8 +89,8 @@ class vesselNewtonSystem
     //- The cell gradients of p_rgh and of the bed stress r_s P in the
     //  momentum rows, extrapolated on the boundaries whose wall or port
     //  takes up the normal force (newtonFields::extrapolatedGrad)
-    tmp<volVectorField> porePressureGrad() const;
-    tmp<volVectorField> bedStressGrad() const;
+    tmp<volVectorField> porePressureGrad(const bool secondOrder) const;
+    tmp<volVectorField> bedStressGrad(const bool secondOrder) const;
 
     //- alpha.solid at the faces (the momentum's and mixture's fractions)
     tmp<surfaceScalarField> faceSolidFraction() const;

@@ -79,7 +79,7 @@ def _parser() -> argparse.ArgumentParser:
     ve.add_argument("--algorithm", metavar="NAME",
                     help="granularTwoPhaseFoam's algorithm: simple (default: the SIMPLE outer iteration) | newton "
                     "(Newton on PETSc: case 2 on every grid, 8-10 steps; case 3 by d0 steps and arclength gets to "
-                    "9.0e-3 1/s on 18x41, 1.4e-3 on 36x82; defaults --regularisation smooth, --eta-interpolation "
+                    "7.4e-3 1/s on 18x41, 1.2e-3 on 36x82; defaults --regularisation smooth, --eta-interpolation "
                     "harmonic for case 3)")
     ve.add_argument("--petsc", action="append", metavar="OPTION=VALUE", help=PETSC_HELP)
     ve.add_argument("--config", metavar="FILE", type=Path, help="vessel case file (TOML)")

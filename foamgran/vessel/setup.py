@@ -52,7 +52,7 @@ ALGORITHM_WORDS = {"simple": "SIMPLE", "newton": "Newton"}
 COUPLED_MAX_ITERATIONS = 5000  # Newton iterations, all stages: ~20x what 18x41 case 3 takes (~230)
 COUPLED_CONVERGED_GRID = (36, 82)  # finest coupled case 3 converged without source zones; finer: a note
 # smallest d0 the Newton algorithm's continuation has converged at on case 3 (18x41, 2026-12-24)
-NEWTON_MC_REACHED_D0 = 9.0e-3  # 1/s, on 18x41 (1.4e-3 on 36x82)
+NEWTON_MC_REACHED_D0 = 7.4e-3  # 1/s, on 18x41 (1.2e-3 on 36x82)
 COUPLED_FIRST_D0 = 0.1  # 1/s: coupled case 3's first stage; a smaller d0 follows by arclength (folds)
 DEFAULT_GRID = (36, 82)
 NU_S = 1e-3  # case 2 solid kinematic viscosity [m^2/s] (paper)
@@ -290,7 +290,7 @@ def newton_note(rheology: str, d0: float) -> str | None:
     if rheology != "MohrCoulomb" or d0 >= NEWTON_MC_REACHED_D0:
         return None
     return (f"note: the Newton algorithm's continuation of a Mohr-Coulomb vessel has not reached "
-            f"d0 = {d0:g} 1/s yet: its branch gets to {NEWTON_MC_REACHED_D0:g} 1/s on 18x41 and to 1.4e-3 on "
+            f"d0 = {d0:g} 1/s yet: its branch gets to {NEWTON_MC_REACHED_D0:g} 1/s on 18x41 and to 1.2e-3 on "
             f"36x82, and the run ends DIVERGED there, the last branch point kept; for this d0 use --solver "
             f"coupled (docs/results.md, \"Vessel on Newton\")")
 

@@ -79,17 +79,23 @@ Foam::tmp<Foam::volVectorField> Foam::newtonFields::extrapolatedGrad
     const vectorField& C = mesh.C();
     const scalarField& V = mesh.V();
 
+    // The marked patches that carry face values of their own
+    boolList marked(extrapolate);
+    forAll(marked, patchi)
+    {
+        const fvPatch& fvp = mesh.boundary()[patchi];
+        marked[patchi] =
+            marked[patchi]
+         && !fvp.coupled()
+         && !polyPatch::constraintType(fvp.type());
+    }
+
     // Per boundary cell: g = g0 + sum_b S_b (vf_P - vf_b + (x_b - x_P).g)/V
     Map<tensor> M;  // over the boundary cells only
     forAll(mesh.boundary(), patchi)
     {
         const fvPatch& fvp = mesh.boundary()[patchi];
-        if
-        (
-            !extrapolate[patchi]
-         || fvp.coupled()
-         || polyPatch::constraintType(fvp.type())
-        )
+        if (!marked[patchi])
         {
             continue;
         }
@@ -146,12 +152,7 @@ Foam::tmp<Foam::volVectorField> Foam::newtonFields::extrapolatedGrad
     forAll(mesh.boundary(), patchi)
     {
         const fvPatch& fvp = mesh.boundary()[patchi];
-        if
-        (
-            !extrapolate[patchi]
-         || fvp.coupled()
-         || polyPatch::constraintType(fvp.type())
-        )
+        if (!marked[patchi])
         {
             continue;
         }

@@ -58,6 +58,7 @@ def test_case2_newton_velocities_alternate_no_more_than_simple(vessel_runs):
     simple, _ = _alternating(vessel_runs(preset="paper-case2", grid=GRID))
     assert newton.max() < 1.25 * simple.max(), (newton.max(), simple.max())
 
+
 def test_case2_newton_two_ranks_equal_serial(vessel_runs):
     serial = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
     par = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton", np=2)

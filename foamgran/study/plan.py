@@ -43,7 +43,7 @@ QUICK_GRID_STUDY = ((18, 41), (36, 82), (54, 123))
 # on the coupled solver (`--solver coupled`), the only one that reaches the
 # paper's d0 = 1e-5 beyond 18x41 (granularTwoPhaseFoam's SIMPLE converges
 # them on 18x41 only, in 25018-40530 iterations, 2-5 min each; its Newton
-# algorithm's branch stops at d0 = 9e-3 there). --quick runs them on 18x41
+# algorithm's branch stops near d0 = 7e-3 there). --quick runs them on 18x41
 # (339-369 Newton iterations, ~2 s each), the full study on 72x164 with
 # case 2 (641-1172 iterations, 35-120 s each, hand runs)
 # (docs/notebook/2026-12-24-study-mohr-coulomb-coupled.md).

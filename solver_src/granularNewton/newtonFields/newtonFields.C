@@ -59,11 +59,36 @@ void Foam::newtonFields::setThresholdFloor
 }
 
 
+namespace
+{
+
+// The marked patches that carry face values of their own
+Foam::boolList ownValuePatches
+(
+    const Foam::fvMesh& mesh,
+    const Foam::boolList& extrapolate
+)
+{
+    using namespace Foam;
+    boolList marked(extrapolate);
+    forAll(marked, patchi)
+    {
+        const fvPatch& fvp = mesh.boundary()[patchi];
+        marked[patchi] =
+            marked[patchi]
+         && !fvp.coupled()
+         && !polyPatch::constraintType(fvp.type());
+    }
+    return marked;
+}
+
+} // End anonymous namespace
+
+
 Foam::tmp<Foam::volVectorField> Foam::newtonFields::extrapolatedGrad
 (
     const volScalarField& vf,
-    const boolList& extrapolate,
-    const bool secondOrder
+    const boolList& extrapolate
 )
 {
     const fvMesh& mesh = vf.mesh();
@@ -78,27 +103,17 @@ Foam::tmp<Foam::volVectorField> Foam::newtonFields::extrapolatedGrad
     vectorField& gi = g.primitiveFieldRef();
     const vectorField& C = mesh.C();
     const scalarField& V = mesh.V();
-
-    // The marked patches that carry face values of their own
-    boolList marked(extrapolate);
-    forAll(marked, patchi)
-    {
-        const fvPatch& fvp = mesh.boundary()[patchi];
-        marked[patchi] =
-            marked[patchi]
-         && !fvp.coupled()
-         && !polyPatch::constraintType(fvp.type());
-    }
+    const boolList marked(ownValuePatches(mesh, extrapolate));
 
     // Per boundary cell: g = g0 + sum_b S_b (vf_P - vf_b + (x_b - x_P).g)/V
     Map<tensor> M;  // over the boundary cells only
     forAll(mesh.boundary(), patchi)
     {
-        const fvPatch& fvp = mesh.boundary()[patchi];
         if (!marked[patchi])
         {
             continue;
         }
+        const fvPatch& fvp = mesh.boundary()[patchi];
         const fvPatchScalarField& vfp = vf.boundaryField()[patchi];
         const labelUList& cells = fvp.faceCells();
         const vectorField& Sf = fvp.Sf();
@@ -123,17 +138,25 @@ Foam::tmp<Foam::volVectorField> Foam::newtonFields::extrapolatedGrad
         }
     }
     g.correctBoundaryConditions();
-    if (!secondOrder)
-    {
-        return tg;
-    }
+    return tg;
+}
 
-    // Second order in the boundary-normal direction: along the normal the
-    // gradient above is the one at the midpoint between the cell and its
-    // neighbour across from the face (exact there for a quadratic field);
-    // extrapolate it linearly to the cell centre with that neighbour's
-    // gradient, g_P += n (n.(g_P - g_N))
-    const vectorField g1(gi);
+
+Foam::tmp<Foam::volVectorField> Foam::newtonFields::secondOrderNormal
+(
+    const volVectorField& g1,
+    const boolList& extrapolate
+)
+{
+    // Along the normal, extrapolatedGrad's gradient is the one at the
+    // midpoint between the cell and its neighbour across from the face
+    // (exact there for a quadratic field); extrapolate it linearly to the
+    // cell centre with that neighbour's gradient, g_P += n (n.(g_P - g_N))
+    const fvMesh& mesh = g1.mesh();
+    tmp<volVectorField> tg(new volVectorField(g1));
+    vectorField& gi = tg.ref().primitiveFieldRef();
+    const boolList marked(ownValuePatches(mesh, extrapolate));
+
     PtrList<vectorField> g1Across(mesh.boundary().size());
     forAll(mesh.boundary(), patchi)
     {
@@ -141,7 +164,7 @@ Foam::tmp<Foam::volVectorField> Foam::newtonFields::extrapolatedGrad
         {
             g1Across.set
             (
-                patchi, g.boundaryField()[patchi].patchNeighbourField()
+                patchi, g1.boundaryField()[patchi].patchNeighbourField()
             );
         }
     }
@@ -151,11 +174,11 @@ Foam::tmp<Foam::volVectorField> Foam::newtonFields::extrapolatedGrad
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
     forAll(mesh.boundary(), patchi)
     {
-        const fvPatch& fvp = mesh.boundary()[patchi];
         if (!marked[patchi])
         {
             continue;
         }
+        const fvPatch& fvp = mesh.boundary()[patchi];
         const labelUList& cells = fvp.faceCells();
         const vectorField nf(fvp.nf());
         forAll(cells, i)
@@ -200,7 +223,7 @@ Foam::tmp<Foam::volVectorField> Foam::newtonFields::extrapolatedGrad
             }
         }
     }
-    g.correctBoundaryConditions();
+    tg.ref().correctBoundaryConditions();
     return tg;
 }
 

@@ -38,21 +38,26 @@ void setThresholdFloor
 //- The Gauss linear gradient of vf, except on the patches marked in
 //  extrapolate (coupled and constraint patches never are): there the face
 //  value is extrapolated from its cell by the cell's own gradient,
-//  vf_b = vf_P + (x_b - x_P).grad(vf)_P, instead of vf's patch value; with
-//  secondOrder the boundary-normal part of that gradient is then
-//  extrapolated to the cell centre with the gradient of the neighbour
-//  across from the face (second order in the normal direction; the cell's
-//  gradient then reaches two rings of cells). Where the velocity is fixed the
-//  wall takes up the normal force; a zeroGradient vf_b = vf_P there halves
-//  the normal gradient (and a first-order extrapolation leaves h/2 of its
-//  change per cell), a cell force that the momentum row can balance only by
-//  a spurious cell velocity, which continuity carries into the column as an
-//  odd-even mode
+//  vf_b = vf_P + (x_b - x_P).grad(vf)_P, instead of vf's patch value.
+//  Where the velocity is fixed the wall takes up the normal force; a
+//  zeroGradient vf_b = vf_P there halves the normal gradient, a cell force
+//  that the momentum row can balance only by a spurious cell velocity,
+//  which continuity carries into the column as an odd-even mode
 tmp<volVectorField> extrapolatedGrad
 (
     const volScalarField& vf,
-    const boolList& extrapolate,
-    const bool secondOrder
+    const boolList& extrapolate
+);
+
+//- extrapolatedGrad's g1 with its boundary-normal part on the same patches
+//  extrapolated to the cell centre with the gradient of the neighbour
+//  across from the face: second order in the normal direction, where g1
+//  leaves h/2 of the gradient's change per cell (the cell's gradient then
+//  reaches two rings of cells)
+tmp<volVectorField> secondOrderNormal
+(
+    const volVectorField& g1,
+    const boolList& extrapolate
 );
 
 } // End namespace newtonFields

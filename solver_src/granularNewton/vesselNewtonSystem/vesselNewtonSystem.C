@@ -188,33 +188,31 @@ void Foam::vesselNewtonSystem::updateDerived()
 }
 
 
-Foam::tmp<Foam::volVectorField>
-Foam::vesselNewtonSystem::porePressureGrad(const bool secondOrder) const
+Foam::boolList Foam::vesselNewtonSystem::porePressurePatches() const
 {
-    // Extrapolated wherever p_rgh is not fixed: where the velocities are
-    // (inlet, walls, ports)
+    // Wherever p_rgh is not fixed: where the velocities are (inlet, walls,
+    // ports)
     boolList onPatch(mesh_.boundary().size());
     forAll(onPatch, patchi)
     {
         onPatch[patchi] = !f_.p_rgh.boundaryField()[patchi].fixesValue();
     }
-    return newtonFields::extrapolatedGrad(f_.p_rgh, onPatch, secondOrder);
+    return onPatch;
 }
 
 
-Foam::tmp<Foam::volVectorField>
-Foam::vesselNewtonSystem::bedStressGrad(const bool secondOrder) const
+Foam::boolList Foam::vesselNewtonSystem::bedStressPatches() const
 {
-    // Extrapolated wherever the solid velocity is fixed: the inlet, the
-    // walls and ports, the controlled discharge. At the inlet the load
-    // sets the inflow cells' r_s P (inflowLoadDeficit), as SIMPLE's and
-    // the face fluxes do, not the face value of a cell gradient
+    // Wherever the solid velocity is fixed: the inlet, the walls and ports,
+    // the controlled discharge. At the inlet the load sets the inflow
+    // cells' r_s P (inflowLoadDeficit), as SIMPLE's and the face fluxes do,
+    // not the face value of a cell gradient
     boolList onPatch(mesh_.boundary().size());
     forAll(onPatch, patchi)
     {
         onPatch[patchi] = f_.Us.boundaryField()[patchi].fixesValue();
     }
-    return newtonFields::extrapolatedGrad(f_.Pi, onPatch, secondOrder);
+    return onPatch;
 }
 
 
@@ -321,14 +319,30 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
 
     // Momentum of both phases, per volume (UEqns.H's operators; the
     // convection term is granularTwoPhaseFoam's, with its Sp)
-    // (the gradients are the face fluxes' too; the force terms are summed
-    // in this order, not as -solidForce: Newton's crawl from the uniform
-    // start is sensitive to their rounding)
-    // (second order at the boundaries in the momentum rows; first order in
-    // the momentum interpolation, whose continuity rows would otherwise
-    // reach three rings of cells, beyond the Jacobian's pattern)
-    const volVectorField gradp(porePressureGrad(true));
-    const volVectorField gradPi(bedStressGrad(true));
+    // (the force terms are summed in this order, not as -solidForce:
+    // Newton's crawl from the uniform start is sensitive to their
+    // rounding; the cell gradients are second order at the boundaries here
+    // and first order in the momentum interpolation below, whose continuity
+    // rows would otherwise reach three rings of cells, beyond the
+    // Jacobian's pattern)
+    const boolList pPatches(porePressurePatches());
+    const boolList piPatches(bedStressPatches());
+    const volVectorField gradp1
+    (
+        newtonFields::extrapolatedGrad(f_.p_rgh, pPatches)
+    );
+    const volVectorField gradPi1
+    (
+        newtonFields::extrapolatedGrad(f_.Pi, piPatches)
+    );
+    const volVectorField gradp
+    (
+        newtonFields::secondOrderNormal(gradp1, pPatches)
+    );
+    const volVectorField gradPi
+    (
+        newtonFields::secondOrderNormal(gradPi1, piPatches)
+    );
     const dimensionedScalar drho(f_.rhoS - f_.rhoF);
     volVectorField Ms
     (
@@ -355,13 +369,12 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
     );
 
     // Continuity: solid (upwind r_s, as alphaEqn.H) and mixture (pEqn.H)
-    const volVectorField gradp1(porePressureGrad(false));
     surfaceScalarField phiS("phiS", f_.phiS);
     surfaceScalarField phiF("phiF", f_.phiF);
     fluxes
     (
         alphaSf,
-        solidForce(gradp1, bedStressGrad(false)),
+        solidForce(gradp1, gradPi1),
         liquidForce(gradp1),
         phiS,
         phiF
@@ -408,11 +421,20 @@ void Foam::vesselNewtonSystem::residual(scalarField& F)
 
 void Foam::vesselNewtonSystem::prepareWrite()
 {
-    const volVectorField gradp(porePressureGrad(false));
+    const volVectorField gradp
+    (
+        newtonFields::extrapolatedGrad(f_.p_rgh, porePressurePatches())
+    );
     fluxes
     (
-        faceSolidFraction(), solidForce(gradp, bedStressGrad(false)),
-        liquidForce(gradp), f_.phiS, f_.phiF
+        faceSolidFraction(),
+        solidForce
+        (
+            gradp, newtonFields::extrapolatedGrad(f_.Pi, bedStressPatches())
+        ),
+        liquidForce(gradp),
+        f_.phiS,
+        f_.phiF
     );
 }
 

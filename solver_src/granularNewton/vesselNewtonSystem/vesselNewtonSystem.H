@@ -86,11 +86,11 @@ class vesselNewtonSystem
     //- Boundary values the solver sets: discharge, ports
     void setBoundaryRules();
 
-    //- The cell gradients of p_rgh and of the bed stress r_s P in the
-    //  momentum rows, extrapolated on the boundaries whose wall or port
-    //  takes up the normal force (newtonFields::extrapolatedGrad)
-    tmp<volVectorField> porePressureGrad(const bool secondOrder) const;
-    tmp<volVectorField> bedStressGrad(const bool secondOrder) const;
+    //- The patches where the cell gradients of p_rgh and of the bed stress
+    //  r_s P are extrapolated: those whose wall or port takes up the normal
+    //  force (newtonFields::extrapolatedGrad)
+    boolList porePressurePatches() const;
+    boolList bedStressPatches() const;
 
     //- alpha.solid at the faces (the momentum's and mixture's fractions)
     tmp<surfaceScalarField> faceSolidFraction() const;

@@ -77,7 +77,8 @@ def _parser() -> argparse.ArgumentParser:
                     "72x164; docs/notebook/2026-12-19-wall-cell-shear-coupled-first-stage.md)")
     ve.add_argument("--grid", metavar="NRxNZ", help="radial x axial cells (default 36x82)")
     ve.add_argument("--algorithm", metavar="NAME",
-                    help="granularTwoPhaseFoam's algorithm: simple (default: the SIMPLE outer iteration) | newton "
+                    help="granularTwoPhaseFoam's algorithm (default newton for paper-case2, simple for "
+                    "paper-case3): simple (the SIMPLE outer iteration) | newton "
                     "(Newton on PETSc: case 2 on every grid, 8-10 steps; case 3 by d0 steps and arclength gets to "
                     "7.4e-3 1/s on 18x41, 1.2e-3 on 36x82; defaults --regularisation smooth, --eta-interpolation "
                     "harmonic for case 3)")

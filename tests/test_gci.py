@@ -41,6 +41,9 @@ def test_paper_plan_covers_the_paper():
     assert sum("_grid" in n for n in quick) == 2 and sum("_grid" in n for n in full) == 3
     # the grid study runs the viscous case, which converges on every grid
     assert all(c.flags["preset"] == "paper-case2" for n, c in {**full, **quick}.items() if "_grid" in n)
+    # case 2 and its grid study on Newton, named in the flags (so in the key: a SIMPLE run is not reused)
+    case2 = [c for plan in (full, quick) for n, c in plan.items() if n.startswith("vessel_case2")]
+    assert len(case2) == 4 + 3 and all(c.flags["algorithm"] == "newton" for c in case2)
     assert [n for n, _ in grid_study_cases(quick=False)][-1] == "vessel_case2"
 
 

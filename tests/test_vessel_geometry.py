@@ -826,6 +826,26 @@ def test_setup_arguments_are_checked_before_anything_is_written(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_each_preset_has_its_default_algorithm():
+    """paper-case2 runs on Newton unless --algorithm simple, paper-case3 on
+    SIMPLE; the coupled solver takes paper-case2 without --algorithm and keeps
+    the spec's "simple", and refuses --algorithm newton."""
+    from foamgran.vessel.setup import vessel_spec_from_args
+
+    assert vessel_spec_from_args(preset="paper-case2").algorithm == "newton"
+    assert vessel_spec_from_args(preset="paper-case2", algorithm="simple").algorithm == "simple"
+    assert vessel_spec_from_args(preset="paper-case3").algorithm == "simple"
+    assert vessel_spec_from_args().algorithm == "simple"  # paper-case3, the default preset
+    coupled = vessel_spec_from_args(preset="paper-case2", solver="coupled")
+    assert (coupled.solver, coupled.algorithm) == ("coupled", "simple")
+    with pytest.raises(UserError, match=r"^--algorithm: "):
+        vessel_spec_from_args(preset="paper-case2", solver="coupled", algorithm="newton")
+    # PETSc options need no --algorithm on paper-case2, and are refused with SIMPLE
+    assert vessel_spec_from_args(preset="paper-case2", petsc=["ksp_type=gmres"]).petsc == (("ksp_type", "gmres"),)
+    with pytest.raises(UserError, match=r"^--petsc: "):
+        vessel_spec_from_args(preset="paper-case2", algorithm="simple", petsc=["ksp_type=gmres"])
+
+
 def test_mohr_coulomb_setup_finer_than_18x41_gets_a_note(capsys):
     """The note says what docs/results.md, "Vessel case 3 speed", measured: no
     Mohr-Coulomb run below d0 = 0.1 has met its criterion on a grid finer than

@@ -27,7 +27,7 @@ def test_case2_newton_converges_near_simple(vessel_runs):
     18x41 before the cell gradients were extrapolated at the fixed-velocity
     boundaries)."""
     newton = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
-    simple = vessel_runs(preset="paper-case2", grid=GRID)
+    simple = vessel_runs(preset="paper-case2", grid=GRID, algorithm="simple")
     assert newton["converged"], newton["status"]
     assert newton["parameters"]["algorithm"] == "newton"
     assert newton["iterations"] <= 15  # Newton steps (8 measured; 23 before)
@@ -55,7 +55,7 @@ def test_case2_newton_velocities_alternate_no_more_than_simple(vessel_runs):
     the column, is SIMPLE's own (at the jets of inlets 1 and 2): 11.2 against 10.1
     mm/s on 18x41 (docs/notebook/2026-12-24-newton-boundary-gradients.md)."""
     newton, _ = _alternating(vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton"))
-    simple, _ = _alternating(vessel_runs(preset="paper-case2", grid=GRID))
+    simple, _ = _alternating(vessel_runs(preset="paper-case2", grid=GRID, algorithm="simple"))
     assert newton.max() < 1.25 * simple.max(), (newton.max(), simple.max())
 
 
@@ -126,7 +126,7 @@ def test_unknown_algorithm_is_one_line_error(build, tmp_path):
     from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
     case = tmp_path / "v"
-    setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid=GRID))
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid=GRID, algorithm="simple"))
     f = case / "system" / "fvSolution"
     text = f.read_text()
     assert "algorithm       SIMPLE;" in text

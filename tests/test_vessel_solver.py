@@ -82,8 +82,9 @@ def test_case2_has_no_odd_even_mode_and_post_prints_it(vessel_runs, tmp_path, ca
     """Issue 38: the viscous column has no sawtooth. Every 8-cell window
     between 1 and 11 m deep (28 on 18x41, none loose) reads 0 on both
     columns: the only alternating cells are the kinks at inlets 1 and 2 and
-    at the zone edges, 1-2 cells each (docs/results.md, "Odd-even indicator")."""
-    s = vessel_runs(preset="paper-case2", grid="18x41")
+    at the zone edges, 1-2 cells each (docs/results.md, "Odd-even indicator").
+    On SIMPLE: on Newton the axis column reads 1.1e-5 at 2.4 m, not 0."""
+    s = vessel_runs(preset="paper-case2", grid="18x41", algorithm="simple")
     oe = s["odd_even"]
     assert oe["limit"] == 0.01 and oe["depth_range_m"] == [1.0, 11.0]
     for column in ("mid_radius", "axis"):
@@ -121,7 +122,7 @@ def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_run
 
 
 def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
-    # paper-case2 mixes the last 6 iterates from iteration 100 on
+    # paper-case2 on SIMPLE mixes the last 6 iterates from iteration 100 on
     # (SIMPLE.accelerator anderson). The same case without it must reach the
     # same state, and the mixing must save iterations (measured on 18x41: 354 against
     # 986; before the inlet-load level 360 against 982; the preset's test of
@@ -130,10 +131,11 @@ def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
 
-    mixed = vessel_runs(preset="paper-case2", grid="18x41")
+    mixed = vessel_runs(preset="paper-case2", grid="18x41", algorithm="simple")
     log = (Path(mixed["case_dir"]) / "log.granularTwoPhaseFoam").read_text()
     assert "Anderson mixing: depth 5, once a stage has run 100 iterations" in log
-    case = _edited_case(tmp_path / "plain", r"^(\s*accelerator\s+)anderson;", r"\g<1>none;", preset="paper-case2")
+    case = _edited_case(tmp_path / "plain", r"^(\s*accelerator\s+)anderson;", r"\g<1>none;", preset="paper-case2",
+                        algorithm="simple")
     run_case(case, show_progress=False)
     plain = post_case(case)
     assert plain["converged"] is True and mixed["converged"] is True
@@ -144,13 +146,14 @@ def test_anderson_mixing_reaches_the_plain_fixed_point(vessel_runs, tmp_path):
 
 
 def test_case2_parallel_matches_serial(vessel_runs, tmp_path):
+    # SIMPLE's decomposed run (Newton's: tests/test_vessel_newton.py)
     from foamgran.post.foamdata import read_latest
     from foamgran.runner import run_case
     from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
-    serial = vessel_runs(preset="paper-case2", grid="18x41")
+    serial = vessel_runs(preset="paper-case2", grid="18x41", algorithm="simple")
     case = tmp_path / "np2"
-    setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid="18x41"))
+    setup_vessel(case, vessel_spec_from_args(preset="paper-case2", grid="18x41", algorithm="simple"))
     r = run_case(case, np=2, show_progress=False)
     assert r.converged
     from pathlib import Path
@@ -403,8 +406,9 @@ def test_case2_with_the_papers_volume_stress_matches_the_deviatoric_form(vessel_
     # solid.volumeStress yes is Eq. 8 as printed, 2 eta d with the whole
     # rate; the default drops its volume part (2 eta dev(d)). With case 2's
     # eta = 1.13 Pa s that part is tiny against the bed stress, so the two
-    # must agree to well within 0.1 % of max P (measured on 18x41: 5.6e-7,
-    # 394 against 354 iterations; before the inlet-load level 9.7e-5).
+    # must agree to well within 0.1 % of max P (measured on 18x41, Newton:
+    # 3.3e-6, 8 Newton steps each; SIMPLE: 5.6e-7, 394 against 354 iterations;
+    # before the inlet-load level 9.7e-5).
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
 
@@ -424,7 +428,8 @@ def test_case2_with_the_papers_volume_stress_matches_the_deviatoric_form(vessel_
 def test_case2_inlet_load_level_makes_the_answer_independent_of_the_start(vessel_runs, tmp_path):
     """Every solid boundary speed is imposed, so the r_s transport has a family
     of fixed points that differ in how much solid the vessel holds; the
-    preset's inlet-load level (inletLoadShift.H) picks the one whose inflow
+    preset's inlet-load level (inletLoadShift.H; on Newton the first inflow
+    cell's row, vesselNewtonSystem) picks the one whose inflow
     cells carry the inflow's EOS stress. Without it a start at r_s 0.5
     instead of 0.42 converged 26 % of max P higher on 18x41
     (validation/vessel_case2_start.txt)."""
@@ -436,7 +441,7 @@ def test_case2_inlet_load_level_makes_the_answer_independent_of_the_start(vessel
                         preset="paper-case2", dictionary="0/alpha.solid")
     assert run_case(case, show_progress=False).converged
     P0, P1 = np.array(ref["axial"]["P_Pa"]), np.array(post_case(case)["axial"]["P_Pa"])
-    assert np.max(np.abs(P1 - P0)) < 1e-3 * P0.max()  # 4.5e-8
+    assert np.max(np.abs(P1 - P0)) < 1e-3 * P0.max()  # Newton: 0 to the digits written, 7 steps; SIMPLE 4.5e-8
     # the first cell row carries the inflow's load: P(r_s = 0.42) by the EOS
     P_in = load_vessel_config(None).eos.pressure(0.42)
     assert P0[0] == pytest.approx(P_in, rel=1e-3)  # 966.1 against 966.1 (without the level: 901)
@@ -447,25 +452,29 @@ def test_map_from_carries_the_state_onto_the_same_and_a_finer_grid(vessel_runs, 
     in fewer iterations (mapFields carries the cell fields; the face fluxes
     are formed again: 181 against 340); the 18x41 answer mapped onto 36x82
     ends at the uniform start's answer, the level being the inflow's (357
-    iterations: no faster for case 2; validation/vessel_case2_start.txt)."""
+    iterations: no faster for case 2; validation/vessel_case2_start.txt).
+    On SIMPLE: on Newton the 18x41 answer mapped onto 36x82 diverges (the
+    line search fails in the first step)."""
     from foamgran.post.dispatch import post_case
     from foamgran.runner import run_case
     from foamgran.vessel.setup import setup_vessel, vessel_spec_from_args
 
-    coarse = Path(vessel_runs(preset="paper-case2", grid="18x41")["case_dir"])
-    scratch = vessel_runs(preset="paper-case2", grid="36x82")
+    coarse = Path(vessel_runs(preset="paper-case2", grid="18x41", algorithm="simple")["case_dir"])
+    scratch = vessel_runs(preset="paper-case2", grid="36x82", algorithm="simple")
     fine = Path(scratch["case_dir"])
     assert scratch["converged"]
     P0 = np.array(scratch["axial"]["P_Pa"])
 
-    again = setup_vessel(tmp_path / "again", vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=fine))
+    again = setup_vessel(tmp_path / "again", vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=fine,
+                                                                   algorithm="simple"))
     res = run_case(again, show_progress=False)
     assert res.converged and res.iterations < 0.7 * scratch["iterations"]
     P1 = np.array(post_case(again)["axial"]["P_Pa"])
     assert np.max(np.abs(P1 - P0)) < 1e-6 * P0.max()
 
     mapped = setup_vessel(tmp_path / "mapped",
-                          vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=coarse))
+                          vessel_spec_from_args(preset="paper-case2", grid="36x82", map_from=coarse,
+                                                algorithm="simple"))
     meta = json.loads((mapped / "foamgran.json").read_text())["parameters"]["map_from"]
     assert meta["case"] == str(coarse.resolve()) and meta["d0"] is None
     res = run_case(mapped, show_progress=False)

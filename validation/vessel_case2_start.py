@@ -24,7 +24,9 @@ converged to its criterion, with the level (as shipped) and without it
 and prints P on mid-radius at DEPTHS, in the first cell row (against the
 inlet's EOS stress, 966 Pa at r_s = 0.42) and the largest difference from
 the shipped preset's run from r_s 0.42 on the same grid. One run each (the
-runs are deterministic).
+runs are deterministic). On SIMPLE (`--algorithm simple`; the preset's default
+is Newton, which needs the level and does not converge from a coarser grid's
+mapped answer).
 """
 
 from __future__ import annotations
@@ -75,7 +77,7 @@ def main() -> int:
 
         def case(name: str, grid: str, level: bool = True, r_s: float | None = None,
                  map_from: Path | None = None) -> Path:
-            spec = vessel_spec_from_args(preset="paper-case2", grid=grid, map_from=map_from)
+            spec = vessel_spec_from_args(preset="paper-case2", grid=grid, map_from=map_from, algorithm="simple")
             c = setup_vessel(root / name.replace(" ", "_"), spec)
             if r_s is not None:
                 uniform_start(c, r_s)

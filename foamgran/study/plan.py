@@ -47,6 +47,12 @@ QUICK_GRID_STUDY = ((18, 41), (36, 82), (54, 123))
 # (339-369 Newton iterations, ~2 s each), the full study on 72x164 with
 # case 2 (641-1172 iterations, 35-120 s each, hand runs)
 # (docs/notebook/2026-12-24-study-mohr-coulomb-coupled.md).
+# Case 2 and its grid study run on granularTwoPhaseFoam's Newton algorithm, the
+# preset's default (8-10 Newton steps on every grid, within 0.12 % of SIMPLE's
+# mid-radius P: benchmarks/vessel_case2_grids.txt). The flag is given, not left
+# to the default, so that it is part of the case's key: a study folder whose
+# case-2 runs are SIMPLE's, from before, runs them again instead of reusing them.
+CASE2 = {"preset": "paper-case2", "algorithm": "newton"}
 
 
 def channel_cells(width: float, quick: bool) -> str:
@@ -69,7 +75,7 @@ def paper_plan(quick: bool = False, with_vessel: bool = True) -> list[StudyCase]
         return cases
     grid = "18x41" if quick else "72x164"
     mc = {"preset": "paper-case3", "solver": "coupled", "grid": grid}
-    cases.append(StudyCase("vessel_case2", "vessel", {"preset": "paper-case2", "grid": grid}, "vessel-cases"))
+    cases.append(StudyCase("vessel_case2", "vessel", CASE2 | {"grid": grid}, "vessel-cases"))
     cases.append(StudyCase("vessel_case3", "vessel", mc, "vessel-cases"))
     for phi in VESSEL_PHIS:
         cases.append(StudyCase(f"vessel_case3_phi{phi}", "vessel", mc | {"phi": str(phi)}, "vessel-phi"))
@@ -77,8 +83,7 @@ def paper_plan(quick: bool = False, with_vessel: bool = True) -> list[StudyCase]
         g = f"{nr}x{nz}"
         if g == grid:
             continue  # the case-2 run above is this grid
-        cases.append(StudyCase(f"{GRID_STUDY_BASE}_grid{g}", "vessel", {"preset": "paper-case2", "grid": g},
-                               "vessel-grid"))
+        cases.append(StudyCase(f"{GRID_STUDY_BASE}_grid{g}", "vessel", CASE2 | {"grid": g}, "vessel-grid"))
     return cases
 
 

@@ -6,7 +6,8 @@ place (foamgran.casefiles.create_case).
 
 Presets (docs/design.md 3.4):
   paper-case2  viscous chips (nu_s = 1e-3 m^2/s); inlet solid pressure from the EOS,
-               whatever the file says;
+               whatever the file says; granularTwoPhaseFoam's Newton algorithm unless
+               --algorithm simple;
   paper-case3  Mohr-Coulomb chips, phi = 45 deg unless --phi; inlet solid pressure
                as in the file (default file: Table 1's 5000 Pa).
 """
@@ -79,6 +80,7 @@ class Preset:
     eos_inlet: bool  # True: inlet P from the EOS, overriding the file
     numerics: tuple[tuple[str, Any], ...] = ()  # template variables (templates/vessel/README.md)
     max_iterations: int = MAX_ITERATIONS  # default iteration cap
+    algorithm: str = "simple"  # granularTwoPhaseFoam's default algorithm (ALGORITHMS), without --algorithm
 
 
 # Mohr-Coulomb: solid continuity as a bed-stress correction (the r_s transport packs the bed into a
@@ -113,8 +115,13 @@ VISCOUS_NUMERICS = (
     ("tol_P", "1e-6"), ("tol_p", "1e-6"), ("tol_alpha", "1e-7"), ("tol_U", "1e-6"),
 )
 
+# paper-case2 runs on Newton: 8 / 8 / 10 Newton steps on 18x41 / 36x82 / 72x164, mid-radius P within
+# -0.12 / -0.01 / -0.02 % of SIMPLE's, 1.2 / 3.7 / 18.8 s against SIMPLE's 1.3 / 4.1 / 44.0 s
+# (benchmarks/vessel_case2_grids.txt, 2026-12-24 fourth). paper-case3 stays on SIMPLE: Newton's
+# branch stops near d0 = 7.4e-3 1/s (NEWTON_MC_REACHED_D0)
 PRESETS = {
-    "paper-case2": Preset(rheology="viscous", phi=45.0, eos_inlet=True, numerics=VISCOUS_NUMERICS),
+    "paper-case2": Preset(rheology="viscous", phi=45.0, eos_inlet=True, numerics=VISCOUS_NUMERICS,
+                          algorithm="newton"),
     "paper-case3": Preset(rheology="MohrCoulomb", phi=45.0, eos_inlet=False, numerics=MOHR_COULOMB_NUMERICS,
                           max_iterations=MC_MAX_ITERATIONS),
 }
@@ -176,6 +183,8 @@ def vessel_spec_from_args(
     petsc: list[str] | None = None,
 ) -> VesselSpec:
     """Validated spec from CLI values (None = default); UserError names the flag or field.
+    Without `algorithm` the preset's (Preset.algorithm: newton for paper-case2,
+    simple for paper-case3), and simple with the coupled solver.
     For a Mohr-Coulomb case the coupled solver's and the Newton algorithm's defaults
     differ: the smooth regularisation (their arclength needs a Jacobian without the
     kink of max) and the harmonic mean of eta (with the linear one the branch folds
@@ -196,7 +205,10 @@ def vessel_spec_from_args(
     require_positive("--d0", dd, "the threshold rate in 1/s, e.g. 1e-5")
     slv = parse_choice("--solver", solver, SOLVERS, "a solver", " or ".join(SOLVERS))
     coupled = slv == "coupled"
-    alg = parse_choice("--algorithm", algorithm, ALGORITHMS, "an algorithm", " or ".join(ALGORITHMS))
+    # without --algorithm the preset's; a coupled case keeps "simple" (the coupled solver ignores it)
+    default_alg = "simple" if coupled else p.algorithm
+    alg = parse_choice("--algorithm", default_alg if algorithm is None else algorithm, ALGORITHMS, "an algorithm",
+                       " or ".join(ALGORITHMS))
     # the coupled solver and the Newton algorithm follow case 3's branch by arclength
     mc_branch = (coupled or alg == "newton") and p.rheology == "MohrCoulomb"
     reg = parse_regularisation("--regularisation",

@@ -97,11 +97,18 @@ def test_grid_study_runs_the_viscous_case(study):
     # grids, so the claim stays "not run" here; the numbers must still show a
     # converging sequence: the p difference without the hydrostatic head
     # changes less from 36x82 to 54x123 than from 18x41 to 36x82, both under
-    # the paper's 30 % first step (measured 5.1 % and 1.3 %).
+    # the paper's 30 % first step (measured on Newton 6.4 % and 1.4 %; on
+    # SIMPLE 5.1 % and 1.3 %). The case-2 runs are Newton's (plan.CASE2): 8, 8
+    # and 9 Newton steps measured.
     _, _, s = study
     g = s["grid_study"]
     assert g["preset"] == "paper-case2" and g["grids"] == ["18x41", "36x82", "54x123"]
     assert all(g["converged"])
+    case2 = [c for c in s["cases"] if c["name"].startswith("vessel_case2")]
+    assert len(case2) == 3
+    for c in case2:
+        summ = json.loads((Path(c["folder"]) / "post" / "summary.json").read_text())
+        assert summ["parameters"]["algorithm"] == "newton" and c["iterations"] <= 15, (c["name"], c["iterations"])
     d = g["dp_excess"]
     first, second = abs(d[1] / d[0] - 1), abs(d[2] / d[1] - 1)
     assert second < first < 0.3

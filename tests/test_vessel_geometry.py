@@ -846,6 +846,20 @@ def test_each_preset_has_its_default_algorithm():
         vessel_spec_from_args(preset="paper-case2", algorithm="simple", petsc=["ksp_type=gmres"])
 
 
+def test_newton_from_mapped_fields_gets_a_note():
+    """A Newton case with --map-from gets one line: from a Newton run's fields
+    mapped 18x41 onto 36x82 case 2 failed in its first step (residual 99,
+    against 46 from the uniform start); SIMPLE and unmapped runs get none."""
+    from foamgran.vessel.initial import MappedStart
+    from foamgran.vessel.setup import mapped_newton_note
+
+    start = MappedStart(Path("coarse"), "8", None)
+    note = mapped_newton_note("newton", start)
+    assert note is not None and note.startswith("note: ") and "\n" not in note and "--map-from" in note
+    assert mapped_newton_note("simple", start) is None
+    assert mapped_newton_note("newton", None) is None
+
+
 def test_mohr_coulomb_setup_finer_than_18x41_gets_a_note(capsys):
     """The note says what docs/results.md, "Vessel case 3 speed", measured: no
     Mohr-Coulomb run below d0 = 0.1 has met its criterion on a grid finer than

@@ -246,7 +246,8 @@ def vessel_spec_from_args(
     note = (coupled_grid_note(p.rheology, nr, nz, _zoned(cfg)) if coupled
             else newton_note(p.rheology, dd) if alg == "newton"
             else fine_grid_note(p.rheology, dd, nr, nz, cap))
-    for w in warnings + ([note] if note else []):
+    notes = [n for n in (note, mapped_newton_note(alg, start)) if n]
+    for w in warnings + notes:
         print(w, file=sys.stderr)
     return VesselSpec(preset, p.rheology, ph, pw, NU_S, dd, cap, nr, nz, cfg, config or DEFAULT_CONFIG, reg, start,
                       eta_int,
@@ -305,6 +306,17 @@ def newton_note(rheology: str, d0: float) -> str | None:
             f"d0 = {d0:g} 1/s yet: its branch gets to {NEWTON_MC_REACHED_D0:g} 1/s on 18x41 and to 1.2e-3 on "
             f"36x82, and the run ends DIVERGED there, the last branch point kept; for this d0 use --solver "
             f"coupled (docs/results.md, \"Vessel on Newton\")")
+
+
+def mapped_newton_note(algorithm: str, start: MappedStart | None) -> str | None:
+    """One line for a Newton run from mapped fields (--map-from), which has
+    failed in its first step where the uniform start converges; None otherwise."""
+    if algorithm != "newton" or start is None:
+        return None
+    return ("note: Newton from fields mapped onto another grid starts far from its answer (case 2, 18x41 "
+            "onto 36x82: a residual of 99, against 46 from the uniform start) and has failed in its first step "
+            "(DIVERGED) from a Newton run's fields; from the uniform start case 2 converges in 8-10 steps on "
+            "every grid: drop --map-from (docs/cli.md, --map-from)")
 
 
 def template_context(spec: VesselSpec) -> dict[str, Any]:

@@ -97,6 +97,19 @@ def test_case2_has_no_odd_even_mode_and_post_prints_it(vessel_runs, tmp_path, ca
     assert "foamgran: odd-even indicator 1-11 m: mid-radius 0 %, axis 0 % (limit 1 %)" in out
 
 
+def test_case2_on_newton_is_below_the_odd_even_limit(vessel_runs):
+    """The default algorithm of paper-case2 (Newton): the mid-radius column
+    reads 0 in all 28 windows and the axis 1.1e-5 at 2.4 m, three orders
+    below the 1 % limit (the P indicator; the cell velocities' mode in the
+    bottom rows is docs/notebook/2026-12-24-case2-newton-liquid-pressure.md)."""
+    s = vessel_runs(preset="paper-case2", grid="18x41")
+    assert s["parameters"]["algorithm"] == "newton"
+    oe = s["odd_even"]
+    assert oe["mid_radius"] == {"value": 0.0, "depth_m": None, "windows": 28, "loose_windows": 0}
+    assert oe["axis"]["windows"] == 28 and oe["axis"]["loose_windows"] == 0
+    assert 0 <= oe["axis"]["value"] < 1e-4
+
+
 def test_case2_fixed_size_source_zones_take_less_stress_from_the_axis(vessel_runs, tmp_path):
     # The liquor leaving an axis source pushes the chips off the axis; the bed
     # stress at the zone's edge drops by the drag integrated along the radius,

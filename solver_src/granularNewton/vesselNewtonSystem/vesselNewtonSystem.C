@@ -204,9 +204,10 @@ Foam::boolList Foam::vesselNewtonSystem::porePressurePatches() const
 Foam::boolList Foam::vesselNewtonSystem::bedStressPatches() const
 {
     // Wherever the solid velocity is fixed: the inlet, the walls and ports,
-    // the controlled discharge. At the inlet the load sets the inflow
-    // cells' r_s P (inflowLoadDeficit), as SIMPLE's and the face fluxes do,
-    // not the face value of a cell gradient
+    // the controlled discharge. The inlet too: its load is a rule on the
+    // inflow cells' r_s P (inflowLoadDeficit), so the face value there is
+    // extrapolated from those cells; the load as the face value halved the
+    // top row's gradient and brought back case 2's velocity mode (78 mm/s)
     boolList onPatch(mesh_.boundary().size());
     forAll(onPatch, patchi)
     {

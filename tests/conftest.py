@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import copy
 import json
+import re
 import shutil
 from pathlib import Path
 
@@ -19,6 +20,50 @@ HAVE_OPENFOAM = shutil.which("blockMesh") is not None
 # as well (|in - out| = |sum of div| <= sum of |div|), which for the solid holds
 # by construction under the controlled discharge (massBalance.H)
 CONTINUITY_TOL = 1e-3
+
+
+def set_newton_entry(case: Path, text: str) -> None:
+    """Put `text` at the top of the Newton dictionary of system/fvSolution."""
+    f = case / "system" / "fvSolution"
+    s = f.read_text()
+    f.write_text(re.sub(r"^Newton\n\{\n", "Newton\n{\n    " + text + "\n", s, count=1, flags=re.MULTILINE))
+
+
+def run_solver(case: Path, build, *args: str, solver: str = "granularSimpleFoam") -> str:
+    """The solver run by hand (no runner): its log."""
+    import subprocess
+
+    from foamgran import toolchain
+
+    r = subprocess.run([str(build.solver(solver)), *args], cwd=case, env=toolchain.run_env(build),
+                       capture_output=True, text=True, timeout=600, check=False)
+    assert r.returncode == 0, r.stdout[-3000:]
+    return r.stdout
+
+
+def jacobian_difference(log: str) -> float:
+    """||J - Jfd||_F/||J||_F of a `Newton { check jacobian; }` run's log: the
+    coloured Jacobian against PETSc's full finite-difference one."""
+    m = re.search(r"\|\|J - Jfd\|\|_F/\|\|J\|\|_F = (\S+), \|\|J - Jfd\|\|_F = (\S+)", log)
+    assert m, log[-2000:]
+    return float(m.group(1).rstrip(","))
+
+
+def pattern_difference(log: str) -> tuple[int, int, float]:
+    """(colours of the system's pattern, colours of the whole stencil, ||J -
+    J_stencil||_F/||J_stencil||_F) of a `Newton { check jacobian; }` log."""
+    m = re.search(r"the pattern \((\d+) colours\) against the whole stencil \((\d+) colours\): "
+                  r"\|\|J - J_stencil\|\|_F/\|\|J_stencil\|\|_F = (\S+)", log)
+    assert m, log[-2000:]
+    return int(m.group(1)), int(m.group(2)), float(m.group(3))
+
+
+def check_jacobian(case: Path, build, tmp_path: Path) -> str:
+    """The log of `Newton { check jacobian; }` on a copy of the case."""
+    copy = tmp_path / "check"
+    shutil.copytree(case, copy)
+    set_newton_entry(copy, "check jacobian;")
+    return run_solver(copy, build, solver="granularTwoPhaseFoam")
 
 
 def assert_continuity(s: dict, tol: float = CONTINUITY_TOL) -> None:

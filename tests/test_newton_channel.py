@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import jacobian_difference, run_solver, set_newton_entry
 
 pytestmark = pytest.mark.solver
 
@@ -24,25 +25,6 @@ def centre_speed(s: dict) -> float:
     cs = s["cross_section"]
     x, v = np.array(cs["x_m"]), np.array(cs["v_m_s"])
     return float(v[np.argmin(np.abs(x - 0.5 * (x.min() + x.max())))])
-
-
-def set_newton_entry(case: Path, text: str) -> None:
-    """Put `text` at the top of the Newton dictionary of system/fvSolution."""
-    f = case / "system" / "fvSolution"
-    s = f.read_text()
-    f.write_text(re.sub(r"^Newton\n\{\n", "Newton\n{\n    " + text + "\n", s, count=1, flags=re.MULTILINE))
-
-
-def run_solver(case: Path, build, *args: str) -> str:
-    """The solver run by hand (no runner): its log."""
-    import subprocess
-
-    from foamgran import toolchain
-
-    r = subprocess.run([str(build.solver("granularSimpleFoam")), *args], cwd=case, env=toolchain.run_env(build),
-                       capture_output=True, text=True, timeout=600, check=False)
-    assert r.returncode == 0, r.stdout[-3000:]
-    return r.stdout
 
 
 def test_newton_channel_matches_simple(channel_runs):
@@ -124,10 +106,7 @@ def test_newton_jacobian_is_finite_differences(channel_runs, build, tmp_path, np
         log = _mpirun(case, build, np_)
     else:
         log = run_solver(case, build)
-    m = re.search(r"\|\|J - Jfd\|\|_F/\|\|J\|\|_F = (\S+), \|\|J - Jfd\|\|_F = (\S+)", log)
-    assert m, log[-2000:]
-    rel = float(m.group(1).rstrip(","))
-    assert rel < 1e-10
+    assert jacobian_difference(log) < 1e-10
 
 
 def _mpirun(case: Path, build, np_: int) -> str:

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import assert_continuity
+from conftest import assert_continuity, check_jacobian, pattern_difference
 
 from foamgran.casefiles import run_utility
 from foamgran.foamfiles import read_boundary, read_list, write_points
@@ -61,9 +61,12 @@ def p_at(s: dict, depths: tuple[float, ...] = DEPTHS) -> np.ndarray:
 def test_perturbed_wedge_converges_near_the_regular_one(vessel_runs, build, tmp_path):
     """Interior points moved by up to 0.1 of the smallest radial cell (checkMesh:
     non-orthogonality 11 deg on average, 49 deg at most on 18x41, against 0 on
-    the blockMesh wedge): Newton converges in 8 steps (8 on the regular mesh),
-    the continuity errors stay below 1e-6, and P at 3, 6 and 9 m is within 1 %
-    of the regular wedge's (measured +0.11, +0.57, +0.98 %)."""
+    the blockMesh wedge): Newton converges in 7 steps (8 on the regular mesh),
+    the continuity errors stay below 1e-5, the bound of the regular mesh's test
+    (the stopping rule is the max norm of the scaled rows, 1e-9, which lets the
+    summed error reach ~1e-6: 1.3e-6 measured for the solid after 7 steps, 8
+    steps and far less with the Jacobian's colouring before), and P at 3, 6 and
+    9 m is within 1 % of the regular wedge's (measured +0.11, +0.57, +0.98 %)."""
     from foamgran import toolchain
 
     regular = vessel_runs(preset="paper-case2", grid=GRID, algorithm="newton")
@@ -79,11 +82,17 @@ def test_perturbed_wedge_converges_near_the_regular_one(vessel_runs, build, tmp_
     assert result.converged, result.status
     s = post_case(case)
     assert s["converged"]
-    assert_continuity(s, 1e-6)
+    assert_continuity(s, 1e-5)
     assert abs(s["mass_balance"]["solid"]["imbalance"]) < 1e-9
     assert abs(s["mass_balance"]["liquid"]["imbalance"]) < 1e-6
     rel = p_at(s) / p_at(regular) - 1
     assert np.all(np.abs(rel) < 0.01), rel
+    # on a non-orthogonal mesh the liquid's corrected Laplacian reaches the
+    # second layer too, and the Jacobian's pattern has it (102 colours, the
+    # whole stencil's count; 82 on the regular wedge)
+    on_pattern, on_stencil, diff = pattern_difference(check_jacobian(case, build, tmp_path))
+    assert diff < 1e-12
+    assert on_pattern == on_stencil
 
 
 def test_three_d_sector_converges_to_the_wedge(vessel_runs, tmp_path):

@@ -143,17 +143,7 @@ int Foam::granularNewton::solveChannel
         }
         else if (check == "jacobian")
         {
-            // (the full coloured Jacobian as Newton's matrix: the one
-            // the test compares)
-            dictionary d(newtonDict);
-            d.set("maxIter", 1);
-            d.set("matrixFree", false);
-            d.set("lagJacobian", 1);
-            newtonSolver::insertOptions("-snes_test_jacobian");
-            newtonSolver solver(system, d);
-            const newtonSolver::result res = solver.solve();
-            Info<< "Newton check jacobian: done (" << res.reason.c_str()
-                << ")" << endl;
+            newtonSolver::checkJacobian(system, newtonDict);
         }
         else
         {

@@ -6,6 +6,11 @@
 #include "globalIndex.H"
 #include "volFields.H"
 #include "processorPolyPatch.H"
+#include "wedgePolyPatch.H"
+#include "emptyPolyPatch.H"
+#include "SquareMatrix.H"
+
+#include <algorithm>
 #include "PstreamBuffers.H"
 #include "HashSet.H"
 #include "Map.H"
@@ -154,6 +159,10 @@ PetscErrorCode snesConverged
     return 0;
 }
 
+// A square AIJ matrix with explicit zeros on a pattern: local row i has
+// the global columns rowCols[i] (the rows of all ranks in rank order)
+void createMatrix(const Foam::List<Foam::labelList>& rowCols, Mat& M);
+
 } // End anonymous namespace
 
 
@@ -212,11 +221,49 @@ void Foam::newtonSolver::insertOptions(const std::string& options)
 }
 
 
+void Foam::newtonSolver::checkJacobian
+(
+    newtonSystem& system,
+    const dictionary& dict
+)
+{
+    {
+        // The system's pattern against the whole stencil: FD columns of the
+        // same steps, so a coupling the pattern leaves out is the difference
+        newtonSolver onStencil(system, dict, true);
+        newtonSolver onPattern(system, dict);
+        const scalar diff = onPattern.jacobianDifference(onStencil);
+        Info<< "Newton check jacobian: the pattern (" << onPattern.nColours_
+            << " colours) against the whole stencil (" << onStencil.nColours_
+            << " colours): ||J - J_stencil||_F/||J_stencil||_F = " << diff
+            << endl;
+    }
+
+    // (the full coloured Jacobian as Newton's matrix: the one compared)
+    dictionary d(dict);
+    d.set("maxIter", 1);
+    d.set("matrixFree", false);
+    d.set("lagJacobian", 1);
+    insertOptions("-snes_test_jacobian");
+    newtonSolver solver(system, d);
+    const result res = solver.solve();
+    Info<< "Newton check jacobian: done (" << res.reason.c_str() << ")"
+        << endl;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructor * * * * * * * * * * * * * * //
 
-Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
+Foam::newtonSolver::newtonSolver
+(
+    newtonSystem& system,
+    const dictionary& dict,
+    const bool wholeStencil
+)
 :
     system_(system),
+    wholeStencil_(wholeStencil),
+    nColours_(0),
     dict_(dict),
     tolerances_(system.groupNames().size(), 1e-8),
     looseTolerance_(0),
@@ -311,22 +358,64 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
         newtonCheck(PetscOptionsInsertString(nullptr, opts.str().c_str()));
     }
 
-    buildPattern();
+    const List<List<labelList>> columnCells(buildPattern());
 
     petscData& p = *petsc_;
 
-    // Coloured finite differences on the pattern (smallest-last ordering:
-    // fewer colours than greedy's, 54 against 68 on the channel)
-    MatColoring mc;
+    // Coloured finite differences on the pattern. Each variable's columns
+    // have colours of their own, found by colouring the cells on the graph
+    // of the rows that variable reaches (smallest-last): a colouring of the
+    // unknowns themselves found more colours (on case 2's 72x164 vessel,
+    // with every pair over the whole stencil, 163 against 6 x 19)
+    const label nVar = system_.nVar();
+    const label nCells = system_.mesh().nCells();
+    ISColoringValue* colours;
+    newtonCheck(PetscMalloc1(nVar*nCells, &colours));
+    PetscInt nColours = 0;
+    forAll(columnCells, j)
+    {
+        Mat graph;
+        createMatrix(columnCells[j], graph);
+        MatColoring mc;
+        ISColoring cellColouring;
+        newtonCheck(MatColoringCreate(graph, &mc));
+        newtonCheck(MatColoringSetType(mc, MATCOLORINGSL));
+        newtonCheck(MatColoringSetDistance(mc, 2));
+        newtonCheck(MatColoringSetFromOptions(mc));
+        newtonCheck(MatColoringApply(mc, &cellColouring));
+        newtonCheck(MatColoringDestroy(&mc));
+        newtonCheck(MatDestroy(&graph));
+        PetscInt nLocalCells, nCellColours;
+        const ISColoringValue* cellColours;
+        newtonCheck
+        (
+            ISColoringGetColors
+            (
+                cellColouring, &nLocalCells, &nCellColours, &cellColours
+            )
+        );
+        if (nColours + nCellColours > PetscInt(IS_COLORING_MAX))
+        {
+            FatalErrorInFunction
+                << "more colours than PETSc's " << label(IS_COLORING_MAX)
+                << exit(FatalError);
+        }
+        for (label c = 0; c < nCells; ++c)
+        {
+            colours[nVar*c + j] = ISColoringValue(nColours + cellColours[c]);
+        }
+        nColours += nCellColours;
+        newtonCheck(ISColoringDestroy(&cellColouring));
+    }
     ISColoring iscoloring;
-    newtonCheck(MatColoringCreate(p.J, &mc));
-    newtonCheck(MatColoringSetType(mc, MATCOLORINGSL));
-    newtonCheck(MatColoringSetDistance(mc, 2));
-    newtonCheck(MatColoringSetFromOptions(mc));
-    newtonCheck(MatColoringApply(mc, &iscoloring));
-    newtonCheck(MatColoringDestroy(&mc));
-    PetscInt nColours;
-    newtonCheck(ISColoringGetColors(iscoloring, nullptr, &nColours, nullptr));
+    newtonCheck
+    (
+        ISColoringCreate
+        (
+            PETSC_COMM_WORLD, nColours, nVar*nCells, colours,
+            PETSC_OWN_POINTER, &iscoloring
+        )
+    );
 
     newtonCheck(MatFDColoringCreate(p.J, iscoloring, &p.fdc));
     newtonCheck
@@ -348,6 +437,7 @@ Foam::newtonSolver::newtonSolver(newtonSystem& system, const dictionary& dict)
     newtonCheck(MatFDColoringSetUp(p.J, iscoloring, p.fdc));
     newtonCheck(ISColoringDestroy(&iscoloring));
 
+    nColours_ = nColours;
     PetscInt nGlobal;
     newtonCheck(VecGetSize(p.x, &nGlobal));
     Info<< "Newton: " << label(nGlobal) << " unknowns ("
@@ -428,31 +518,18 @@ Foam::newtonSolver::~newtonSolver()
 namespace
 {
 
-void createMatrix
-(
-    const Foam::List<Foam::labelList>& pattern,
-    const Foam::label nVar,
-    Mat& M
-)
+void createMatrix(const Foam::List<Foam::labelList>& rowCols, Mat& M)
 {
     using namespace Foam;
-    // Preallocate and set the pattern (explicit zeros): row block c has
-    // the column blocks pattern[c] (global cells)
-    const globalIndex cells(pattern.size());
-    const label start = cells.localStart();
-    const PetscInt nLocal = nVar*pattern.size();
+    // Preallocate and set the pattern (explicit zeros)
+    const globalIndex rows(rowCols.size());
+    const PetscInt nLocal = rowCols.size();
     std::vector<PetscInt> dnnz(nLocal, 0), onnz(nLocal, 0);
-    forAll(pattern, c)
+    forAll(rowCols, i)
     {
-        label nd = 0, no = 0;
-        for (const label g : pattern[c])
+        for (const label g : rowCols[i])
         {
-            (cells.isLocal(g) ? nd : no) += nVar;
-        }
-        for (label k = 0; k < nVar; ++k)
-        {
-            dnnz[nVar*c + k] = nd;
-            onnz[nVar*c + k] = no;
+            ++(rows.isLocal(g) ? dnnz[i] : onnz[i]);
         }
     }
     newtonCheck(MatCreate(PETSC_COMM_WORLD, &M));
@@ -465,28 +542,18 @@ void createMatrix
     newtonCheck(MatMPIAIJSetPreallocation(M, 0, dnnz.data(), 0, onnz.data()));
     newtonCheck(MatSetOption(M, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
 
-    std::vector<PetscInt> rows(nVar), cols;
+    std::vector<PetscInt> cols;
     std::vector<PetscScalar> zeros;
-    forAll(pattern, c)
+    forAll(rowCols, i)
     {
-        cols.clear();
-        for (const label g : pattern[c])
-        {
-            for (label k = 0; k < nVar; ++k)
-            {
-                cols.push_back(nVar*g + k);
-            }
-        }
-        zeros.assign(nVar*cols.size(), 0.0);
-        for (label k = 0; k < nVar; ++k)
-        {
-            rows[k] = nVar*(start + c) + k;
-        }
+        const PetscInt row = rows.toGlobal(i);
+        cols.assign(rowCols[i].begin(), rowCols[i].end());
+        zeros.assign(cols.size(), 0.0);
         newtonCheck
         (
             MatSetValues
             (
-                M, nVar, rows.data(), PetscInt(cols.size()), cols.data(),
+                M, 1, &row, PetscInt(cols.size()), cols.data(),
                 zeros.data(), INSERT_VALUES
             )
         );
@@ -498,7 +565,8 @@ void createMatrix
 } // End anonymous namespace
 
 
-void Foam::newtonSolver::buildPattern()
+Foam::List<Foam::List<Foam::labelList>>
+Foam::newtonSolver::buildPattern()
 {
     const fvMesh& mesh = system_.mesh();
     const label nCells = mesh.nCells();
@@ -649,10 +717,136 @@ void Foam::newtonSolver::buildPattern()
         ring2[c] = s.sortedToc();
     }
 
+    // Cells with a face on a boundary patch whose values are not the
+    // cell's own (not coupled, wedge or empty), and their face neighbours
+    volScalarField onBoundary
+    (
+        IOobject
+        (
+            "newtonOnBoundary", mesh.time().timeName(), mesh,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        ),
+        mesh,
+        dimensionedScalar(dimless, Zero)
+    );
+    forAll(patches, patchi)
+    {
+        const polyPatch& pp = patches[patchi].patch();
+        if
+        (
+            patches[patchi].coupled()
+         || isA<wedgePolyPatch>(pp)
+         || isA<emptyPolyPatch>(pp)
+        )
+        {
+            continue;
+        }
+        for (const label c : patches[patchi].faceCells())
+        {
+            onBoundary[c] = 1;
+        }
+    }
+    onBoundary.correctBoundaryConditions();
+    boolList near(nCells);
+    forAll(near, c)
+    {
+        near[c] = onBoundary[c] > 0.5;
+    }
+    forAll(nei, f)
+    {
+        near[nei[f]] = near[nei[f]] || onBoundary[own[f]] > 0.5;
+        near[own[f]] = near[own[f]] || onBoundary[nei[f]] > 0.5;
+    }
+    forAll(patches, patchi)
+    {
+        if (patches[patchi].coupled())
+        {
+            const scalarField nbr
+            (
+                onBoundary.boundaryField()[patchi].patchNeighbourField()
+            );
+            const labelUList& fc = patches[patchi].faceCells();
+            forAll(fc, i)
+            {
+                near[fc[i]] = near[fc[i]] || nbr[i] > 0.5;
+            }
+        }
+    }
+
+    // Which pair of unknowns reaches how far (the system's table)
+    List<SquareMatrix<label>> reach(2, SquareMatrix<label>(nVar));
+    forAll(reach, n)
+    {
+        for (label i = 0; i < nVar; ++i)
+        {
+            for (label j = 0; j < nVar; ++j)
+            {
+                reach[n](i, j) =
+                    wholeStencil_
+                  ? system_.stencilLayers()
+                  : system_.couplingLayers(i, j, n == 1);
+            }
+        }
+    }
+
+    // The Jacobian's rows, and for each column variable the cells of the
+    // rows it reaches (the graphs the colouring is of)
+    List<labelList> rowCols(nVar*nCells);
+    List<List<labelList>> columnCells(nVar, List<labelList>(nCells));
+    DynamicList<label> cols;
+    forAll(ring2, c)
+    {
+        const label self = cells.toGlobal(c);
+        const labelList& r1 = ring1[c];
+        labelList dist(ring2[c].size());
+        forAll(ring2[c], k)
+        {
+            const label g = ring2[c][k];
+            dist[k] =
+                g == self ? 0
+              : std::binary_search(r1.begin(), r1.end(), g) ? 1
+              : 2;
+        }
+        const SquareMatrix<label>& L = reach[near[c]];
+        for (label i = 0; i < nVar; ++i)
+        {
+            cols.clear();
+            forAll(ring2[c], k)
+            {
+                for (label j = 0; j < nVar; ++j)
+                {
+                    if (dist[k] <= L(i, j))
+                    {
+                        cols.append(nVar*ring2[c][k] + j);
+                    }
+                }
+            }
+            rowCols[nVar*c + i] = cols;
+        }
+        for (label j = 0; j < nVar; ++j)
+        {
+            label maxReach = -1;
+            for (label i = 0; i < nVar; ++i)
+            {
+                maxReach = max(maxReach, L(i, j));
+            }
+            cols.clear();
+            forAll(ring2[c], k)
+            {
+                if (dist[k] <= maxReach)
+                {
+                    cols.append(ring2[c][k]);
+                }
+            }
+            columnCells[j][c] = cols;
+        }
+    }
+
     petscData& p = *petsc_;
     p.nLocal = nVar*nCells;
-    createMatrix(ring2, nVar, p.J);
+    createMatrix(rowCols, p.J);
     newtonCheck(MatCreateVecs(p.J, &p.x, &p.r));
+    return columnCells;
 }
 
 
@@ -916,6 +1110,33 @@ void Foam::newtonSolver::factorJacobian()
     newtonCheck(PCSetUp(pc));
     // the differences left the fields at a perturbed state
     system_.setState(xs);
+}
+
+
+Foam::scalar Foam::newtonSolver::jacobianDifference(newtonSolver& stencil)
+{
+    petscData& p = *petsc_;
+    petscData& q = *stencil.petsc_;
+    scalarField xs(p.nLocal);
+    system_.getState(xs);
+    copyIn(xs, p.x);
+    copyIn(xs, q.x);
+    {
+        const untrappedFpe untrapped;
+        newtonCheck(MatFDColoringApply(p.J, p.fdc, p.x, this));
+        newtonCheck(MatFDColoringApply(q.J, q.fdc, q.x, &stencil));
+    }
+    system_.setState(xs);
+
+    // (this pattern is a subset of the stencil's)
+    Mat D;
+    newtonCheck(MatDuplicate(q.J, MAT_COPY_VALUES, &D));
+    newtonCheck(MatAXPY(D, -1.0, p.J, SUBSET_NONZERO_PATTERN));
+    PetscReal normD, normJ;
+    newtonCheck(MatNorm(D, NORM_FROBENIUS, &normD));
+    newtonCheck(MatNorm(q.J, NORM_FROBENIUS, &normJ));
+    newtonCheck(MatDestroy(&D));
+    return normD/max(normJ, VSMALL);
 }
 
 

@@ -109,6 +109,12 @@ private:
 
     newtonSystem& system_;
 
+    //- The pattern is the whole stencil (checkJacobian)
+    bool wholeStencil_;
+
+    //- Colours of the finite-difference Jacobian
+    label nColours_;
+
     const dictionary dict_;
 
     //- Tolerance of each equation group
@@ -153,7 +159,11 @@ private:
 
     label lastLinearIts_;
 
-    void buildPattern();
+    //- Create the Jacobian on its pattern (each pair of unknowns over the
+    //  layers of the system's couplingLayers) and its vectors; returns for
+    //  each column variable the cells each local cell's rows reach (global
+    //  cells), the graphs the colouring is of
+    List<List<labelList>> buildPattern();
 
 public:
 
@@ -165,7 +175,22 @@ public:
     //- Add options to PETSc's database (e.g. "-snes_test_jacobian")
     static void insertOptions(const std::string& options);
 
-    newtonSolver(newtonSystem& system, const dictionary& dict);
+    //- `Newton { check jacobian; }` at the system's current state: the
+    //  coloured Jacobian on the system's pattern against the one on the
+    //  whole stencil (every pair of unknowns), logged as ||J - J_stencil||_F
+    //  /||J_stencil||_F; then one Newton step with it as Newton's matrix
+    //  and PETSc's -snes_test_jacobian, which logs it against a full
+    //  finite-difference one (||J - Jfd||_F/||J||_F)
+    static void checkJacobian(newtonSystem& system, const dictionary& dict);
+
+    //- wholeStencil: the Jacobian's pattern is every pair of unknowns over
+    //  the system's stencilLayers, not its couplingLayers (for checks)
+    newtonSolver
+    (
+        newtonSystem& system,
+        const dictionary& dict,
+        const bool wholeStencil = false
+    );
 
     ~newtonSolver();
 
@@ -231,6 +256,11 @@ public:
         //  J by differences of F, preconditioned by the last
         //  factorJacobian's LU; the GMRES iterations
         label solveJacobian(const scalarField& b, scalarField& y);
+
+        //- ||J - J_s||_F/||J_s||_F of the coloured Jacobians of this
+        //  solver and of one on the whole stencil (same system), both at
+        //  the system's current state
+        scalar jacobianDifference(newtonSolver& stencil);
 
     //- Stop with exit code 2 if PETSc left any of the user's options
     //  unused (called after the first linear solve)

@@ -88,6 +88,21 @@ public:
     {
         return 2;
     }
+
+    //- The layers of cells (0 .. stencilLayers()) through which unknown
+    //  colVar of a cell reaches row rowVar of the residual, for a row cell
+    //  next to a boundary patch or one layer from it (nearBoundary) and for
+    //  the others: the Jacobian's pattern per pair of unknowns. The default
+    //  is every pair over the whole stencil.
+    virtual label couplingLayers
+    (
+        const label rowVar,
+        const label colVar,
+        const bool nearBoundary
+    ) const
+    {
+        return stencilLayers();
+    }
 };
 
 } // End namespace Foam

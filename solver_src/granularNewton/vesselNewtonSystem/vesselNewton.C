@@ -13,17 +13,32 @@ int Foam::granularNewton::solveVessel
         fields.Us.mesh().solutionDict().subOrEmptyDict("Newton")
     );
 
+    // check jacobian: one Newton step from the fields read with PETSc's
+    // -snes_test_jacobian (newtonSolver::checkJacobian), nothing written
+    const word check(newtonDict.getOrDefault<word>("check", "none"));
+    if (check != "none" && check != "jacobian")
+    {
+        FatalIOErrorInFunction(newtonDict)
+            << "Newton.check must be none or jacobian, not " << check
+            << exit(FatalIOError, 2);
+    }
+
     newtonSolver::initialise();
     int rc = 0;
     {
         vesselNewtonSystem system(fields, newtonDict);
-        newtonSolver solver(system, newtonDict);
         if (checkSettings)
         {
+            newtonSolver solver(system, newtonDict);
             solver.checkSetup();
+        }
+        else if (check == "jacobian")
+        {
+            newtonSolver::checkJacobian(system, newtonDict);
         }
         else
         {
+            newtonSolver solver(system, newtonDict);
             thresholdContinuation run
             (
                 fields.runTime, system, solver, newtonDict

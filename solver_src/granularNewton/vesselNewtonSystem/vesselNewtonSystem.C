@@ -25,7 +25,8 @@ Foam::vesselNewtonSystem::vesselNewtonSystem
     ),
     continuityScale_(),
     h2by4_(newtonFields::halfSpacingSqr(mesh_)),
-    loadCell_(-1)
+    loadCell_(-1),
+    nonOrthogonal_(false)
 {
     // The geometric directions: an axisymmetric wedge has no swirl
     const Vector<label>& geomD = mesh_.geometricD();
@@ -63,6 +64,40 @@ Foam::vesselNewtonSystem::vesselNewtonSystem
 
     continuityScale_ =
         0.5*Uref_*fvc::surfaceSum(mesh_.magSf())().primitiveField();
+
+    // Non-orthogonal faces (internal and coupled): the angle between the
+    // face normal and the line between the cell centres
+    {
+        const surfaceVectorField& Sf = mesh_.Sf();
+        const surfaceScalarField& magSf = mesh_.magSf();
+        const tmp<surfaceVectorField> tdelta(mesh_.delta());
+        const surfaceVectorField& delta = tdelta();
+        auto skew = [](const vector& s, const scalar ms, const vector& d)
+        {
+            return 1 - (s & d)/max(ms*mag(d), VSMALL) > 1e-9;
+        };
+        forAll(Sf, facei)
+        {
+            nonOrthogonal_ =
+                nonOrthogonal_ || skew(Sf[facei], magSf[facei], delta[facei]);
+        }
+        forAll(mesh_.boundary(), patchi)
+        {
+            if (mesh_.boundary()[patchi].coupled())
+            {
+                forAll(Sf.boundaryField()[patchi], i)
+                {
+                    nonOrthogonal_ = nonOrthogonal_ || skew
+                    (
+                        Sf.boundaryField()[patchi][i],
+                        magSf.boundaryField()[patchi][i],
+                        delta.boundaryField()[patchi][i]
+                    );
+                }
+            }
+        }
+        reduce(nonOrthogonal_, orOp<bool>());
+    }
 
 
     // The solid continuity rows sum to zero when the discharge takes out
@@ -185,6 +220,44 @@ void Foam::vesselNewtonSystem::updateDerived()
     vesselRules::updateSolidViscosity(f_.rheology, f_.etaMin, f_.eta);
     f_.K = f_.drag.K(f_.alphaS, f_.Uf, f_.Us);
     f_.p = f_.p_rgh + f_.rhoF*f_.gh;
+}
+
+
+Foam::label Foam::vesselNewtonSystem::couplingLayers
+(
+    const label rowVar,
+    const label colVar,
+    const bool nearBoundary
+) const
+{
+    // The cell's unknowns: U.solid, U.liquid (the geometric components),
+    // p_rgh, alpha.solid
+    const label nU = cmpts_.size();
+    enum kind { solid, liquid, field };
+    auto kindOf = [nU](const label k)
+    {
+        return k < nU ? solid : k < 2*nU ? liquid : field;
+    };
+    const kind row = kindOf(rowVar);
+    const kind col = kindOf(colVar);
+
+    if (row == field)
+    {
+        // continuity: the momentum interpolation's cell forces and solid
+        // viscosity; the liquid only through its flux and the drag
+        return col == liquid ? 1 : 2;
+    }
+    if (col == field)
+    {
+        // pressure and bed stress: Gauss gradients
+        return nearBoundary ? 2 : 1;
+    }
+    if (row != col)
+    {
+        // the drag
+        return 0;
+    }
+    return row == solid || nonOrthogonal_ ? 2 : 1;
 }
 
 

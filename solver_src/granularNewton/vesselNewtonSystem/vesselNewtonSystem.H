@@ -83,6 +83,10 @@ class vesselNewtonSystem
     //  none on this rank)
     label loadCell_;
 
+    //- A face of the mesh is not orthogonal: the liquid's corrected
+    //  Laplacian reaches the second layer
+    bool nonOrthogonal_;
+
     //- Boundary values the solver sets: discharge, ports
     void setBoundaryRules();
 
@@ -150,6 +154,19 @@ public:
     void updateDerived();
 
     virtual void prepareWrite();
+
+    //- The reach of the equations: drag couples the phases in the cell
+    //  only; the solid's viscosity (strain rate) and the momentum
+    //  interpolation's cell gradients reach two layers; the liquid's
+    //  viscosity one (two on a non-orthogonal mesh); the Gauss gradients
+    //  of the momentum rows one, two next to a boundary whose gradient is
+    //  extrapolated
+    virtual label couplingLayers
+    (
+        const label rowVar,
+        const label colVar,
+        const bool nearBoundary
+    ) const;
 
     virtual scalar threshold() const
     {

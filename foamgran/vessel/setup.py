@@ -116,8 +116,8 @@ VISCOUS_NUMERICS = (
 )
 
 # paper-case2 runs on Newton: 8 / 8 / 10 Newton steps on 18x41 / 36x82 / 72x164, mid-radius P within
-# -0.12 / -0.01 / -0.02 % of SIMPLE's, 1.2 / 3.7 / 18.8 s against SIMPLE's 1.3 / 4.1 / 44.0 s
-# (benchmarks/vessel_case2_grids.txt, 2026-12-24 fourth). paper-case3 stays on SIMPLE: Newton's
+# -0.12 / -0.01 / -0.02 % of SIMPLE's, 1.0 / 2.6 / 12.7 s against SIMPLE's 1.4 / 4.2 / 51.4 s
+# (benchmarks/vessel_case2_grids.txt, 2026-12-24 fifth). paper-case3 stays on SIMPLE: Newton's
 # branch stops near d0 = 7.4e-3 1/s (NEWTON_MC_REACHED_D0)
 PRESETS = {
     "paper-case2": Preset(rheology="viscous", phi=45.0, eos_inlet=True, numerics=VISCOUS_NUMERICS,

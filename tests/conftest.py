@@ -41,6 +41,21 @@ def run_solver(case: Path, build, *args: str, solver: str = "granularSimpleFoam"
     return r.stdout
 
 
+def mpirun_solver(case: Path, build, np_: int, solver: str = "granularSimpleFoam") -> str:
+    """The solver run by hand on np_ ranks of a decomposed case: its log."""
+    import os
+    import subprocess
+
+    from foamgran import toolchain
+
+    cmd = ["mpirun", *(["--allow-run-as-root"] if os.geteuid() == 0 else []), "--oversubscribe", "-np", str(np_),
+           str(build.solver(solver)), "-parallel"]
+    r = subprocess.run(cmd, cwd=case, env=toolchain.run_env(build), capture_output=True, text=True, timeout=600,
+                       check=False)
+    assert r.returncode == 0, r.stdout[-3000:]
+    return r.stdout
+
+
 def jacobian_difference(log: str) -> float:
     """||J - Jfd||_F/||J||_F of a `Newton { check jacobian; }` run's log: the
     coloured Jacobian against PETSc's full finite-difference one."""
@@ -58,12 +73,22 @@ def pattern_difference(log: str) -> tuple[int, int, float]:
     return int(m.group(1)), int(m.group(2)), float(m.group(3))
 
 
-def check_jacobian(case: Path, build, tmp_path: Path) -> str:
-    """The log of `Newton { check jacobian; }` on a copy of the case."""
+def check_jacobian(case: Path, build, tmp_path: Path, np_: int = 1) -> str:
+    """The log of `Newton { check jacobian; }` on a copy of the vessel case
+    (decomposed into np_ slabs along y if np_ > 1, as `foamgran run --np`)."""
+    from foamgran import toolchain
+    from foamgran.casefiles import run_utility
+
     copy = tmp_path / "check"
-    shutil.copytree(case, copy)
+    shutil.copytree(case, copy, ignore=shutil.ignore_patterns("processor*"))
     set_newton_entry(copy, "check jacobian;")
-    return run_solver(copy, build, solver="granularTwoPhaseFoam")
+    if np_ == 1:
+        return run_solver(copy, build, solver="granularTwoPhaseFoam")
+    (copy / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        f"numberOfSubdomains {np_};\nmethod simple;\ncoeffs {{ n (1 {np_} 1); delta 0.001; }}\n")
+    run_utility(["decomposePar", "-force", "-latestTime"], copy, toolchain.run_env(build), "log.decomposePar")
+    return mpirun_solver(copy, build, np_, solver="granularTwoPhaseFoam")
 
 
 def assert_continuity(s: dict, tol: float = CONTINUITY_TOL) -> None:

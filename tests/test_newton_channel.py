@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import jacobian_difference, run_solver, set_newton_entry
+from conftest import jacobian_difference, mpirun_solver, run_solver, set_newton_entry
 
 pytestmark = pytest.mark.solver
 
@@ -103,24 +103,10 @@ def test_newton_jacobian_is_finite_differences(channel_runs, build, tmp_path, np
             f"numberOfSubdomains {np_};\nmethod simple;\nsimpleCoeffs {{ n (1 {np_} 1); delta 0.001; }}\n")
         env = toolchain.run_env(build)
         run_utility(["decomposePar", "-force", "-latestTime"], case, env, "log.decomposePar")
-        log = _mpirun(case, build, np_)
+        log = mpirun_solver(case, build, np_)
     else:
         log = run_solver(case, build)
     assert jacobian_difference(log) < 1e-10
-
-
-def _mpirun(case: Path, build, np_: int) -> str:
-    import os
-    import subprocess
-
-    from foamgran import toolchain
-
-    cmd = ["mpirun", *(["--allow-run-as-root"] if os.geteuid() == 0 else []), "--oversubscribe", "-np", str(np_),
-           str(build.solver("granularSimpleFoam")), "-parallel"]
-    r = subprocess.run(cmd, cwd=case, env=toolchain.run_env(build), capture_output=True, text=True, timeout=600,
-                       check=False)
-    assert r.returncode == 0, r.stdout[-3000:]
-    return r.stdout
 
 
 def test_newton_two_ranks_equal_serial(channel_runs):

@@ -95,7 +95,7 @@ def test_perturbed_wedge_converges_near_the_regular_one(vessel_runs, build, tmp_
     assert on_pattern == on_stencil
 
 
-def test_three_d_sector_converges_to_the_wedge(vessel_runs, tmp_path):
+def test_three_d_sector_converges_to_the_wedge(vessel_runs, build, tmp_path):
     """The same 5 deg of the vessel as a 3-D sector, 3 cells across with
     symmetryPlane sides (vessel.azimuthal_cells = 3; 2040 cells, 8 unknowns
     each: both phases' three velocity components): Newton converges in 8
@@ -118,6 +118,13 @@ def test_three_d_sector_converges_to_the_wedge(vessel_runs, tmp_path):
     assert abs(s["mass_balance"]["liquid"]["imbalance"]) < 1e-6
     rel = p_at(s) / p_at(wedge) - 1
     assert np.all(np.abs(rel) < 1e-4), rel
+    # the symmetryPlane sides are no boundary for the Jacobian's pattern (a
+    # cell's own values, mirrored), and it leaves out nothing there either;
+    # the sector's faces are up to 1.7 deg non-orthogonal (checkMesh), so the
+    # liquid reaches two layers and the colours are the whole stencil's (256)
+    on_pattern, on_stencil, diff = pattern_difference(check_jacobian(case, build, tmp_path))
+    assert diff < 1e-12
+    assert on_pattern <= on_stencil
     # liquorPath scales the sector to the whole vessel as the solver does: the
     # liquor paths are the wedge's
     for source, path in wedge["liquor_path"].items():

@@ -117,20 +117,21 @@ def test_case3_newton_follows_the_branch_and_stops_diverged(vessel_runs):
     assert np.all(np.isfinite(P)) and P.max() > 0
 
 
-@pytest.mark.parametrize("preset", ["paper-case2", "paper-case3"])
-def test_vessel_jacobian_pattern_leaves_out_no_coupling(vessel_runs, build, tmp_path, preset):
+@pytest.mark.parametrize("preset, np_", [("paper-case2", 1), ("paper-case2", 2), ("paper-case3", 1)])
+def test_vessel_jacobian_pattern_leaves_out_no_coupling(vessel_runs, build, tmp_path, preset, np_):
     """The Jacobian's pattern pairs the unknowns over only the layers of cells
     their equations reach (vesselNewtonSystem::couplingLayers: the drag in the
     cell, the liquid's viscosity one layer, ...): 82 colours on 18x41 against
     102 for every pair over the two-layer stencil. At case 2's solution and at
     case 3's last branch point (plastic and viscous cells) the coloured Jacobian
     on it is the one on the whole stencil, entry for entry (difference 0
-    measured). Both differ from PETSc's full finite-difference Jacobian by
-    6.1e-7 (case 2) and 1.4e-6 (case 3): the rows coupled beyond two layers of
-    cells (the inlet-load row, the discharge cells along the outlet), which
-    neither pattern has."""
+    measured), serial and on 2 ranks (the rows next to a boundary across the
+    processor patch). Both differ from PETSc's full finite-difference Jacobian
+    by 6.1e-7 (case 2) and 1.4e-6 (case 3): the rows coupled beyond two layers
+    of cells (the inlet-load row, the discharge cells along the outlet), which
+    neither pattern has, so this comparison cannot see them."""
     s = vessel_runs(preset=preset, grid=GRID, algorithm="newton")
-    log = check_jacobian(Path(s["case_dir"]), build, tmp_path)
+    log = check_jacobian(Path(s["case_dir"]), build, tmp_path, np_)
     on_pattern, on_stencil, diff = pattern_difference(log)
     assert on_pattern < on_stencil
     assert diff < 1e-12

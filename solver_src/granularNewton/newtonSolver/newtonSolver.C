@@ -6,8 +6,6 @@
 #include "globalIndex.H"
 #include "volFields.H"
 #include "processorPolyPatch.H"
-#include "wedgePolyPatch.H"
-#include "emptyPolyPatch.H"
 #include "SquareMatrix.H"
 
 #include <algorithm>
@@ -227,9 +225,25 @@ void Foam::newtonSolver::checkJacobian
     const dictionary& dict
 )
 {
+    bool wholeStencil = true;
+    for (label i = 0; i < system.nVar(); ++i)
+    {
+        for (label j = 0; j < system.nVar(); ++j)
+        {
+            for (const bool nearBoundary : {false, true})
+            {
+                wholeStencil = wholeStencil
+                 && system.couplingLayers(i, j, nearBoundary)
+                 == system.stencilLayers();
+            }
+        }
+    }
+    if (!wholeStencil)
     {
         // The system's pattern against the whole stencil: FD columns of the
-        // same steps, so a coupling the pattern leaves out is the difference
+        // same steps, so a coupling within the stencil that the pattern
+        // leaves out is the difference (not one beyond the stencil, which
+        // neither holds)
         newtonSolver onStencil(system, dict, true);
         newtonSolver onPattern(system, dict);
         const scalar diff = onPattern.jacobianDifference(onStencil);
@@ -378,10 +392,11 @@ Foam::newtonSolver::newtonSolver
         createMatrix(columnCells[j], graph);
         MatColoring mc;
         ISColoring cellColouring;
+        // (not from the options: the graphs need not be symmetric, which
+        // smallest-last's column intersections allow and greedy's not)
         newtonCheck(MatColoringCreate(graph, &mc));
         newtonCheck(MatColoringSetType(mc, MATCOLORINGSL));
         newtonCheck(MatColoringSetDistance(mc, 2));
-        newtonCheck(MatColoringSetFromOptions(mc));
         newtonCheck(MatColoringApply(mc, &cellColouring));
         newtonCheck(MatColoringDestroy(&mc));
         newtonCheck(MatDestroy(&graph));
@@ -394,6 +409,12 @@ Foam::newtonSolver::newtonSolver
                 cellColouring, &nLocalCells, &nCellColours, &cellColours
             )
         );
+        if (nLocalCells != nCells)
+        {
+            FatalErrorInFunction
+                << "the colouring has " << label(nLocalCells)
+                << " local cells, the mesh " << nCells << exit(FatalError);
+        }
         if (nColours + nCellColours > PetscInt(IS_COLORING_MAX))
         {
             FatalErrorInFunction
@@ -718,7 +739,8 @@ Foam::newtonSolver::buildPattern()
     }
 
     // Cells with a face on a boundary patch whose values are not the
-    // cell's own (not coupled, wedge or empty), and their face neighbours
+    // cell's own (not coupled, not a constraint: wedge, empty, symmetry),
+    // and their face neighbours
     volScalarField onBoundary
     (
         IOobject
@@ -732,12 +754,7 @@ Foam::newtonSolver::buildPattern()
     forAll(patches, patchi)
     {
         const polyPatch& pp = patches[patchi].patch();
-        if
-        (
-            patches[patchi].coupled()
-         || isA<wedgePolyPatch>(pp)
-         || isA<emptyPolyPatch>(pp)
-        )
+        if (patches[patchi].coupled() || polyPatch::constraintType(pp.type()))
         {
             continue;
         }
@@ -785,6 +802,17 @@ Foam::newtonSolver::buildPattern()
                     wholeStencil_
                   ? system_.stencilLayers()
                   : system_.couplingLayers(i, j, n == 1);
+                if
+                (
+                    reach[n](i, j) < 0
+                 || reach[n](i, j) > system_.stencilLayers()
+                )
+                {
+                    FatalErrorInFunction
+                        << "couplingLayers(" << i << ", " << j << ") = "
+                        << reach[n](i, j) << " is not in 0.."
+                        << system_.stencilLayers() << exit(FatalError);
+                }
             }
         }
     }

@@ -13,8 +13,10 @@ int Foam::granularNewton::solveVessel
         fields.Us.mesh().solutionDict().subOrEmptyDict("Newton")
     );
 
-    // check jacobian: one Newton step from the fields read with PETSc's
-    // -snes_test_jacobian (newtonSolver::checkJacobian), nothing written
+    // check jacobian: from the fields read, the coloured Jacobian on the
+    // system's pattern against the one on the whole stencil, then one
+    // Newton step with PETSc's -snes_test_jacobian
+    // (newtonSolver::checkJacobian)
     const word check(newtonDict.getOrDefault<word>("check", "none"));
     if (check != "none" && check != "jacobian")
     {

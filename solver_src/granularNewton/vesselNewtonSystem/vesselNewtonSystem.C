@@ -26,7 +26,8 @@ Foam::vesselNewtonSystem::vesselNewtonSystem
     continuityScale_(),
     h2by4_(newtonFields::halfSpacingSqr(mesh_)),
     loadCell_(-1),
-    nonOrthogonal_(false)
+    nonOrthogonal_(false),
+    compactSchemes_(true)
 {
     // The geometric directions: an axisymmetric wedge has no swirl
     const Vector<label>& geomD = mesh_.geometricD();
@@ -65,38 +66,55 @@ Foam::vesselNewtonSystem::vesselNewtonSystem
     continuityScale_ =
         0.5*Uref_*fvc::surfaceSum(mesh_.magSf())().primitiveField();
 
-    // Non-orthogonal faces (internal and coupled): the angle between the
-    // face normal and the line between the cell centres
+    // Non-orthogonal faces (internal and coupled): the corrected
+    // Laplacian's correction vectors, which multiply the interpolated cell
+    // gradient (tan of the non-orthogonality)
     {
-        const surfaceVectorField& Sf = mesh_.Sf();
-        const surfaceScalarField& magSf = mesh_.magSf();
-        const tmp<surfaceVectorField> tdelta(mesh_.delta());
-        const surfaceVectorField& delta = tdelta();
-        auto skew = [](const vector& s, const scalar ms, const vector& d)
+        const surfaceVectorField& corr = mesh_.nonOrthCorrectionVectors();
+        scalar maxCorr = 0;
+        if (corr.size())
         {
-            return 1 - (s & d)/max(ms*mag(d), VSMALL) > 1e-9;
-        };
-        forAll(Sf, facei)
-        {
-            nonOrthogonal_ =
-                nonOrthogonal_ || skew(Sf[facei], magSf[facei], delta[facei]);
+            maxCorr = max(mag(corr.primitiveField()));
         }
         forAll(mesh_.boundary(), patchi)
         {
-            if (mesh_.boundary()[patchi].coupled())
+            const fvsPatchVectorField& pc = corr.boundaryField()[patchi];
+            if (mesh_.boundary()[patchi].coupled() && pc.size())
             {
-                forAll(Sf.boundaryField()[patchi], i)
-                {
-                    nonOrthogonal_ = nonOrthogonal_ || skew
-                    (
-                        Sf.boundaryField()[patchi][i],
-                        magSf.boundaryField()[patchi][i],
-                        delta.boundaryField()[patchi][i]
-                    );
-                }
+                maxCorr = max(maxCorr, max(mag(pc)));
             }
         }
-        reduce(nonOrthogonal_, orOp<bool>());
+        reduce(maxCorr, maxOp<scalar>());
+        nonOrthogonal_ = maxCorr > 1e-10;
+    }
+
+    // The table of couplingLayers holds for schemes that reach one layer
+    // (upwind or linear): with another (linearUpwind, limitedLinear, ...)
+    // the Jacobian's pattern is the whole stencil
+    {
+        const wordHashSet compact({"bounded", "Gauss", "upwind", "linear"});
+        auto isCompact = [&compact](ITstream& is)
+        {
+            for (const token& t : is)
+            {
+                if (!t.isWord() || !compact.found(t.wordToken()))
+                {
+                    return false;
+                }
+            }
+            return true;
+        };
+        compactSchemes_ =
+            isCompact(mesh_.divScheme("div(alphaRhoPhi.liquid,U.liquid)"))
+         && isCompact(mesh_.divScheme("div(alphaRhoPhi.solid,U.solid)"))
+         && isCompact(mesh_.interpolationScheme("interpolate(alpha.solid)"))
+         && isCompact(mesh_.interpolationScheme("default"));
+        if (!compactSchemes_)
+        {
+            Info<< "Newton vessel: a convection or interpolation scheme"
+                << " other than upwind or linear: the Jacobian's pattern is"
+                << " the whole two-layer stencil" << endl;
+        }
     }
 
 
@@ -232,6 +250,10 @@ Foam::label Foam::vesselNewtonSystem::couplingLayers
 {
     // The cell's unknowns: U.solid, U.liquid (the geometric components),
     // p_rgh, alpha.solid
+    if (!compactSchemes_)
+    {
+        return stencilLayers();
+    }
     const label nU = cmpts_.size();
     enum kind { solid, liquid, field };
     auto kindOf = [nU](const label k)

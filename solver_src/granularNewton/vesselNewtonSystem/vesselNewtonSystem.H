@@ -87,6 +87,10 @@ class vesselNewtonSystem
     //  Laplacian reaches the second layer
     bool nonOrthogonal_;
 
+    //- The convection and interpolation schemes reach one layer (upwind,
+    //  linear): couplingLayers' table holds
+    bool compactSchemes_;
+
     //- Boundary values the solver sets: discharge, ports
     void setBoundaryRules();
 

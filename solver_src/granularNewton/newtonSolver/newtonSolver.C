@@ -157,6 +157,27 @@ PetscErrorCode snesConverged
     return 0;
 }
 
+// A scratch cell field of zeros (not registered, not written), whose
+// coupled patches carry the neighbour cells' values
+Foam::volScalarField cellFlags
+(
+    const Foam::fvMesh& mesh,
+    const Foam::word& name
+)
+{
+    using namespace Foam;
+    return volScalarField
+    (
+        IOobject
+        (
+            name, mesh.time().timeName(), mesh,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        ),
+        mesh,
+        dimensionedScalar(dimless, Zero)
+    );
+}
+
 // A square AIJ matrix with explicit zeros on a pattern: local row i has
 // the global columns rowCols[i] (the rows of all ranks in rank order)
 void createMatrix(const Foam::List<Foam::labelList>& rowCols, Mat& M);
@@ -618,16 +639,7 @@ Foam::newtonSolver::buildPattern()
 
     // Across coupled patches: the neighbour cell's global number through a
     // field of global numbers (exact in double below 2^53)
-    volScalarField gid
-    (
-        IOobject
-        (
-            "newtonGlobalCell", mesh.time().timeName(), mesh,
-            IOobject::NO_READ, IOobject::NO_WRITE, false
-        ),
-        mesh,
-        dimensionedScalar(dimless, Zero)
-    );
+    volScalarField gid(cellFlags(mesh, "newtonGlobalCell"));
     forAll(gid, c)
     {
         gid[c] = cells.toGlobal(c);
@@ -741,16 +753,7 @@ Foam::newtonSolver::buildPattern()
     // Cells with a face on a boundary patch whose values are not the
     // cell's own (not coupled, not a constraint: wedge, empty, symmetry),
     // and their face neighbours
-    volScalarField onBoundary
-    (
-        IOobject
-        (
-            "newtonOnBoundary", mesh.time().timeName(), mesh,
-            IOobject::NO_READ, IOobject::NO_WRITE, false
-        ),
-        mesh,
-        dimensionedScalar(dimless, Zero)
-    );
+    volScalarField onBoundary(cellFlags(mesh, "newtonOnBoundary"));
     forAll(patches, patchi)
     {
         const polyPatch& pp = patches[patchi].patch();

@@ -73,15 +73,16 @@ def pattern_difference(log: str) -> tuple[int, int, float]:
     return int(m.group(1)), int(m.group(2)), float(m.group(3))
 
 
-def check_jacobian(case: Path, build, tmp_path: Path, np_: int = 1) -> str:
-    """The log of `Newton { check jacobian; }` on a copy of the vessel case
+def check_jacobian(case: Path, build, tmp_path: Path, np_: int = 1, check: str = "jacobian") -> str:
+    """The log of `Newton { check jacobian; }` (or `check pattern;`, the
+    comparison with the whole stencil only) on a copy of the vessel case
     (decomposed into np_ slabs along y if np_ > 1, as `foamgran run --np`)."""
     from foamgran import toolchain
     from foamgran.casefiles import run_utility
 
     copy = tmp_path / "check"
     shutil.copytree(case, copy, ignore=shutil.ignore_patterns("processor*"))
-    set_newton_entry(copy, "check jacobian;")
+    set_newton_entry(copy, f"check {check};")
     if np_ == 1:
         return run_solver(copy, build, solver="granularTwoPhaseFoam")
     (copy / "system" / "decomposeParDict").write_text(

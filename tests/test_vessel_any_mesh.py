@@ -90,7 +90,7 @@ def test_perturbed_wedge_converges_near_the_regular_one(vessel_runs, build, tmp_
     # on a non-orthogonal mesh the liquid's corrected Laplacian reaches the
     # second layer too, and the Jacobian's pattern has it (102 colours, the
     # whole stencil's count; 82 on the regular wedge)
-    on_pattern, on_stencil, diff = pattern_difference(check_jacobian(case, build, tmp_path))
+    on_pattern, on_stencil, diff = pattern_difference(check_jacobian(case, build, tmp_path, check="pattern"))
     assert diff < 1e-12
     assert on_pattern == on_stencil
 
@@ -122,7 +122,7 @@ def test_three_d_sector_converges_to_the_wedge(vessel_runs, build, tmp_path):
     # cell's own values, mirrored), and it leaves out nothing there either;
     # the sector's faces are up to 1.7 deg non-orthogonal (checkMesh), so the
     # liquid reaches two layers and the colours are the whole stencil's (256)
-    on_pattern, on_stencil, diff = pattern_difference(check_jacobian(case, build, tmp_path))
+    on_pattern, on_stencil, diff = pattern_difference(check_jacobian(case, build, tmp_path, check="pattern"))
     assert diff < 1e-12
     assert on_pattern <= on_stencil
     # liquorPath scales the sector to the whole vessel as the solver does: the

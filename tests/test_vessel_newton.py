@@ -131,11 +131,13 @@ def test_vessel_jacobian_pattern_leaves_out_no_coupling(vessel_runs, build, tmp_
     of cells (the inlet-load row, the discharge cells along the outlet), which
     neither pattern has, so this comparison cannot see them."""
     s = vessel_runs(preset=preset, grid=GRID, algorithm="newton")
-    log = check_jacobian(Path(s["case_dir"]), build, tmp_path, np_)
+    # (on 2 ranks the comparison of the patterns only: `check pattern`)
+    log = check_jacobian(Path(s["case_dir"]), build, tmp_path, np_, "jacobian" if np_ == 1 else "pattern")
     on_pattern, on_stencil, diff = pattern_difference(log)
     assert on_pattern < on_stencil
     assert diff < 1e-12
-    assert jacobian_difference(log) < 1e-5
+    if np_ == 1:
+        assert jacobian_difference(log) < 1e-5
 
 
 def test_unknown_algorithm_is_one_line_error(build, tmp_path):

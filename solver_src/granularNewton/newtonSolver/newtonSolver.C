@@ -243,7 +243,8 @@ void Foam::newtonSolver::insertOptions(const std::string& options)
 void Foam::newtonSolver::checkJacobian
 (
     newtonSystem& system,
-    const dictionary& dict
+    const dictionary& dict,
+    const bool againstDifferences
 )
 {
     bool wholeStencil = true;
@@ -272,6 +273,11 @@ void Foam::newtonSolver::checkJacobian
             << " colours) against the whole stencil (" << onStencil.nColours_
             << " colours): ||J - J_stencil||_F/||J_stencil||_F = " << diff
             << endl;
+    }
+
+    if (!againstDifferences)
+    {
+        return;
     }
 
     // (the full coloured Jacobian as Newton's matrix: the one compared)

@@ -180,8 +180,15 @@ public:
     //  whole stencil (every pair of unknowns), logged as ||J - J_stencil||_F
     //  /||J_stencil||_F; then one Newton step with it as Newton's matrix
     //  and PETSc's -snes_test_jacobian, which logs it against a full
-    //  finite-difference one (||J - Jfd||_F/||J||_F)
-    static void checkJacobian(newtonSystem& system, const dictionary& dict);
+    //  finite-difference one (||J - Jfd||_F/||J||_F), unless
+    //  againstDifferences is false (`check pattern;`: the comparison of the
+    //  patterns only, without the n residuals of the full differences)
+    static void checkJacobian
+    (
+        newtonSystem& system,
+        const dictionary& dict,
+        const bool againstDifferences = true
+    );
 
     //- wholeStencil: the Jacobian's pattern is every pair of unknowns over
     //  the system's stencilLayers, not its couplingLayers (for checks)

@@ -16,13 +16,13 @@ int Foam::granularNewton::solveVessel
     // check jacobian: from the fields read, the coloured Jacobian on the
     // system's pattern against the one on the whole stencil, then one
     // Newton step with PETSc's -snes_test_jacobian
-    // (newtonSolver::checkJacobian)
+    // (newtonSolver::checkJacobian); check pattern: the first part only
     const word check(newtonDict.getOrDefault<word>("check", "none"));
-    if (check != "none" && check != "jacobian")
+    if (check != "none" && check != "jacobian" && check != "pattern")
     {
         FatalIOErrorInFunction(newtonDict)
-            << "Newton.check must be none or jacobian, not " << check
-            << exit(FatalIOError, 2);
+            << "Newton.check must be none, jacobian or pattern, not "
+            << check << exit(FatalIOError, 2);
     }
 
     newtonSolver::initialise();
@@ -34,9 +34,12 @@ int Foam::granularNewton::solveVessel
             newtonSolver solver(system, newtonDict);
             solver.checkSetup();
         }
-        else if (check == "jacobian")
+        else if (check != "none")
         {
-            newtonSolver::checkJacobian(system, newtonDict);
+            newtonSolver::checkJacobian
+            (
+                system, newtonDict, check == "jacobian"
+            );
         }
         else
         {

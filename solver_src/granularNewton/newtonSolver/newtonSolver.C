@@ -182,6 +182,42 @@ Foam::volScalarField cellFlags
 // the global columns rowCols[i] (the rows of all ranks in rank order)
 void createMatrix(const Foam::List<Foam::labelList>& rowCols, Mat& M);
 
+// The system's couplingLayers for each pair of unknowns (rows, columns),
+// for the cells away from a boundary [0] and near one [1]; every pair over
+// the stencilLayers if wholeStencil
+Foam::List<Foam::SquareMatrix<Foam::label>> couplingTable
+(
+    const Foam::newtonSystem& system,
+    const bool wholeStencil
+)
+{
+    using namespace Foam;
+    const label nVar = system.nVar();
+    const label layers = system.stencilLayers();
+    List<SquareMatrix<label>> reach(2, SquareMatrix<label>(nVar));
+    forAll(reach, n)
+    {
+        for (label i = 0; i < nVar; ++i)
+        {
+            for (label j = 0; j < nVar; ++j)
+            {
+                reach[n](i, j) =
+                    wholeStencil
+                  ? layers
+                  : system.couplingLayers(i, j, n == 1);
+                if (reach[n](i, j) < 0 || reach[n](i, j) > layers)
+                {
+                    FatalErrorInFunction
+                        << "couplingLayers(" << i << ", " << j << ") = "
+                        << reach[n](i, j) << " is not in 0.." << layers
+                        << exit(FatalError);
+                }
+            }
+        }
+    }
+    return reach;
+}
+
 } // End anonymous namespace
 
 
@@ -248,16 +284,11 @@ void Foam::newtonSolver::checkJacobian
 )
 {
     bool wholeStencil = true;
-    for (label i = 0; i < system.nVar(); ++i)
+    for (const SquareMatrix<label>& reach : couplingTable(system, false))
     {
-        for (label j = 0; j < system.nVar(); ++j)
+        for (const label layers : reach)
         {
-            for (const bool nearBoundary : {false, true})
-            {
-                wholeStencil = wholeStencil
-                 && system.couplingLayers(i, j, nearBoundary)
-                 == system.stencilLayers();
-            }
+            wholeStencil = wholeStencil && layers == system.stencilLayers();
         }
     }
     if (!wholeStencil)
@@ -303,7 +334,6 @@ Foam::newtonSolver::newtonSolver
 )
 :
     system_(system),
-    wholeStencil_(wholeStencil),
     nColours_(0),
     dict_(dict),
     tolerances_(system.groupNames().size(), 1e-8),
@@ -399,7 +429,7 @@ Foam::newtonSolver::newtonSolver
         newtonCheck(PetscOptionsInsertString(nullptr, opts.str().c_str()));
     }
 
-    const List<List<labelList>> columnCells(buildPattern());
+    const List<List<labelList>> columnCells(buildPattern(wholeStencil));
 
     petscData& p = *petsc_;
 
@@ -614,7 +644,7 @@ void createMatrix(const Foam::List<Foam::labelList>& rowCols, Mat& M)
 
 
 Foam::List<Foam::List<Foam::labelList>>
-Foam::newtonSolver::buildPattern()
+Foam::newtonSolver::buildPattern(const bool wholeStencil)
 {
     const fvMesh& mesh = system_.mesh();
     const label nCells = mesh.nCells();
@@ -799,32 +829,11 @@ Foam::newtonSolver::buildPattern()
         }
     }
 
-    // Which pair of unknowns reaches how far (the system's table)
-    List<SquareMatrix<label>> reach(2, SquareMatrix<label>(nVar));
-    forAll(reach, n)
-    {
-        for (label i = 0; i < nVar; ++i)
-        {
-            for (label j = 0; j < nVar; ++j)
-            {
-                reach[n](i, j) =
-                    wholeStencil_
-                  ? system_.stencilLayers()
-                  : system_.couplingLayers(i, j, n == 1);
-                if
-                (
-                    reach[n](i, j) < 0
-                 || reach[n](i, j) > system_.stencilLayers()
-                )
-                {
-                    FatalErrorInFunction
-                        << "couplingLayers(" << i << ", " << j << ") = "
-                        << reach[n](i, j) << " is not in 0.."
-                        << system_.stencilLayers() << exit(FatalError);
-                }
-            }
-        }
-    }
+    // Which pair of unknowns reaches how far
+    const List<SquareMatrix<label>> reach
+    (
+        couplingTable(system_, wholeStencil)
+    );
 
     // The Jacobian's rows, and for each column variable the cells of the
     // rows it reaches (the graphs the colouring is of)

@@ -109,9 +109,6 @@ private:
 
     newtonSystem& system_;
 
-    //- The pattern is the whole stencil (checkJacobian)
-    bool wholeStencil_;
-
     //- Colours of the finite-difference Jacobian
     label nColours_;
 
@@ -160,10 +157,11 @@ private:
     label lastLinearIts_;
 
     //- Create the Jacobian on its pattern (each pair of unknowns over the
-    //  layers of the system's couplingLayers) and its vectors; returns for
-    //  each column variable the cells each local cell's rows reach (global
-    //  cells), the graphs the colouring is of
-    List<List<labelList>> buildPattern();
+    //  layers of the system's couplingLayers, or over the whole stencil)
+    //  and its vectors; returns for each column variable the cells each
+    //  local cell's rows reach (global cells), the graphs the colouring is
+    //  of
+    List<List<labelList>> buildPattern(const bool wholeStencil);
 
 public:
 

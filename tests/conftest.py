@@ -56,6 +56,21 @@ def mpirun_solver(case: Path, build, np_: int, solver: str = "granularSimpleFoam
     return r.stdout
 
 
+def solver_log(case: Path, build, np_: int = 1, solver: str = "granularSimpleFoam") -> str:
+    """The solver run by hand on the case's latest time, serial, or decomposed
+    into np_ slabs along y (as `foamgran run --np`) and run on np_ ranks: its log."""
+    from foamgran import toolchain
+    from foamgran.casefiles import run_utility
+
+    if np_ == 1:
+        return run_solver(case, build, solver=solver)
+    (case / "system" / "decomposeParDict").write_text(
+        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
+        f"numberOfSubdomains {np_};\nmethod simple;\ncoeffs {{ n (1 {np_} 1); delta 0.001; }}\n")
+    run_utility(["decomposePar", "-force", "-latestTime"], case, toolchain.run_env(build), "log.decomposePar")
+    return mpirun_solver(case, build, np_, solver=solver)
+
+
 def jacobian_difference(log: str) -> float:
     """||J - Jfd||_F/||J||_F of a `Newton { check jacobian; }` run's log: the
     coloured Jacobian against PETSc's full finite-difference one."""
@@ -77,19 +92,10 @@ def check_jacobian(case: Path, build, tmp_path: Path, np_: int = 1, check: str =
     """The log of `Newton { check jacobian; }` (or `check pattern;`, the
     comparison with the whole stencil only) on a copy of the vessel case
     (decomposed into np_ slabs along y if np_ > 1, as `foamgran run --np`)."""
-    from foamgran import toolchain
-    from foamgran.casefiles import run_utility
-
     copy = tmp_path / "check"
     shutil.copytree(case, copy, ignore=shutil.ignore_patterns("processor*"))
     set_newton_entry(copy, f"check {check};")
-    if np_ == 1:
-        return run_solver(copy, build, solver="granularTwoPhaseFoam")
-    (copy / "system" / "decomposeParDict").write_text(
-        "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
-        f"numberOfSubdomains {np_};\nmethod simple;\ncoeffs {{ n (1 {np_} 1); delta 0.001; }}\n")
-    run_utility(["decomposePar", "-force", "-latestTime"], copy, toolchain.run_env(build), "log.decomposePar")
-    return mpirun_solver(copy, build, np_, solver="granularTwoPhaseFoam")
+    return solver_log(copy, build, np_, solver="granularTwoPhaseFoam")
 
 
 def assert_continuity(s: dict, tol: float = CONTINUITY_TOL) -> None:

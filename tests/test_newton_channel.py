@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import jacobian_difference, mpirun_solver, run_solver, set_newton_entry
+from conftest import jacobian_difference, run_solver, set_newton_entry, solver_log
 
 pytestmark = pytest.mark.solver
 
@@ -88,25 +88,13 @@ def test_newton_jacobian_is_finite_differences(channel_runs, build, tmp_path, np
     """The coloured Jacobian (two-ring sparsity, across the processor patch
     on 2 ranks) against PETSc's full finite-difference one, at a SIMPLE
     solution (sheared wall cells, plastic and viscous cells)."""
-    from foamgran import toolchain
-    from foamgran.casefiles import run_utility
-
     s = channel_runs(phi="30", cells="4x12")
     case = tmp_path / "c"
     shutil.copytree(s["case_dir"], case)
     f = case / "system" / "fvSolution"
     f.write_text(f.read_text().replace("algorithm       SIMPLE;", "algorithm       Newton;"))
     set_newton_entry(case, "check jacobian;")
-    if np_ > 1:
-        (case / "system" / "decomposeParDict").write_text(
-            "FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }\n"
-            f"numberOfSubdomains {np_};\nmethod simple;\nsimpleCoeffs {{ n (1 {np_} 1); delta 0.001; }}\n")
-        env = toolchain.run_env(build)
-        run_utility(["decomposePar", "-force", "-latestTime"], case, env, "log.decomposePar")
-        log = mpirun_solver(case, build, np_)
-    else:
-        log = run_solver(case, build)
-    assert jacobian_difference(log) < 1e-10
+    assert jacobian_difference(solver_log(case, build, np_)) < 1e-10
 
 
 def test_newton_two_ranks_equal_serial(channel_runs):
